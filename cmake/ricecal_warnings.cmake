@@ -1,0 +1,41 @@
+# Compile options every ricecal target gets: warnings (as errors in CI), and
+# the sanitizers when RICECAL_SANITIZE is on. Third-party headers are included
+# as SYSTEM by their imported targets, so -Werror applies to our code only.
+add_library(ricecal_options INTERFACE)
+target_compile_options(ricecal_options INTERFACE -Wall -Wextra -Wpedantic)
+if(RICECAL_WERROR)
+  target_compile_options(ricecal_options INTERFACE -Werror)
+endif()
+if(RICECAL_NATIVE)
+  target_compile_options(ricecal_options INTERFACE -march=native)
+endif()
+if(RICECAL_SANITIZE)
+  target_compile_options(ricecal_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(ricecal_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# One Catch2 main for every test executable, compiled once.
+add_library(ricecal_catch_main OBJECT ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp)
+target_link_libraries(ricecal_catch_main PUBLIC Catch2::Catch2)
+
+# ricecal_add_test(NAME <exe> SOURCES <files...> LIBS <libs...> [LABELS <labels...>])
+# A test executable whose Catch2 test cases are registered with CTest one by
+# one. Catch tags become CTest labels via the [tag] names; long validations
+# carry the tag [long] and are excluded from the default run (ctest -LE long).
+function(ricecal_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES} $<TARGET_OBJECTS:ricecal_catch_main>)
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} Catch2::Catch2 ricecal_options)
+  # Two discoveries: everything but [long] (the default suite), and the
+  # [long] validations under the CTest label "long" (ctest -L long).
+  catch_discover_tests(${T_NAME}
+    TEST_SPEC "~[long]"
+    TEST_PREFIX "${T_NAME}: "
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${T_NAME};${T_LABELS}")
+  catch_discover_tests(${T_NAME}
+    TEST_SPEC "[long]"
+    TEST_PREFIX "${T_NAME}: "
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${T_NAME};long;${T_LABELS}")
+endfunction()

@@ -1,0 +1,1 @@
+# ricecal_doe: see ../shared/DESIGN.md §2. (Filled in by its issue.)

@@ -1,0 +1,1 @@
+# ricecal_sims: see ../shared/DESIGN.md §2. (Filled in by its issue.)
