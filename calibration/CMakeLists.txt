@@ -2,11 +2,46 @@
 # reports; and the `ricecal` command line (cli/).
 # Uses doe/, sims/, core/.
 
+# --- the library --------------------------------------------------------------
+add_library(ricecal_calibration
+  error.cpp
+  analysis/analysis.cpp
+  analysis/analyze_file.cpp
+  analysis/atomic_write.cpp
+  analysis/detail/json_cursor.cpp
+  analysis/printed_blocks.cpp
+  analysis/printed_value.cpp
+  analysis/result_json.cpp
+  analysis/term_label.cpp
+  analysis/text_report.cpp
+  audit/audit.cpp
+  audit/coding_search.cpp
+  audit/comparison.cpp
+  audit/scale_factor.cpp
+  audit/slips.cpp
+  regression/check.cpp
+)
+target_include_directories(ricecal_calibration PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ricecal_calibration PUBLIC ricecal_doe nlohmann_json::nlohmann_json PRIVATE ricecal_options)
+# GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O3 (GCC bug 105329).
+target_compile_options(ricecal_calibration PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+
 # --- the command line -------------------------------------------------------
 add_executable(ricecal
+  cli/analyze_verb.cpp
+  cli/check_verb.cpp
+  cli/design_verb.cpp
   cli/main.cpp
+  cli/reproduce_verb.cpp
+  cli/sim_verb.cpp
   cli/verb_registry.cpp
 )
 target_compile_definitions(ricecal PRIVATE RICECAL_VERSION="${PROJECT_VERSION}")
-target_link_libraries(ricecal PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json ricecal_options)
+target_link_libraries(ricecal PRIVATE ricecal_sims ricecal_calibration CLI11::CLI11 nlohmann_json::nlohmann_json ricecal_options)
 set_target_properties(ricecal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# --- unit tests (beside the code they test) ---------------------------------------
+ricecal_add_test(NAME calibration_tests
+  SOURCES analysis/analyze_file_test.cpp audit/audit_test.cpp audit/slips_test.cpp regression/check_test.cpp
+  LIBS ricecal_calibration)
+target_compile_options(calibration_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)

@@ -1,1 +1,56 @@
-# ricecal_doe: see ../shared/DESIGN.md §2. (Filled in by its issue.)
+# ricecal_doe: designs, models, least squares, ANOVA, elimination, optimisation
+# (../shared/DESIGN.md §2, §4). Depends on Eigen, GSL and NLopt only.
+add_library(ricecal_doe
+  anova.cpp
+  box_behnken.cpp
+  central_composite.cpp
+  coding.cpp
+  desirability.cpp
+  design.cpp
+  detail/assemble.cpp
+  detail/distributions.cpp
+  detail/least_squares.cpp
+  elimination.cpp
+  equation.cpp
+  error.cpp
+  factorial.cpp
+  fit.cpp
+  model.cpp
+  optimize.cpp
+  plackett_burman.cpp
+  report.cpp
+  run_order.cpp
+  steepest_path.cpp
+  term.cpp
+)
+# Headers are included as "doe/xxx.hpp" from the project root.
+target_include_directories(ricecal_doe PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ricecal_doe PUBLIC Eigen3::Eigen GSL::gsl NLopt::nlopt PRIVATE ricecal_options)
+# GCC 12 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string`
+# (GCC bugs 105329 and 105651, fixed in GCC 13); it is not a defect of our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(ricecal_doe PRIVATE -Wno-restrict)
+endif()
+
+# Unit tests (tag [doe]); test data and helpers under testdata/.
+ricecal_add_test(NAME doe_tests
+  SOURCES
+    anova_test.cpp
+    box_behnken_test.cpp
+    central_composite_test.cpp
+    coding_test.cpp
+    desirability_test.cpp
+    elimination_test.cpp
+    equation_test.cpp
+    factorial_test.cpp
+    fit_test.cpp
+    model_test.cpp
+    optimize_test.cpp
+    plackett_burman_test.cpp
+    report_test.cpp
+    run_order_test.cpp
+    steepest_path_test.cpp
+  LIBS ricecal_doe)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(doe_tests PRIVATE -Wno-restrict)
+endif()

@@ -3,3 +3,84 @@
 add_test(NAME "cli: ricecal --help exits 0" COMMAND ricecal --help)
 add_test(NAME "cli: an unknown verb exits 2" COMMAND ricecal no-such-verb)
 set_tests_properties("cli: an unknown verb exits 2" PROPERTIES WILL_FAIL TRUE)
+
+# --- the statistics verbs (analyze, check, design, reproduce) ------------------
+# ricecal_expect(NAME <test> EXIT <code> [MATCH <regex>] ARGS <ricecal args...>)
+function(ricecal_expect)
+  cmake_parse_arguments(T "" "NAME;EXIT;MATCH" "ARGS" ${ARGN})
+  set(match "")
+  if(T_MATCH)
+    set(match "-DEXPECT_OUTPUT=${T_MATCH}")
+  endif()
+  string(REPLACE ";" "|" args "$<TARGET_FILE:ricecal>;${T_ARGS}")
+  add_test(NAME "${T_NAME}"
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${args}" -DEXPECT_EXIT=${T_EXIT} ${match}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+foreach(verb analyze check design reproduce)
+  ricecal_expect(NAME "cli: ricecal ${verb} --help exits 0" EXIT 0 MATCH "Usage" ARGS ${verb} --help)
+endforeach()
+ricecal_expect(NAME "cli: analyze prints the Design-Expert ANOVA page" EXIT 0
+               MATCH "ANOVA for y.*Sum of squares is Type III - Partial.*Final equation in terms of actual factors"
+               ARGS analyze tests/data/small_valid.json)
+ricecal_expect(NAME "cli: analyze --json has anova, fit, coefficients and optimum" EXIT 0
+               MATCH "\"anova\".*\"source\".*\"ss\".*\"fit\".*\"adeq_precision\".*\"coefficients\".*\"coded\".*\"actual\".*\"optimum\""
+               ARGS analyze tests/data/small_valid.json --json)
+ricecal_expect(NAME "cli: analyze of malformed JSON exits 2 with line and column" EXIT 2
+               MATCH "analyze.json.100.*malformed.json:4:1" ARGS analyze tests/data/bad/malformed.json)
+ricecal_expect(NAME "cli: analyze of an unknown key exits 2 naming the path" EXIT 2
+               MATCH "analyze.schema.101. /factors/1/lo: unknown key" ARGS analyze tests/data/bad/unknown_key.json)
+ricecal_expect(NAME "cli: analyze of a NaN response exits 2 naming the value" EXIT 2
+               MATCH "analyze.schema.105. /responses/0/values/3" ARGS analyze tests/data/bad/nan_value.json)
+ricecal_expect(NAME "cli: analyze of mismatched dimensions exits 2" EXIT 2
+               MATCH "analyze.schema.106. /responses/0/values: 6 values for 7 runs" ARGS analyze tests/data/bad/mismatched_dimensions.json)
+ricecal_expect(NAME "cli: analyze of high below low exits 2" EXIT 2
+               MATCH "analyze.schema.104. /factors/1/high: 5 must be greater than low 10" ARGS analyze tests/data/bad/high_below_low.json)
+ricecal_expect(NAME "cli: analyze with fewer runs than terms exits 2" EXIT 2
+               MATCH "analyze.fit.201.*doe.fit.202.*3 runs cannot estimate 4" ARGS analyze tests/data/bad/fewer_runs_than_terms.json)
+ricecal_expect(NAME "cli: analyze of a singular design exits 2 naming the aliased term" EXIT 2
+               MATCH "analyze.fit.201.*doe.fit.201.*aliased" ARGS analyze tests/data/bad/singular_design.json)
+ricecal_expect(NAME "cli: analyze of an unknown model term exits 2" EXIT 2
+               MATCH "analyze.schema.107. /model/1: term \"x3\" names no factor" ARGS analyze tests/data/bad/unknown_term.json)
+ricecal_expect(NAME "cli: analyze of a missing file exits 2" EXIT 2 MATCH "analyze.io.100" ARGS analyze tests/data/no_such_file.json)
+add_test(NAME "cli: a failed analyze leaves no output file"
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:ricecal>|analyze|tests/data/bad/nan_value.json|--json|-o|${CMAKE_CURRENT_BINARY_DIR}/failed_result.json"
+                 -DEXPECT_EXIT=2 -DOUTPUT_FILE=${CMAKE_CURRENT_BINARY_DIR}/failed_result.json -DEXPECT_NO_FILE=1
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+ricecal_expect(NAME "cli: design bbd with 3 factors has 17 runs" EXIT 0 MATCH "\n17,17,0,0,0\n"
+               ARGS design -t bbd -f x1:0:1 -f x2:0:1 -f x3:0:1 --units coded)
+ricecal_expect(NAME "cli: design pb json with a seed carries a run order" EXIT 0 MATCH "\"kind\": \"plackett_burman\".*\"seed\": 7"
+               ARGS design -t pb -f a:0:1 -f b:0:1 -f c:0:1 -f d:0:1 -f e:0:1 --seed 7 --format json)
+ricecal_expect(NAME "cli: design with high below low exits 2" EXIT 2 MATCH "design.input.501.*must be greater than low"
+               ARGS design -t bbd -f x1:1:0 -f x2:0:1 -f x3:0:1)
+ricecal_expect(NAME "cli: design bbd with 2 factors exits 2" EXIT 2 MATCH "doe.design.111" ARGS design -t bbd -f x1:0:1 -f x2:0:1)
+
+ricecal_expect(NAME "cli: reproduce studies/paper prints verdicts and the audit" EXIT 0
+               MATCH "Table 5, y1.*DISAGREES.*scale_factor.*k = 25 = 5\\^2.*target 38.71 differs from the measured mean 39.71 .*label.*x1x4.*x1\\*x5.*reproduce studies/paper: 8 files"
+               ARGS reproduce studies/paper)
+ricecal_expect(NAME "cli: reproduce of a folder without analyze-files exits 2" EXIT 2 MATCH "no \\*.json" ARGS reproduce tests/golden/..)
+ricecal_expect(NAME "cli: check of a result against itself exits 0" EXIT 0 MATCH "no value moved"
+               ARGS check tests/golden/07_pb_threshing.golden.json --against tests/golden/07_pb_threshing.golden.json)
+ricecal_expect(NAME "cli: check of a perturbed result exits 1 listing the moved values" EXIT 1
+               MATCH "moved: y4/anova/x2/ss.*moved: y4/coefficients/coded/x3.*2 values moved"
+               ARGS check tests/data/perturbed_07_pb_threshing.json --against tests/golden/07_pb_threshing.golden.json)
+ricecal_expect(NAME "cli: check with a looser rtol accepts the small move" EXIT 1 MATCH "1 values moved"
+               ARGS check tests/data/perturbed_07_pb_threshing.json --against tests/golden/07_pb_threshing.golden.json --rtol 0.001)
+ricecal_expect(NAME "cli: check of malformed JSON exits 2" EXIT 2 MATCH "check.input.401"
+               ARGS check tests/data/bad/malformed.json --against tests/golden/07_pb_threshing.golden.json)
+ricecal_expect(NAME "cli: check of an analyze-file instead of a result exits 2" EXIT 2 MATCH "not a ricecal result"
+               ARGS check tests/data/small_valid.json --against tests/golden/07_pb_threshing.golden.json)
+
+# Goldens: the `analyze --json` result of every article file, re-run and checked.
+foreach(name 01_pb_bending_primary 02_pb_bending_secondary 03_pb_bending_tertiary 04_bbd_bending_primary
+             05_bbd_bending_secondary 06_bbd_bending_tertiary 07_pb_threshing 08_bbd_threshing)
+  add_test(NAME "golden: studies/paper/${name}.json matches tests/golden"
+           COMMAND ${CMAKE_COMMAND} -DRICECAL=$<TARGET_FILE:ricecal> -DINPUT=studies/paper/${name}.json
+                   -DGOLDEN=tests/golden/${name}.golden.json -DRESULT=${CMAKE_CURRENT_BINARY_DIR}/${name}.result.json
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_check.cmake
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()

@@ -5,7 +5,18 @@
 
 namespace ricecal::cli {
 
+void add_analyze_verb(CLI::App& app, int& exit_code);
+void add_check_verb(CLI::App& app, int& exit_code);
+void add_design_verb(CLI::App& app, int& exit_code);
+void add_reproduce_verb(CLI::App& app, int& exit_code);
+void add_sim_verb(CLI::App& app, int& exit_code);
+
 static const Verb kVerbs[] = {
+    {"analyze", add_analyze_verb},
+    {"check", add_check_verb},
+    {"design", add_design_verb},
+    {"reproduce", add_reproduce_verb},
+    {"sim", add_sim_verb},
     {"version", +[](CLI::App& app, int& exit_code) {
        auto* sub = app.add_subcommand("version", "Print the ricecal version");
        sub->callback([&exit_code] {

@@ -1,0 +1,291 @@
+#include "calibration/analysis/analyze_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "calibration/analysis/detail/json_cursor.hpp"
+#include "calibration/analysis/term_label.hpp"
+#include "calibration/error.hpp"
+
+namespace ricecal::calibration {
+
+using detail::Json;
+using detail::JsonCursor;
+
+const char* kind_name(PrintedBlock::Kind kind) {
+  switch (kind) {
+    case PrintedBlock::Kind::anova: return "anova";
+    case PrintedBlock::Kind::fit: return "fit";
+    case PrintedBlock::Kind::coefficients: return "coefficients";
+    case PrintedBlock::Kind::optimum: return "optimum";
+    case PrintedBlock::Kind::path: return "path";
+  }
+  return "?";
+}
+
+std::vector<std::string> AnalyzeOptions::validate() const {
+  std::vector<std::string> m;
+  if (!(alpha_out > 0.0 && alpha_out < 1.0)) m.push_back("options.alpha_out must be in (0, 1)");
+  if (!(confidence > 0.0 && confidence < 1.0)) m.push_back("options.confidence must be in (0, 1)");
+  return m;
+}
+
+std::vector<std::string> AnalyzeFile::factor_names() const {
+  std::vector<std::string> n;
+  for (const auto& f : factors) n.push_back(f.name);
+  return n;
+}
+
+std::size_t AnalyzeFile::factor_index(const std::string& name) const {
+  for (std::size_t i = 0; i < factors.size(); ++i) {
+    if (factors[i].name == name) return i;
+    for (const auto& a : factors[i].aliases)
+      if (a == name) return i;
+  }
+  return factors.size();
+}
+
+std::size_t AnalyzeFile::response_index(const std::string& name) const {
+  for (std::size_t i = 0; i < responses.size(); ++i)
+    if (responses[i].name == name) return i;
+  return responses.size();
+}
+
+namespace {
+
+const std::regex kIdentifier("[A-Za-z_][A-Za-z0-9_]*");
+
+std::string opt_text(const JsonCursor& c, const char* key) {
+  auto f = c.find(key);
+  return f ? f->text() : std::string();
+}
+
+Measured read_measured(const JsonCursor& c) {
+  c.require_object({"mean", "sd", "n", "source"});
+  Measured m;
+  m.mean = c.at("mean").number();
+  if (auto s = c.find("sd")) {
+    m.sd = s->number();
+    if (*m.sd < 0) s->fail("analyze.schema.104", "a standard deviation cannot be negative");
+  }
+  if (auto n = c.find("n")) {
+    m.n = static_cast<int>(n->integer());
+    if (*m.n < 1) n->fail("analyze.schema.104", "the replicate count must be at least 1");
+  }
+  m.source = opt_text(c, "source");
+  return m;
+}
+
+void read_factors(const JsonCursor& c, AnalyzeFile& f) {
+  if (c.size() == 0) c.fail("analyze.schema.104", "at least one factor is needed");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const JsonCursor fc = c.at(i);
+    fc.require_object({"name", "aliases", "label", "unit", "low", "high", "centre"});
+    FactorSpec s;
+    s.name = fc.at("name").text();
+    if (!std::regex_match(s.name, kIdentifier))
+      fc.at("name").fail("analyze.schema.104", "\"" + s.name + "\" is not a name (letters, digits, _; not starting with a digit)");
+    if (auto a = fc.find("aliases"))
+      for (std::size_t k = 0; k < a->size(); ++k) s.aliases.push_back(a->at(k).text());
+    for (const auto& n : std::vector<std::string>{s.name}) {
+      if (!seen.insert(n).second) fc.at("name").fail("analyze.schema.104", "factor name \"" + n + "\" is used twice");
+    }
+    for (const auto& n : s.aliases)
+      if (!seen.insert(n).second) fc.at("aliases").fail("analyze.schema.104", "alias \"" + n + "\" is used twice");
+    s.label = opt_text(fc, "label");
+    s.unit = opt_text(fc, "unit");
+    s.low = fc.at("low").number();
+    s.high = fc.at("high").number();
+    if (!(s.high > s.low))
+      fc.at("high").fail("analyze.schema.104", shortest_text(s.high) + " must be greater than low " + shortest_text(s.low));
+    if (auto ce = fc.find("centre")) {
+      s.centre = ce->number();
+      if (!(*s.centre > s.low && *s.centre < s.high))
+        ce->fail("analyze.schema.104", shortest_text(*s.centre) + " must lie between low " + shortest_text(s.low) +
+                                           " and high " + shortest_text(s.high));
+    }
+    f.factors.push_back(std::move(s));
+  }
+}
+
+void read_runs(const JsonCursor& c, AnalyzeFile& f) {
+  c.require_object({"units", "levels"});
+  const std::string units = c.at("units").text();
+  if (units != "coded" && units != "actual")
+    c.at("units").fail("analyze.schema.104", "\"" + units + "\" must be \"coded\" or \"actual\"");
+  f.runs_coded = units == "coded";
+  const JsonCursor lv = c.at("levels");
+  if (lv.size() == 0) lv.fail("analyze.schema.104", "at least one run is needed");
+  for (std::size_t r = 0; r < lv.size(); ++r) {
+    const JsonCursor row = lv.at(r);
+    std::vector<double> v = row.numbers();
+    if (v.size() != f.factors.size())
+      row.fail("analyze.schema.106", "run " + std::to_string(r + 1) + " has " + std::to_string(v.size()) +
+                                         " levels but there are " + std::to_string(f.factors.size()) + " factors");
+    f.runs.push_back(std::move(v));
+  }
+}
+
+void read_responses(const JsonCursor& c, AnalyzeFile& f) {
+  if (c.size() == 0) c.fail("analyze.schema.104", "at least one response is needed");
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const JsonCursor rc = c.at(i);
+    rc.require_object({"name", "unit", "label", "values"});
+    ResponseSpec r;
+    r.name = rc.at("name").text();
+    if (!std::regex_match(r.name, kIdentifier)) rc.at("name").fail("analyze.schema.104", "\"" + r.name + "\" is not a name");
+    if (f.response_index(r.name) != f.responses.size())
+      rc.at("name").fail("analyze.schema.104", "response name \"" + r.name + "\" is used twice");
+    r.unit = opt_text(rc, "unit");
+    r.label = opt_text(rc, "label");
+    r.values = rc.at("values").numbers();
+    if (r.values.size() != f.runs.size())
+      rc.at("values").fail("analyze.schema.106", std::to_string(r.values.size()) + " values for " +
+                                                     std::to_string(f.runs.size()) + " runs; give one value per run");
+    f.responses.push_back(std::move(r));
+  }
+}
+
+void read_model(const JsonCursor& c, AnalyzeFile& f) {
+  if (c.json().is_string()) {
+    const std::string k = c.text();
+    if (k != "linear" && k != "2fi" && k != "quadratic")
+      c.fail("analyze.schema.104", "\"" + k + "\" must be \"linear\", \"2fi\", \"quadratic\" or a list of terms");
+    f.model.kind = k;
+    return;
+  }
+  f.model.kind = "custom";
+  if (c.size() == 0) c.fail("analyze.schema.104", "a custom model needs at least one term");
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const std::string t = c.at(i).text();
+    if (!resolve_term_label(t, f.factors))
+      c.at(i).fail("analyze.schema.107", "term \"" + t + "\" names no factor; factors are " + [&] {
+        std::string s;
+        for (const auto& n : f.factor_names()) s += (s.empty() ? "" : ", ") + n;
+        return s;
+      }());
+    f.model.terms.push_back(t);
+  }
+}
+
+void read_options(const JsonCursor& c, AnalyzeFile& f) {
+  c.require_object({"ss_type", "eliminate", "alpha_out", "hierarchy", "confidence"});
+  if (auto s = c.find("ss_type")) {
+    const std::string t = s->text();
+    if (t == "III") f.options.ss_type = doe::SumOfSquaresType::partial_type_iii;
+    else if (t == "I") f.options.ss_type = doe::SumOfSquaresType::sequential_type_i;
+    else s->fail("analyze.schema.104", "\"" + t + "\" must be \"III\" (partial) or \"I\" (sequential)");
+  }
+  if (auto e = c.find("eliminate")) f.options.eliminate = e->boolean();
+  if (auto a = c.find("alpha_out")) {
+    f.options.alpha_out = a->number();
+    if (!(f.options.alpha_out > 0 && f.options.alpha_out < 1)) a->fail("analyze.schema.104", "must be in (0, 1), e.g. 0.05");
+  }
+  if (auto h = c.find("hierarchy")) f.options.hierarchy = h->boolean();
+  if (auto cf = c.find("confidence")) {
+    f.options.confidence = cf->number();
+    if (!(f.options.confidence > 0 && f.options.confidence < 1)) cf->fail("analyze.schema.104", "must be in (0, 1), e.g. 0.95");
+  }
+}
+
+void read_goals(const JsonCursor& c, AnalyzeFile& f) {
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const JsonCursor gc = c.at(i);
+    gc.require_object({"response", "goal", "target", "low", "high", "weight", "weight_lower", "weight_upper",
+                       "importance", "measured"});
+    GoalSpec g;
+    g.response = gc.at("response").text();
+    if (f.response_index(g.response) == f.responses.size())
+      gc.at("response").fail("analyze.schema.107", "no response called \"" + g.response + "\"");
+    const std::string kind = gc.at("goal").text();
+    if (kind == "target") g.goal = doe::Goal::target;
+    else if (kind == "maximize" || kind == "maximise") g.goal = doe::Goal::maximize;
+    else if (kind == "minimize" || kind == "minimise") g.goal = doe::Goal::minimize;
+    else if (kind == "in_range") g.goal = doe::Goal::in_range;
+    else gc.at("goal").fail("analyze.schema.104", "\"" + kind + "\" must be target, maximize, minimize or in_range");
+    if (auto t = gc.find("target")) g.target = t->number();
+    if (g.goal == doe::Goal::target && !g.target) gc.fail("analyze.schema.102", "a target goal needs \"target\"");
+    if (auto l = gc.find("low")) g.low = l->number();
+    if (auto h = gc.find("high")) g.high = h->number();
+    if (g.low && g.high && !(*g.high > *g.low))
+      gc.at("high").fail("analyze.schema.104", shortest_text(*g.high) + " must be greater than low " + shortest_text(*g.low));
+    auto weight = [&](const char* key, double& w) {
+      if (auto wc = gc.find(key)) {
+        w = wc->number();
+        if (!(w >= 0.1 && w <= 10.0)) wc->fail("analyze.schema.104", "a weight must be in [0.1, 10]");
+      }
+    };
+    double w = 1.0;
+    weight("weight", w);
+    g.weight_lower = g.weight_upper = w;
+    weight("weight_lower", g.weight_lower);
+    weight("weight_upper", g.weight_upper);
+    if (auto im = gc.find("importance")) {
+      g.importance = static_cast<int>(im->integer());
+      if (g.importance < 1 || g.importance > 5) im->fail("analyze.schema.104", "importance must be 1..5");
+    }
+    if (auto m = gc.find("measured")) g.measured = read_measured(*m);
+    f.goals.push_back(std::move(g));
+  }
+}
+
+void read_optimizer(const JsonCursor& c, AnalyzeFile& f) {
+  c.require_object({"seed", "random_starts", "max_solutions"});
+  if (auto s = c.find("seed")) {
+    const long long v = s->integer();
+    if (v < 0) s->fail("analyze.schema.104", "the seed must be >= 0");
+    f.optimizer.seed = static_cast<unsigned long long>(v);
+  }
+  if (auto r = c.find("random_starts")) {
+    const long long v = r->integer();
+    if (v < 0 || v > 100000) r->fail("analyze.schema.104", "random_starts must be in 0..100000");
+    f.optimizer.random_starts = static_cast<std::size_t>(v);
+  }
+  if (auto m = c.find("max_solutions")) {
+    const long long v = m->integer();
+    if (v < 1 || v > 1000) m->fail("analyze.schema.104", "max_solutions must be in 1..1000");
+    f.optimizer.max_solutions = static_cast<std::size_t>(v);
+  }
+}
+
+}  // namespace
+
+// Printed blocks are read in printed_blocks.cpp.
+void read_printed_blocks(const JsonCursor& c, AnalyzeFile& f);
+
+AnalyzeFile parse_analyze_file(const std::string& text, const std::string& name) {
+  const Json doc = detail::parse_json(text, name);
+  const JsonCursor root(doc, "");
+  root.require_object({"format", "title", "source", "factors", "runs", "responses", "model", "options", "goals",
+                       "optimizer", "printed", "notes"});
+  AnalyzeFile f;
+  f.name = name;
+  const std::string format = root.at("format").text();
+  if (format != "ricecal-analyze/1")
+    root.at("format").fail("analyze.schema.104", "\"" + format + "\" is not supported; write \"ricecal-analyze/1\"");
+  f.title = opt_text(root, "title");
+  f.source = opt_text(root, "source");
+  read_factors(root.at("factors"), f);
+  read_runs(root.at("runs"), f);
+  read_responses(root.at("responses"), f);
+  if (auto m = root.find("model")) read_model(*m, f);
+  if (auto o = root.find("options")) read_options(*o, f);
+  if (auto g = root.find("goals")) read_goals(*g, f);
+  if (auto o = root.find("optimizer")) read_optimizer(*o, f);
+  if (auto p = root.find("printed")) read_printed_blocks(*p, f);
+  return f;
+}
+
+AnalyzeFile read_analyze_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("analyze.io.100", path.string(), "cannot open the file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_analyze_file(ss.str(), path.string());
+}
+
+}  // namespace ricecal::calibration

@@ -1,0 +1,59 @@
+#include <catch2/catch.hpp>
+
+#include "calibration/analysis/analysis.hpp"
+#include "calibration/analysis/term_label.hpp"
+#include "calibration/error.hpp"
+
+using namespace ricecal::calibration;
+
+namespace {
+const char* kValid = R"({"format": "ricecal-analyze/1",
+  "factors": [{"name": "x1", "aliases": ["z1"], "unit": "mm", "low": 1, "high": 3},
+              {"name": "x2", "unit": "MPa", "low": 10, "high": 20}],
+  "runs": {"units": "actual", "levels": [[1, 10], [3, 10], [1, 20], [3, 20], [2, 15], [2, 15]]},
+  "responses": [{"name": "y", "values": [1, 2, 3, 4.1, 2.4, 2.6]}],
+  "model": ["x1", "z1*x2", "x2"]})";
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = kValid;
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+}  // namespace
+
+TEST_CASE("An analyze-file in actual units is coded like Design-Expert", "[calibration][analyze]") {
+  const AnalyzeFile f = parse_analyze_file(kValid, "t.json");
+  REQUIRE(f.factors.size() == 2);
+  const Analysis a = analyze(f);
+  CHECK(a.coded(1, 0) == Approx(1.0));
+  CHECK(a.coded(4, 1) == Approx(0.0).margin(1e-12));
+  CHECK(a.responses[0].full.model.size() == 4);  // intercept + x1 + x1*x2 + x2
+}
+
+TEST_CASE("Term labels resolve names, aliases, DX letters and run-together names", "[calibration][analyze]") {
+  const AnalyzeFile f = parse_analyze_file(kValid, "t.json");
+  CHECK(resolve_term_label("x1x2", f.factors)->powers == std::vector<int>{1, 1});
+  CHECK(resolve_term_label("z1^2", f.factors)->powers == std::vector<int>{2, 0});
+  CHECK(resolve_term_label("A2", f.factors)->powers == std::vector<int>{2, 0});
+  CHECK(resolve_term_label("Intercept", f.factors)->is_intercept());
+  CHECK_FALSE(resolve_term_label("x1x4", f.factors));
+}
+
+TEST_CASE("Schema errors name the JSON path and the fix", "[calibration][analyze]") {
+  CHECK_THROWS_WITH(parse_analyze_file(with("\"high\": 3", "\"high\": 0.5"), "t.json"),
+                    "[analyze.schema.104] /factors/0/high: 0.5 must be greater than low 1");
+  CHECK_THROWS_WITH(parse_analyze_file(with("\"unit\": \"mm\"", "\"units\": \"mm\""), "t.json"),
+                    Catch::StartsWith("[analyze.schema.101] /factors/0/units: unknown key \"units\""));
+  CHECK_THROWS_WITH(parse_analyze_file(with("4.1", "\"nan\""), "t.json"),
+                    Catch::StartsWith("[analyze.schema.105] /responses/0/values/3"));
+  CHECK_THROWS_WITH(parse_analyze_file(with("[2, 15]]", "[2]]"), "t.json"),
+                    Catch::StartsWith("[analyze.schema.106] /runs/levels/5: run 6 has 1 levels but there are 2 factors"));
+  CHECK_THROWS_WITH(parse_analyze_file(with("\"z1*x2\"", "\"x3\""), "t.json"),
+                    Catch::StartsWith("[analyze.schema.107] /model/1"));
+  CHECK_THROWS_WITH(parse_analyze_file("{\"format\": ", "t.json"), Catch::StartsWith("[analyze.json.100] t.json:1:"));
+}
+
+TEST_CASE("A singular design is refused with the response named", "[calibration][analyze]") {
+  const AnalyzeFile f = parse_analyze_file(with("[1, 20], [3, 20]", "[1, 10], [3, 10]"), "t.json");
+  CHECK_THROWS_WITH(analyze(f), Catch::Contains("analyze.fit.201") && Catch::Contains("(y)") && Catch::Contains("doe.fit.201"));
+}

@@ -1,0 +1,53 @@
+// `ricecal check RESULT.json --against GOLDEN.json [--rtol R]`: exit 1 listing every
+// ANOVA value, coefficient and fit statistic that moved; 0 when none did; 2 when an
+// input is malformed.
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "calibration/analysis/detail/json_cursor.hpp"
+#include "calibration/analysis/printed_value.hpp"
+#include "calibration/error.hpp"
+#include "calibration/regression/check.hpp"
+#include "verb.hpp"
+
+namespace ricecal::cli {
+
+namespace {
+nlohmann::ordered_json load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw calibration::Error("check.input.401", path, "cannot open the file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return calibration::detail::parse_json(ss.str(), path, "check.input.401");
+}
+}  // namespace
+
+void add_check_verb(CLI::App& app, int& exit_code) {
+  auto* sub = app.add_subcommand("check", "Compare a result (analyze --json) with a golden; exit 1 listing every value that moved");
+  struct Args {
+    std::string result, golden;
+    double rtol = 1e-6;
+  };
+  auto args = std::make_shared<Args>();
+  sub->add_option("RESULT", args->result, "result JSON from `ricecal analyze FILE --json`")->required();
+  sub->add_option("--against", args->golden, "golden result JSON")->required();
+  sub->add_option("--rtol", args->rtol, "relative tolerance (default 1e-6)");
+  sub->callback([args, &exit_code] {
+    calibration::CheckOptions o;
+    o.rtol = args->rtol;
+    const auto moved = calibration::check_result(load(args->result), load(args->golden), o);
+    for (const auto& m : moved) {
+      std::cout << "moved: " << m.path << ": golden " << m.golden << ", result " << m.result;
+      if (std::isfinite(m.relative)) std::cout << " (relative change " << calibration::shortest_text(m.relative) << ")";
+      std::cout << "\n";
+    }
+    if (moved.empty()) std::cout << "check: no value moved";
+    else std::cout << "check: " << moved.size() << " values moved";
+    std::cout << " (rtol " << calibration::shortest_text(o.rtol) << ")\n";
+    exit_code = moved.empty() ? kOk : kDifference;
+  });
+}
+
+}  // namespace ricecal::cli

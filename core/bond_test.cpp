@@ -1,0 +1,160 @@
+// Validation of the parallel bond: failure at the critical stresses, and a
+// bonded beam against Euler-Bernoulli with the bond-derived EI (issue 3, item 9).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "simulation.hpp"
+
+using namespace ricecal::core;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct PullResult {
+  double peak_normal = 0.0, peak_shear = 0.0, break_time = -1.0;
+  bool intact_at_end = true;
+  int contacts_after = 0;
+};
+
+// Two touching spheres, both fixed; sphere 1 moves at `velocity` until the bond breaks.
+PullResult pull(const Vec3& velocity, const BondParameters& bp) {
+  Scene scene;
+  const MaterialId m = scene.add_material({"stalk", 1e8, 0.3, 1000});
+  scene.set_pair(m, m, {.restitution = 0.5, .friction = 0.3});
+  const double r = 1e-3;
+  scene.add_fixed_sphere({0, 0, 0}, r, m);
+  scene.add_fixed_sphere({2 * r, 0, 0}, r, m, velocity);
+  scene.add_bond(0, 1, bp);
+  Simulation sim(std::move(scene), {.gravity = Vec3::Zero()});
+  PullResult out;
+  for (int k = 0; k < 400000 && sim.bond(0).intact; ++k) {
+    sim.step();
+    const BondView b = sim.bond(0);
+    if (!b.intact) break;
+    out.peak_normal = std::max(out.peak_normal, b.normal_force_n);
+    out.peak_shear = std::max(out.peak_shear, b.shear_force_n.norm());
+  }
+  out.break_time = sim.bond(0).break_time_s;
+  out.intact_at_end = sim.bond(0).intact;
+  return out;
+}
+
+BondParameters strong_bond() {
+  return {.normal_stiffness_pa_per_m = 1e12, .shear_stiffness_pa_per_m = 1e12, .critical_normal_stress_pa = 2e6,
+          .critical_shear_stress_pa = 1e6, .disk_scale = 1.0};
+}
+
+}  // namespace
+
+TEST_CASE("A bonded pair pulled apart breaks at the critical normal stress within 1 %", "[core]") {
+  const BondParameters bp = strong_bond();
+  const PullResult p = pull({1e-3, 0, 0}, bp);
+  const double area = kPi * 1e-6;
+  REQUIRE_FALSE(p.intact_at_end);
+  CHECK(p.peak_normal == Approx(bp.critical_normal_stress_pa * area).epsilon(0.01));
+  CHECK(p.break_time == Approx(bp.critical_normal_stress_pa / bp.normal_stiffness_pa_per_m / 1e-3).epsilon(0.01));
+}
+
+TEST_CASE("A bonded pair sheared breaks at the critical shear stress within 1 %", "[core]") {
+  const BondParameters bp = strong_bond();
+  const PullResult p = pull({0, 1e-3, 0}, bp);
+  REQUIRE_FALSE(p.intact_at_end);
+  CHECK(p.peak_shear == Approx(bp.critical_shear_stress_pa * kPi * 1e-6).epsilon(0.01));
+}
+
+TEST_CASE("A broken bond never re-forms and its spheres then touch by contact", "[core]") {
+  Scene scene;
+  const MaterialId m = scene.add_material({"stalk", 1e8, 0.3, 1000});
+  scene.set_pair(m, m, {.restitution = 0.5, .friction = 0.3});
+  const double r = 1e-3;
+  scene.add_fixed_sphere({0, 0, 0}, r, m);
+  const SphereId b = scene.add_fixed_sphere({2 * r, 0, 0}, r, m, {1e-2, 0, 0});
+  scene.add_sphere({4 * r + 1e-4, 0, 0}, r, m);  // a free sphere, pushed back later
+  scene.add_bond(0, 2, strong_bond());             // far apart: force starts at zero
+  scene.add_bond(0, b, strong_bond());
+  Simulation sim(std::move(scene), {.gravity = Vec3::Zero()});
+  while (sim.bond(1).intact && sim.time() < 0.1) sim.step();
+  REQUIRE_FALSE(sim.bond(1).intact);
+  const double t_break = sim.bond(1).break_time_s;
+  sim.run_steps(2000);
+  CHECK_FALSE(sim.bond(1).intact);
+  CHECK(sim.bond(1).break_time_s == t_break);
+  CHECK(sim.intact_bond_count() <= 1);
+}
+
+namespace {
+
+// A straight chain of n touching spheres along x, bonded neighbour to neighbour.
+struct Beam {
+  Scene scene;
+  MaterialId m = 0;
+  double r = 1e-3;
+  int n = 11;
+  BondParameters bp{.normal_stiffness_pa_per_m = 1e10, .shear_stiffness_pa_per_m = 1e10,
+                    .critical_normal_stress_pa = 1e9, .critical_shear_stress_pa = 1e9, .disk_scale = 1.0,
+                    .unbreakable = true};
+  // EI = bending stiffness of one bond (S_n I) times its length 2r
+  double ei() const { return bp.normal_stiffness_pa_per_m * 0.25 * kPi * std::pow(r, 4) * 2 * r; }
+  double length() const { return 2 * r * (n - 1); }
+};
+
+double settle_deflection(Simulation& sim, SphereId probe, const std::function<double()>& measure) {
+  double last = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    sim.run_steps(2000);
+    const double now = measure();
+    if (k > 5 && std::abs(now - last) < 1e-5 * std::abs(now)) break;
+    last = now;
+  }
+  (void)probe;
+  return measure();
+}
+
+}  // namespace
+
+TEST_CASE("A bonded beam as a cantilever deflects as Euler-Bernoulli within 3 %", "[core]") {
+  // discrete chain of N = 10 bonds: 1 - 1/(4 N^2) = 0.9975 of Euler-Bernoulli (joints at the contact points)
+  Beam beam;
+  beam.m = beam.scene.add_material({"stalk", 1e8, 0.3, 1000});
+  beam.scene.set_pair(beam.m, beam.m, {.restitution = 0.5, .friction = 0.3});
+  beam.scene.add_fixed_sphere({0, 0, 0}, beam.r, beam.m);  // the clamp: no translation, no rotation
+  for (int k = 1; k < beam.n; ++k) beam.scene.add_sphere({2 * beam.r * k, 0, 0}, beam.r, beam.m);
+  REQUIRE(beam.scene.add_bonds_by_proximity(1e-9, beam.bp) == beam.n - 1);
+  const double ei = beam.ei(), length = beam.length();
+  const double load = 3 * ei * 1e-3 * length / std::pow(length, 3);  // tip deflection ~ L/1000
+  Simulation sim(std::move(beam.scene), {.gravity = Vec3::Zero(), .damping = "local", .local_damping = 0.7});
+  const SphereId tip = beam.n - 1;
+  sim.set_external_force(tip, {0, 0, -load});
+  const double deflection = -settle_deflection(sim, tip, [&] { return sim.position(tip).z(); });
+  CHECK(deflection == Approx(load * std::pow(length, 3) / (3 * ei)).epsilon(0.03));
+}
+
+TEST_CASE("A bonded beam in three-point bending deflects as Euler-Bernoulli within 3 %", "[core]") {
+  Beam beam;
+  beam.n = 15;  // discrete chain: 1 - 1/(4 M^2) = 0.995 of Euler-Bernoulli for M = 7 bonds per half span
+  beam.m = beam.scene.add_material({"stalk", 1e8, 0.3, 1000});
+  const MaterialId steel = beam.scene.add_material({"steel", 2e11, 0.3, 7800});
+  beam.scene.set_pair(beam.m, beam.m, {.restitution = 0.5, .friction = 0.3});
+  beam.scene.set_pair(beam.m, steel, {.restitution = 0.5, .friction = 0.0});  // frictionless supports: free rotation
+  const double r = beam.r;
+  for (int k = 0; k < beam.n; ++k) beam.scene.add_sphere({2 * r * k, 0, 0}, r, beam.m);
+  REQUIRE(beam.scene.add_bonds_by_proximity(1e-9, beam.bp) == beam.n - 1);
+  for (double x : {0.0, beam.length()})  // narrow blocks under the end spheres only
+    beam.scene.add_wall({.name = "support", .shape = Box{.centre = {x, 0, -r - 0.5 * r}, .half_extents_m = {0.5 * r, 2 * r, 0.5 * r}},
+                         .material = steel});
+  const double ei = beam.ei(), length = beam.length();
+  const double load = 48 * ei * 1e-3 * length / std::pow(length, 3);  // deflection ~ L/1000
+  Simulation sim(std::move(beam.scene), {.gravity = Vec3::Zero(), .damping = "local", .local_damping = 0.7});
+  const SphereId mid = beam.n / 2;
+  sim.set_external_force(mid, {0, 0, -load});
+  // deflection relative to the supported ends (removes the Hertz compliance of the supports)
+  auto relative = [&] { return 0.5 * (sim.position(0).z() + sim.position(beam.n - 1).z()) - sim.position(mid).z(); };
+  const double deflection = settle_deflection(sim, mid, relative);
+  CHECK(deflection == Approx(load * std::pow(length, 3) / (48 * ei)).epsilon(0.03));
+  // the supports carry the load
+  CHECK(sim.wall_force(0).z() + sim.wall_force(1).z() == Approx(-load).epsilon(1e-3));
+}

@@ -1,0 +1,73 @@
+// Rigid clumps: mass properties of a union of spheres, and the torque-free
+// asymmetric top (energy and angular momentum over 1e5 steps).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "clump.hpp"
+#include "simulation.hpp"
+
+using namespace ricecal::core;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+}
+
+TEST_CASE("The mass properties of one sphere are exact to 0.2 % (volume) and 0.5 % (inertia)", "[core]") {
+  const double r = 1e-3, rho = 1000;
+  const MassProperties mp = union_mass_properties({{{0.1, 0.2, 0.3}, r}}, rho);
+  const double v = 4.0 / 3.0 * kPi * r * r * r;
+  CHECK(mp.volume_m3 == Approx(v).epsilon(0.002));
+  CHECK((mp.centre_of_mass - Vec3(0.1, 0.2, 0.3)).norm() < 1e-3 * r);
+  for (int k = 0; k < 3; ++k) CHECK(mp.principal_inertia[k] == Approx(0.4 * rho * v * r * r).epsilon(0.005));
+}
+
+TEST_CASE("Overlapping spheres are counted once: a two-sphere union matches the exact lens volume", "[core]") {
+  const double r = 1e-3, d = 1.2e-3, rho = 1000;
+  const MassProperties mp = union_mass_properties({{{0, 0, 0}, r}, {{d, 0, 0}, r}}, rho);
+  const double lens = kPi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12.0;
+  const double exact = 2 * 4.0 / 3.0 * kPi * r * r * r - lens;
+  CHECK(mp.volume_m3 == Approx(exact).epsilon(0.002));
+  CHECK(mp.volume_m3 < 0.95 * 2 * 4.0 / 3.0 * kPi * r * r * r);  // clearly not double counted
+  CHECK(std::abs(mp.centre_of_mass.x() - 0.5 * d) < 1e-3 * r);
+}
+
+TEST_CASE("Two separate spheres have the parallel-axis inertia within 0.5 %", "[core]") {
+  const double r = 1e-3, d = 3e-3, rho = 1000;
+  const MassProperties mp = union_mass_properties({{{0, 0, 0}, r}, {{d, 0, 0}, r}}, rho);
+  const double m = rho * 4.0 / 3.0 * kPi * r * r * r;
+  // smallest: about the line of centres; the two others: + 2 m (d/2)^2
+  CHECK(mp.principal_inertia[0] == Approx(2 * 0.4 * m * r * r).epsilon(0.005));
+  CHECK(mp.principal_inertia[1] == Approx(2 * 0.4 * m * r * r + 2 * m * 0.25 * d * d).epsilon(0.005));
+  CHECK(mp.principal_inertia[2] == Approx(2 * 0.4 * m * r * r + 2 * m * 0.25 * d * d).epsilon(0.005));
+}
+
+TEST_CASE("A torque-free asymmetric clump conserves energy and angular momentum to 1e-6 over 1e5 steps", "[core]") {
+  Scene scene;
+  const MaterialId m = scene.add_material({"grain", 1e6, 0.3, 1000});
+  scene.set_pair(m, m, {});
+  const ClumpTemplate shape =
+      make_clump_template({{{0, 0, 0}, 1e-3}, {{2e-3, 0, 0}, 0.8e-3}, {{0, 1.5e-3, 0.3e-3}, 0.6e-3}}, 1000);
+  REQUIRE(shape.principal_inertia[0] < 0.9 * shape.principal_inertia[1]);
+  REQUIRE(shape.principal_inertia[1] < 0.9 * shape.principal_inertia[2]);
+  // spin mostly about the intermediate axis: the body tumbles (Dzhanibekov), a hard case
+  const Vec3 omega(1.0, 60.0, 2.0);
+  scene.add_clump(shape, Vec3::Zero(), Quat::Identity(), m, Vec3::Zero(), omega);
+  Simulation sim(std::move(scene), {.gravity = Vec3::Zero(), .time_step_s = 1e-6});
+  const double e0 = sim.energies().kinetic;
+  const Vec3 l0 = sim.clump_angular_momentum(0);
+  const Vec3 body0 = sim.clump_orientation(0).conjugate() * l0;
+  double e_err = 0.0, l_err = 0.0, body_change = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    sim.run_steps(1000);
+    const Vec3 l = sim.clump_angular_momentum(0);
+    e_err = std::max(e_err, std::abs(sim.energies().kinetic / e0 - 1.0));
+    l_err = std::max(l_err, (l - l0).norm() / l0.norm());
+    body_change = std::max(body_change, (sim.clump_orientation(0).conjugate() * l - body0).norm() / l0.norm());
+  }
+  CHECK(sim.step_count() == 100000);
+  CHECK(e_err < 1e-6);
+  CHECK(l_err < 1e-6);
+  CHECK(body_change > 0.5);  // the momentum really moved through the body frame
+}

@@ -1,0 +1,218 @@
+// Contacts: geometry -> pair constants -> force law -> stored result, for
+// every candidate sphere pair and sphere-wall pair. Each entry is written by
+// exactly one thread; the sums per sphere happen later in a fixed order
+// (body_forces.cpp). The rolling model is a template parameter, so the pair
+// loop has no virtual calls or per-pair branching on the model.
+#include <cmath>
+
+#include "../models/rolling_cdt.hpp"
+#include "../models/rolling_epsd.hpp"
+#include "state.hpp"
+#include "wall_geometry.hpp"
+
+namespace ricecal::core::detail {
+
+namespace {
+
+using models::RollingKind;
+
+inline double reduced(double a, double b) {  // a b / (a + b), with 0 meaning infinite
+  if (a <= 0.0) return b;
+  if (b <= 0.0) return a;
+  return a * b / (a + b);
+}
+
+template <RollingKind Rolling>
+inline void rolling_torque(const State& s, double mu_r, double r_star, const models::HertzMindlinForce& hm,
+                           const Vec3& n, const Vec3& w_rel, double inertia_r, Vec3& spring, Vec3& torque_i,
+                           double& power) {
+  if constexpr (Rolling == RollingKind::cdt) {
+    const auto r = models::rolling_cdt(mu_r, r_star, hm.elastic_normal_force, n, w_rel);
+    torque_i = r.torque_on_i;
+    power += r.dissipated_power;
+  } else if constexpr (Rolling == RollingKind::epsd) {
+    const auto r = models::rolling_epsd(mu_r, r_star, hm.elastic_normal_force, hm.tangential_stiffness, inertia_r,
+                                        s.opt.epsd_viscous_damping, n, w_rel, s.dt, spring);
+    torque_i = r.torque_on_i;
+    power += r.dissipated_power;
+  } else {
+    (void)s, (void)mu_r, (void)r_star, (void)hm, (void)n, (void)w_rel, (void)inertia_r, (void)spring, (void)power;
+    torque_i.setZero();
+  }
+}
+
+template <RollingKind Rolling>
+void sphere_pairs(State& s) {
+  auto& sp = s.sp;
+  auto& p = s.pairs;
+  const int n_spheres = sp.size();
+  const int nm = s.materials;
+  const double dt = s.dt;
+#pragma omp parallel for num_threads(s.threads) schedule(static)
+  for (int i = 0; i < n_spheres; ++i) {
+    const Vec3 xi = sp.x[i];
+    const double ri = sp.r[i];
+    for (int k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
+      const int j = p.partner[k];
+      const Vec3 d = xi - sp.x[j];
+      const double sum = ri + sp.r[j];
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= sum * sum) {
+        if (p.touching[k]) {
+          p.touching[k] = 0;
+          p.shear[k].setZero();
+          if constexpr (Rolling == RollingKind::epsd) p.rolling[k].setZero();
+          p.force[k].setZero();
+          p.torque_i[k].setZero();
+          p.torque_j[k].setZero();
+          p.power[k] = 0.0;
+        }
+        continue;
+      }
+      p.touching[k] = 1;
+      const double dist = std::sqrt(dist2);
+      const Vec3 n = d / dist;
+      const double delta = sum - dist;
+      const double rj = sp.r[j];
+      const double cri = ri - 0.5 * delta, crj = rj - 0.5 * delta;
+      const Vec3 v_rel = (sp.v[i] - cri * sp.w[i].cross(n)) - (sp.v[j] + crj * sp.w[j].cross(n));
+      const Vec3 v_end = (sp.v_end[i] - cri * sp.w_end[i].cross(n)) - (sp.v_end[j] + crj * sp.w_end[j].cross(n));
+      models::HertzMindlinPair hm = s.hm_pair[sp.material[i] * nm + sp.material[j]];
+      hm.r_star = ri * rj / sum;
+      hm.m_star = reduced(sp.contact_mass[i], sp.contact_mass[j]);
+      const auto f = models::hertz_mindlin(hm, delta, n, v_rel, v_end, dt, p.shear[k]);
+      const Vec3 n_x_ft = n.cross(f.tangential_force);
+      p.force[k] = f.normal_force + f.tangential_force;
+      double power = f.dissipated_power;
+      Vec3 roll = Vec3::Zero();
+      if constexpr (Rolling != RollingKind::none) {
+        const double mu_r = s.pair_table[sp.material[i] * nm + sp.material[j]].rolling_friction;
+        const double inertia_r = reduced(1.4 * sp.contact_mass[i] * ri * ri, 1.4 * sp.contact_mass[j] * rj * rj);
+        Vec3 dummy;
+        rolling_torque<Rolling>(s, mu_r, hm.r_star, f, n, sp.w[i] - sp.w[j], inertia_r,
+                                Rolling == RollingKind::epsd ? p.rolling[k] : dummy, roll, power);
+      }
+      p.torque_i[k] = -cri * n_x_ft + roll;
+      p.torque_j[k] = -crj * n_x_ft - roll;
+      p.power[k] = power;
+    }
+  }
+}
+
+template <RollingKind Rolling>
+void wall_pairs(State& s) {
+  auto& sp = s.sp;
+  auto& w = s.wc;
+  const int n_spheres = sp.size();
+  const int nm = s.materials;
+  const double dt = s.dt;
+#pragma omp parallel for num_threads(s.threads) schedule(static)
+  for (int i = 0; i < n_spheres; ++i) {
+    for (int k = w.offsets[i]; k < w.offsets[i + 1]; ++k) {
+      const WallState& wall = s.walls[w.wall_part[k] / 8];
+      const int part = w.wall_part[k] % 8;
+      const Vec3 origin = wall.pivot + wall.displacement;
+      const Vec3 x0 = wall.rot.transpose() * (sp.x[i] - origin) + wall.pivot;
+      WallTouch touch;
+      if (!wall_touch(wall.shape, part, x0, sp.r[i], touch)) {
+        if (w.touching[k]) {
+          w.touching[k] = 0;
+          w.shear[k].setZero();
+          if constexpr (Rolling == RollingKind::epsd) w.rolling[k].setZero();
+          w.force[k].setZero();
+          w.torque[k].setZero();
+          w.wall_torque[k].setZero();
+          w.power[k] = 0.0;
+        }
+        continue;
+      }
+      w.touching[k] = 1;
+      const double delta = sp.r[i] - touch.distance;
+      const double cr = touch.distance;
+      const Vec3 n = wall.rot * touch.normal;
+      const Vec3 cp = wall.rot * (touch.point - wall.pivot) + origin;
+      const Vec3 v_wall = wall.velocity + wall.omega.cross(cp - origin);
+      const Vec3 v_rel = sp.v[i] - cr * sp.w[i].cross(n) - v_wall;
+      const Vec3 v_end = sp.v_end[i] - cr * sp.w_end[i].cross(n) - v_wall;
+      models::HertzMindlinPair hm = s.hm_pair[sp.material[i] * nm + wall.material];
+      hm.r_star = sp.r[i];
+      hm.m_star = sp.contact_mass[i];
+      const auto f = models::hertz_mindlin(hm, delta, n, v_rel, v_end, dt, w.shear[k]);
+      const Vec3 force = f.normal_force + f.tangential_force;
+      double power = f.dissipated_power;
+      Vec3 roll = Vec3::Zero();
+      if constexpr (Rolling != RollingKind::none) {
+        const double mu_r = s.pair_table[sp.material[i] * nm + wall.material].rolling_friction;
+        Vec3 dummy;
+        rolling_torque<Rolling>(s, mu_r, hm.r_star, f, n, sp.w[i] - wall.omega,
+                                1.4 * sp.contact_mass[i] * sp.r[i] * sp.r[i],
+                                Rolling == RollingKind::epsd ? w.rolling[k] : dummy, roll, power);
+      }
+      const Vec3 ref = wall.rot * (wall.reference - wall.pivot) + origin;
+      w.force[k] = force;
+      w.torque[k] = -cr * n.cross(f.tangential_force) + roll;
+      w.wall_torque[k] = (cp - ref).cross(-force) - roll;
+      w.power[k] = power;
+    }
+  }
+}
+
+template <RollingKind Rolling>
+void all_contacts(State& s) {
+  sphere_pairs<Rolling>(s);
+  wall_pairs<Rolling>(s);
+}
+
+}  // namespace
+
+void compute_contacts(State& s) {
+  switch (s.rolling) {
+    case RollingKind::none: all_contacts<RollingKind::none>(s); break;
+    case RollingKind::cdt: all_contacts<RollingKind::cdt>(s); break;
+    case RollingKind::epsd: all_contacts<RollingKind::epsd>(s); break;
+  }
+}
+
+double elastic_energy(const State& s) {
+  const auto& sp = s.sp;
+  const auto& p = s.pairs;
+  const int nm = s.materials;
+  double e = 0.0;
+  for (int i = 0; i < sp.size(); ++i)
+    for (int k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
+      if (!p.touching[k]) continue;
+      const int j = p.partner[k];
+      const double delta = sp.r[i] + sp.r[j] - (sp.x[i] - sp.x[j]).norm();
+      if (delta <= 0.0) continue;
+      const auto& hm = s.hm_pair[sp.material[i] * nm + sp.material[j]];
+      const double r_star = sp.r[i] * sp.r[j] / (sp.r[i] + sp.r[j]);
+      e += 8.0 / 15.0 * hm.e_star * std::sqrt(r_star) * std::pow(delta, 2.5) +
+           4.0 * hm.g_star * std::sqrt(r_star * delta) * p.shear[k].squaredNorm();
+    }
+  const auto& w = s.wc;
+  for (int i = 0; i < sp.size(); ++i)
+    for (int k = w.offsets[i]; k < w.offsets[i + 1]; ++k) {
+      if (!w.touching[k]) continue;
+      const WallState& wall = s.walls[w.wall_part[k] / 8];
+      const Vec3 x0 = wall.rot.transpose() * (sp.x[i] - wall.pivot - wall.displacement) + wall.pivot;
+      WallTouch touch;
+      if (!wall_touch(wall.shape, w.wall_part[k] % 8, x0, sp.r[i], touch)) continue;
+      const double delta = sp.r[i] - touch.distance;
+      const auto& hm = s.hm_pair[sp.material[i] * nm + wall.material];
+      e += 8.0 / 15.0 * hm.e_star * std::sqrt(sp.r[i]) * std::pow(delta, 2.5) +
+           4.0 * hm.g_star * std::sqrt(sp.r[i] * delta) * w.shear[k].squaredNorm();
+    }
+  const auto& b = s.bonds;
+  for (int k = 0; k < b.size(); ++k) {
+    if (!b.intact[k]) continue;
+    const auto& sec = b.section[k];
+    const auto& st = b.state[k];
+    e += st.normal_force * st.normal_force / (2.0 * sec.s_n * sec.area) +
+         st.shear_force.squaredNorm() / (2.0 * sec.s_t * sec.area) +
+         st.twist_moment * st.twist_moment / (2.0 * sec.s_t * sec.polar) +
+         st.bending_moment.squaredNorm() / (2.0 * sec.s_n * sec.inertia);
+  }
+  return e;
+}
+
+}  // namespace ricecal::core::detail

@@ -1,0 +1,150 @@
+// Time integration: velocity Verlet (kick-drift-kick) for translation and
+// for sphere spins; for clumps (non-spherical inertia) the angular momentum
+// is kicked by the torque and the free rotation between kicks is the
+// symplectic NO_SQUISH splitting (Miller, Eleftheriou, Pattnaik, Ndirango,
+// Newns & Martyna 2002, J. Chem. Phys. 116, 8649): exact rotations about the
+// principal axes in the order 3(dt/2) 2(dt/2) 1(dt) 2(dt/2) 3(dt/2). Each
+// sub-rotation preserves |L| exactly; the energy error stays bounded, O(dt^2).
+#include <cmath>
+
+#include "state.hpp"
+
+namespace ricecal::core::detail {
+
+namespace {
+
+// Free rotation about body axis k for time tau: the body turns by
+// phi = pi_k tau / I_k about e_k, so its body-frame momentum turns by -phi.
+void rotate_about(int k, double tau, Quat& q, Vec3& pi, const Vec3& inertia) {
+  const double phi = pi[k] * tau / inertia[k];
+  const double c = std::cos(phi), s = std::sin(phi);
+  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  const double pa = pi[a], pb = pi[b];
+  pi[a] = c * pa + s * pb;
+  pi[b] = -s * pa + c * pb;
+  Vec3 axis = Vec3::Zero();
+  axis[k] = 1.0;
+  q = q * Quat(Eigen::AngleAxisd(phi, axis));
+}
+
+void update_clump_spheres(State& s, int c, bool predict) {
+  auto& cl = s.cl;
+  const Mat3 rot = cl.q[c].toRotationMatrix();
+  const Vec3 omega = rot * (rot.transpose() * cl.L[c]).cwiseQuotient(cl.inertia[c]);
+  for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k) {
+    s.sp.x[k] = cl.x[c] + rot * s.sp.body_offset[k];
+    s.sp.v[k] = cl.v[c] + omega.cross(s.sp.x[k] - cl.x[c]);
+    s.sp.w[k] = omega;
+  }
+  if (!predict) return;
+  const double half = 0.5 * s.dt;
+  const Vec3 v_end = cl.v[c] + (half / cl.m[c]) * cl.f[c];
+  const Vec3 omega_end = rot * (rot.transpose() * (cl.L[c] + half * cl.t[c])).cwiseQuotient(cl.inertia[c]);
+  for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k) {
+    s.sp.v_end[k] = v_end + omega_end.cross(s.sp.x[k] - cl.x[c]);
+    s.sp.w_end[k] = omega_end;
+  }
+}
+
+}  // namespace
+
+void rotate_free_rigid_body(Quat& q, Vec3& pi, const Vec3& inertia, double dt) {
+  rotate_about(2, 0.5 * dt, q, pi, inertia);
+  rotate_about(1, 0.5 * dt, q, pi, inertia);
+  rotate_about(0, dt, q, pi, inertia);
+  rotate_about(1, 0.5 * dt, q, pi, inertia);
+  rotate_about(2, 0.5 * dt, q, pi, inertia);
+  q.normalize();
+}
+
+void update_wall_poses(State& s) {
+  for (auto& w : s.walls) {
+    if (w.owner >= 0) {
+      const auto& h = s.hinged[w.owner];
+      w.pivot = h.body.hinge_point;
+      w.rot = Eigen::AngleAxisd(h.theta, h.body.axis).toRotationMatrix();
+      w.omega = h.theta_dot * h.body.axis;
+      continue;
+    }
+    if (w.overridden) {
+      w.velocity = w.override_v;
+      w.displacement = w.override_d0 + w.override_v * (s.t - w.override_t0);
+    } else {
+      w.velocity = w.motion.velocity_at(s.t);
+      w.displacement = w.motion.displacement_at(s.t);
+    }
+  }
+}
+
+void integrate_first_half(State& s) {
+  const double dt = s.dt, half = 0.5 * dt;
+  auto& sp = s.sp;
+  const int n = sp.size();
+#pragma omp parallel for num_threads(s.threads) schedule(static)
+  for (int i = 0; i < n; ++i) {
+    if (sp.fixed[i]) {
+      sp.x[i] += dt * sp.v[i];
+      sp.v_end[i] = sp.v[i];
+      sp.w_end[i] = sp.w[i];
+    } else if (sp.clump[i] < 0) {
+      const Vec3 dv = (half / sp.mass[i]) * sp.f[i];
+      const Vec3 dw = (half * sp.inv_inertia[i]) * sp.t[i];
+      sp.v[i] += dv;
+      sp.w[i] += dw;
+      sp.x[i] += dt * sp.v[i];
+      sp.v_end[i] = sp.v[i] + dv;
+      sp.w_end[i] = sp.w[i] + dw;
+    }
+  }
+  auto& cl = s.cl;
+#pragma omp parallel for num_threads(s.threads) schedule(static)
+  for (int c = 0; c < cl.size(); ++c) {
+    if (cl.fixed[c]) {  // its spheres drift by themselves (they are fixed spheres)
+      cl.x[c] += dt * cl.v[c];
+      continue;
+    }
+    cl.v[c] += (half / cl.m[c]) * cl.f[c];
+    cl.L[c] += half * cl.t[c];
+    cl.x[c] += dt * cl.v[c];
+    Vec3 pi = cl.q[c].conjugate() * cl.L[c];
+    rotate_free_rigid_body(cl.q[c], pi, cl.inertia[c], dt);
+    cl.L[c] = cl.q[c] * pi;
+    update_clump_spheres(s, c, true);
+  }
+  for (auto& h : s.hinged) {
+    if (!h.released && s.t + dt >= h.body.release_time_s - 1e-15) {
+      h.released = true;
+      h.theta_dot = h.body.initial_angular_velocity_rad_s;
+    }
+    if (!h.released) continue;
+    h.theta_dot += half * h.alpha;
+    h.theta += dt * h.theta_dot;
+  }
+  s.t += dt;
+  ++s.steps;
+  update_wall_poses(s);
+}
+
+void integrate_second_half(State& s) {
+  const double half = 0.5 * s.dt;
+  auto& sp = s.sp;
+  const int n = sp.size();
+#pragma omp parallel for num_threads(s.threads) schedule(static)
+  for (int i = 0; i < n; ++i) {
+    if (sp.fixed[i] || sp.clump[i] >= 0) continue;
+    sp.v[i] += (half / sp.mass[i]) * sp.f[i];
+    sp.w[i] += (half * sp.inv_inertia[i]) * sp.t[i];
+  }
+  auto& cl = s.cl;
+#pragma omp parallel for num_threads(s.threads) schedule(static)
+  for (int c = 0; c < cl.size(); ++c) {
+    if (cl.fixed[c]) continue;
+    cl.v[c] += (half / cl.m[c]) * cl.f[c];
+    cl.L[c] += half * cl.t[c];
+    update_clump_spheres(s, c, false);
+  }
+  for (auto& h : s.hinged)
+    if (h.released) h.theta_dot += half * h.alpha;
+}
+
+}  // namespace ricecal::core::detail

@@ -1,0 +1,181 @@
+// Neighbour search: linked cells with a Verlet skin. The candidate lists are
+// rebuilt only when some sphere (or wall) has moved far enough that a pair
+// outside the list could touch: 2 max|dx| > skin for sphere pairs,
+// max|dx| + max wall motion > skin for walls; and after a bond breaks (its
+// pair becomes a contact pair). Spheres of one clump, intact bonded pairs and
+// pairs of two fixed spheres are never contact pairs. Contact history is
+// carried from the old list to the new one by merging the sorted partner lists.
+#include <algorithm>
+#include <cmath>
+
+#include "state.hpp"
+#include "wall_geometry.hpp"
+
+namespace ricecal::core::detail {
+
+namespace {
+
+bool bonded(const State& s, int i, int j) {
+  const auto& b = s.bonds;
+  if (b.sphere_offsets.empty()) return false;
+  for (int k = b.sphere_offsets[i]; k < b.sphere_offsets[i + 1]; ++k) {
+    const int bond = b.sphere_entry[k] / 2;
+    if (b.intact[bond] && (b.i[bond] == j || b.j[bond] == j)) return true;
+  }
+  return false;
+}
+
+bool excluded(const State& s, int i, int j) {
+  const auto& sp = s.sp;
+  if (sp.fixed[i] && sp.fixed[j]) return true;
+  if (sp.clump[i] >= 0 && sp.clump[i] == sp.clump[j]) return true;
+  return bonded(s, i, j);
+}
+
+template <typename Visit>
+void candidates(const State& s, int i, Visit&& visit) {
+  const auto& sp = s.sp;
+  const Vec3& xi = sp.x[i];
+  s.grid.for_each_near(xi, [&](int j) {
+    if (j <= i) return;
+    const double cut = sp.r[i] + sp.r[j] + s.skin;
+    if ((xi - sp.x[j]).squaredNorm() < cut * cut && !excluded(s, i, j)) visit(j);
+  });
+}
+
+Vec3 to_shape_frame(const WallState& w, const Vec3& x) {
+  return w.rot.transpose() * (x - w.pivot - w.displacement) + w.pivot;
+}
+
+template <typename Visit>
+void wall_candidates(const State& s, int i, Visit&& visit) {
+  if (s.sp.fixed[i]) return;
+  for (int w = 0; w < static_cast<int>(s.walls.size()); ++w) {
+    const auto& wall = s.walls[w];
+    const Vec3 x0 = to_shape_frame(wall, s.sp.x[i]);
+    WallTouch touch;
+    for (int p = 0; p < wall.parts; ++p)
+      if (wall_touch(wall.shape, p, x0, s.sp.r[i] + s.skin, touch)) visit(w * 8 + p);
+  }
+}
+
+// Builds a CSR list per sphere with a count pass and a fill pass (deterministic for any thread count).
+template <typename Candidates>
+void build_lists(const State& s, Candidates&& cand, std::vector<int>& offsets, std::vector<int>& items) {
+  const int n = s.sp.size();
+  offsets.assign(n + 1, 0);
+#pragma omp parallel for num_threads(s.threads) schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i) {
+    int c = 0;
+    cand(i, [&c](int) { ++c; });
+    offsets[i + 1] = c;
+  }
+  for (int i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
+  items.resize(offsets[n]);
+#pragma omp parallel for num_threads(s.threads) schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i) {
+    int k = offsets[i];
+    cand(i, [&](int j) { items[k++] = j; });
+    std::sort(items.begin() + offsets[i], items.begin() + offsets[i + 1]);
+  }
+}
+
+// Moves history from (old_off, old_items) to (off, items): both sorted per sphere.
+void carry_history(const State& s, const std::vector<int>& old_off, const std::vector<int>& old_items,
+                   const std::vector<Vec3>& old_hist, const std::vector<int>& off, const std::vector<int>& items,
+                   std::vector<Vec3>& hist) {
+  const int n = s.sp.size();
+  hist.assign(items.size(), Vec3::Zero());
+  if (old_hist.empty() || old_off.size() != off.size()) return;
+#pragma omp parallel for num_threads(s.threads) schedule(static)
+  for (int i = 0; i < n; ++i) {
+    int a = old_off[i];
+    for (int k = off[i]; k < off[i + 1]; ++k) {
+      while (a < old_off[i + 1] && old_items[a] < items[k]) ++a;
+      if (a < old_off[i + 1] && old_items[a] == items[k]) hist[k] = old_hist[a];
+    }
+  }
+}
+
+void rebuild(State& s) {
+  auto& sp = s.sp;
+  const int n = sp.size();
+  double r_max = 0.0;
+  for (double r : sp.r) r_max = std::max(r_max, r);
+  s.grid.build(sp.x, 2.0 * r_max + s.skin);
+
+  // sphere pairs
+  auto& p = s.pairs;
+  std::vector<int> off, items;
+  build_lists(s, [&s](int i, auto&& visit) { candidates(s, i, visit); }, off, items);
+  std::vector<Vec3> shear, rolling;
+  carry_history(s, p.offsets, p.partner, p.shear, off, items, shear);
+  if (s.rolling == models::RollingKind::epsd) carry_history(s, p.offsets, p.partner, p.rolling, off, items, rolling);
+  p.offsets = std::move(off);
+  p.partner = std::move(items);
+  p.shear = std::move(shear);
+  p.rolling = std::move(rolling);
+  const std::size_t m = p.partner.size();
+  p.force.assign(m, Vec3::Zero());
+  p.torque_i.assign(m, Vec3::Zero());
+  p.torque_j.assign(m, Vec3::Zero());
+  p.power.assign(m, 0.0);
+  p.touching.assign(m, 0);
+  // reverse list: for each j the entries naming it, ascending
+  p.rev_offsets.assign(n + 1, 0);
+  for (int j : p.partner) ++p.rev_offsets[j + 1];
+  for (int i = 0; i < n; ++i) p.rev_offsets[i + 1] += p.rev_offsets[i];
+  p.rev_entry.resize(m);
+  std::vector<int> fill(p.rev_offsets.begin(), p.rev_offsets.end() - 1);
+  for (std::size_t k = 0; k < m; ++k) p.rev_entry[fill[p.partner[k]]++] = static_cast<int>(k);
+
+  // sphere-wall pairs
+  auto& w = s.wc;
+  std::vector<int> woff, witems;
+  build_lists(s, [&s](int i, auto&& visit) { wall_candidates(s, i, visit); }, woff, witems);
+  std::vector<Vec3> wshear, wrolling;
+  carry_history(s, w.offsets, w.wall_part, w.shear, woff, witems, wshear);
+  if (s.rolling == models::RollingKind::epsd) carry_history(s, w.offsets, w.wall_part, w.rolling, woff, witems, wrolling);
+  w.offsets = std::move(woff);
+  w.wall_part = std::move(witems);
+  w.shear = std::move(wshear);
+  w.rolling = std::move(wrolling);
+  const std::size_t mw = w.wall_part.size();
+  w.force.assign(mw, Vec3::Zero());
+  w.torque.assign(mw, Vec3::Zero());
+  w.wall_torque.assign(mw, Vec3::Zero());
+  w.power.assign(mw, 0.0);
+  w.touching.assign(mw, 0);
+
+  sp.x_at_build = sp.x;
+  for (auto& wall : s.walls) {
+    wall.displacement_at_build = wall.displacement;
+    wall.angle_at_build = wall.owner >= 0 ? s.hinged[wall.owner].theta : 0.0;
+  }
+  s.rebuild_needed = false;
+  ++s.rebuilds;
+}
+
+}  // namespace
+
+void update_neighbours(State& s, bool force) {
+  const auto& sp = s.sp;
+  const int n = sp.size();
+  double max_move2 = 0.0;
+  if (!force && !s.rebuild_needed && static_cast<int>(sp.x_at_build.size()) == n) {
+#pragma omp parallel for num_threads(s.threads) schedule(static) reduction(max : max_move2)
+    for (int i = 0; i < n; ++i) max_move2 = std::max(max_move2, (sp.x[i] - sp.x_at_build[i]).squaredNorm());
+  } else {
+    force = true;
+  }
+  const double max_move = std::sqrt(max_move2);
+  double wall_move = 0.0;
+  for (const auto& w : s.walls) {
+    double d = (w.displacement - w.displacement_at_build).norm();
+    if (w.owner >= 0) d += w.extent * std::abs(s.hinged[w.owner].theta - w.angle_at_build);
+    wall_move = std::max(wall_move, d);
+  }
+  if (force || 2.0 * max_move > s.skin || max_move + wall_move > s.skin) rebuild(s);
+}
+
+}  // namespace ricecal::core::detail

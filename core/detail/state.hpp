@@ -1,0 +1,148 @@
+#pragma once
+// The stores a Simulation runs on (internal). Structure of arrays: one
+// array per field. Per-pair and per-bond results are stored, then summed per
+// sphere in a fixed order, so results do not depend on the thread count.
+#include <vector>
+
+#include "../models/hertz_mindlin.hpp"
+#include "../models/model_registry.hpp"
+#include "../models/parallel_bond.hpp"
+#include "../simulation.hpp"
+#include "cell_grid.hpp"
+
+namespace ricecal::core::detail {
+
+struct SphereStore {
+  std::vector<Vec3> x, v, w;          // position, velocity, angular velocity (clump spheres: rigid-body values)
+  std::vector<Vec3> v_end, w_end;     // velocities predicted at the end of the step (v + dt/2 a_old), for dashpots
+  std::vector<Vec3> f, t;             // total force, torque about the centre (last step)
+  std::vector<Vec3> f_ext;            // user loads
+  std::vector<Vec3> body_offset;      // clump spheres: centre in the clump body frame
+  std::vector<Vec3> x_at_build;       // position at the last neighbour rebuild
+  std::vector<double> r, mass;        // radius, own mass
+  std::vector<double> contact_mass;   // mass used in m* (clump mass for clump spheres, 0 = infinite)
+  std::vector<double> inv_inertia;    // free spheres: 1 / (0.4 m r^2)
+  std::vector<double> power;          // dissipation of the step, per sphere (fixed-order sum)
+  std::vector<int> material, clump;
+  std::vector<unsigned char> fixed;
+  int size() const { return static_cast<int>(x.size()); }
+};
+
+struct ClumpStore {
+  std::vector<Vec3> x, v, L;          // centre of mass, velocity, angular momentum (world)
+  std::vector<Vec3> f, t;             // force, torque about the centre
+  std::vector<Vec3> inertia;          // principal moments
+  std::vector<Quat> q;                // body to world
+  std::vector<double> m;
+  std::vector<int> first, count;
+  std::vector<unsigned char> fixed;   // moves at constant velocity; its spheres are marked fixed too
+  int size() const { return static_cast<int>(x.size()); }
+};
+
+// Candidate sphere pairs (i < j) within reach + skin: a half list in CSR form.
+struct PairStore {
+  std::vector<int> offsets;                 // per i: [offsets[i], offsets[i+1])
+  std::vector<int> partner;                 // j, ascending within each i
+  std::vector<int> rev_offsets, rev_entry;  // per j: entries k with partner[k] == j, ascending
+  std::vector<Vec3> shear, rolling;         // history: tangential spring, rolling spring (epsd only)
+  std::vector<Vec3> force, torque_i, torque_j;  // results: force on i (j: -force), torques about centres
+  std::vector<double> power;                // dissipated power
+  std::vector<unsigned char> touching;
+  int size() const { return static_cast<int>(partner.size()); }
+};
+
+// Candidate sphere-wall pairs, grouped by sphere.
+struct WallContactStore {
+  std::vector<int> offsets;                 // per sphere
+  std::vector<int> wall_part;               // wall * 8 + part
+  std::vector<Vec3> shear, rolling;
+  std::vector<Vec3> force, torque, wall_torque;  // on the sphere; torque on the wall about its reference point
+  std::vector<double> power;
+  std::vector<unsigned char> touching;
+  int size() const { return static_cast<int>(wall_part.size()); }
+};
+
+struct BondStore {
+  std::vector<int> i, j;
+  std::vector<models::ParallelBondSection> section;
+  std::vector<models::ParallelBondState> state;
+  std::vector<unsigned char> intact;
+  std::vector<double> break_time;
+  std::vector<Vec3> force, torque_i, torque_j;   // on i (j: -force)
+  std::vector<int> sphere_offsets, sphere_entry; // per sphere: entries 2*bond + (0 if it is i, 1 if j)
+  int size() const { return static_cast<int>(i.size()); }
+};
+
+struct WallState {
+  WallShape shape;                  // at time 0, normalised
+  MaterialId material = 0;
+  WallMotion motion;
+  int owner = -1;                   // hinged body, or -1
+  int parts = 1;
+  Vec3 reference = Vec3::Zero();    // torque reference at time 0 (hinge point for hinged walls)
+  double extent = 0.0;              // for rotating walls
+  // pose: x_world = rot (x0 - pivot) + pivot + displacement
+  Mat3 rot = Mat3::Identity();
+  Vec3 pivot = Vec3::Zero();
+  Vec3 displacement = Vec3::Zero(), velocity = Vec3::Zero(), omega = Vec3::Zero();
+  bool overridden = false;          // set_wall_velocity called
+  double override_t0 = 0.0;
+  Vec3 override_d0 = Vec3::Zero(), override_v = Vec3::Zero();
+  Vec3 displacement_at_build = Vec3::Zero();
+  double angle_at_build = 0.0;
+  Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+};
+
+struct HingedState {
+  HingedBody body;
+  double theta = 0.0, theta_dot = 0.0, alpha = 0.0;   // angle, rate, acceleration of the last force pass
+  double inertia = 0.0, contact_torque = 0.0;
+  bool released = false;
+};
+
+// Pair-table constants that depend only on the two materials.
+struct MaterialPairConstants {
+  bool set = false;
+  double restitution = 0.0, friction = 0.0, rolling_friction = 0.0;
+};
+
+struct State {
+  Scene scene;
+  SimulationOptions opt;
+  TimeStepEstimate estimate;
+  models::RollingKind rolling = models::RollingKind::none;
+  models::DampingKind damping = models::DampingKind::none;
+  double dt = 0.0, t = 0.0;
+  long steps = 0;
+  int threads = 1;
+  double skin = 0.0;
+  bool rebuild_needed = true;
+  int rebuilds = 0;
+  double dissipated = 0.0;
+  double wall_seconds = 0.0;
+
+  SphereStore sp;
+  ClumpStore cl;
+  PairStore pairs;
+  WallContactStore wc;
+  BondStore bonds;
+  std::vector<WallState> walls;
+  std::vector<HingedState> hinged;
+  std::vector<MaterialPairConstants> pair_table;  // materials^2
+  std::vector<models::HertzMindlinPair> hm_pair;   // materials^2, radius and mass parts left out
+  int materials = 0;
+  CellGrid grid;
+};
+
+// The passes of Simulation::step, one file each.
+void update_wall_poses(State& s);                 // integrator.cpp
+void integrate_first_half(State& s);              // integrator.cpp: kick, drift
+void integrate_second_half(State& s);             // integrator.cpp: kick
+void update_neighbours(State& s, bool force);     // neighbours.cpp
+void compute_contacts(State& s);                  // contact_pass.cpp
+void compute_bonds(State& s);                     // bond_pass.cpp
+void apply_body_forces(State& s);                 // body_forces.cpp: reductions, gravity, damping, walls
+double elastic_energy(const State& s);            // contact_pass.cpp
+void rotate_free_rigid_body(Quat& q, Vec3& pi, const Vec3& inertia, double dt);  // integrator.cpp (NO_SQUISH)
+
+}  // namespace ricecal::core::detail

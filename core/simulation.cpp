@@ -1,0 +1,241 @@
+#include "simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+#include "detail/state.hpp"
+#include "detail/wall_geometry.hpp"
+#include "error.hpp"
+#include "models/model_registry.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace ricecal::core {
+
+using detail::State;
+
+namespace {
+
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+template <typename Kind>
+void check_needs(const models::ModelEntry<Kind>& model, const char* kind,
+                 const models::ModelEntry<models::ContactKind>& contact) {
+  if (model.needs.tangential_stiffness && !contact.provides.tangential_stiffness)
+    throw CoreError("core.model.203", std::string(kind) + " model '" + std::string(model.name) +
+                                          "' needs the tangential stiffness S_t, which contact model '" +
+                                          std::string(contact.name) + "' does not provide");
+}
+
+// Every pair of materials that can meet must be in the pair table; a pair
+// table entry that the chosen models would ignore is a mistake worth naming.
+void check_pairs(const Scene& scene, const SimulationOptions& opt, const models::ModelEntry<models::RollingKind>& rolling) {
+  const int nm = static_cast<int>(scene.materials().size());
+  std::vector<char> sphere_mat(nm, 0), wall_mat(nm, 0);
+  for (const auto& s : scene.spheres()) sphere_mat[s.material] = 1;
+  for (const auto& w : scene.walls()) wall_mat[w.material] = 1;
+  for (int a = 0; a < nm; ++a)
+    for (int b = a; b < nm; ++b) {
+      const bool meet = (sphere_mat[a] && sphere_mat[b]) || (sphere_mat[a] && wall_mat[b]) || (wall_mat[a] && sphere_mat[b]);
+      if (!meet) continue;
+      const auto p = scene.pair(a, b);
+      const std::string name = "('" + scene.materials()[a].name + "', '" + scene.materials()[b].name + "')";
+      if (!p) throw CoreError("core.scene.120", "pair " + name + " has no pair properties; call Scene::set_pair for it");
+      if (p->rolling_friction > 0.0 && !rolling.needs.pair_rolling_friction)
+        throw CoreError("core.model.204", "pair " + name + " sets rolling_friction = " + num(p->rolling_friction) +
+                                              " but rolling model '" + opt.rolling_model +
+                                              "' ignores it; choose rolling_model 'cdt' or 'epsd', or set it to 0");
+    }
+}
+
+void setup_stores(State& s) {
+  const Scene& scene = s.scene;
+  const auto& mats = scene.materials();
+  const double pi = std::numbers::pi;
+  s.materials = static_cast<int>(mats.size());
+  s.pair_table.assign(s.materials * s.materials, {});
+  s.hm_pair.assign(s.materials * s.materials, {});
+  for (int a = 0; a < s.materials; ++a)
+    for (int b = 0; b < s.materials; ++b)
+      if (const auto p = scene.pair(a, b)) {
+        s.pair_table[a * s.materials + b] = {true, p->restitution, p->friction, p->rolling_friction};
+        s.hm_pair[a * s.materials + b] = models::mix_hertz_mindlin(mats[a], mats[b], 1.0, 1.0, 1.0, 1.0, *p);
+      }
+  auto& sp = s.sp;
+  const int n = scene.sphere_count();
+  sp.x.resize(n), sp.v.resize(n), sp.w.resize(n), sp.body_offset.assign(n, Vec3::Zero());
+  sp.f.assign(n, Vec3::Zero()), sp.t.assign(n, Vec3::Zero()), sp.f_ext.assign(n, Vec3::Zero());
+  sp.r.resize(n), sp.mass.resize(n), sp.contact_mass.resize(n), sp.inv_inertia.resize(n), sp.power.assign(n, 0.0);
+  sp.material.resize(n), sp.clump.resize(n), sp.fixed.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const auto& src = scene.spheres()[i];
+    sp.x[i] = src.position, sp.v[i] = src.velocity, sp.w[i] = src.angular_velocity;
+    sp.r[i] = src.radius_m, sp.material[i] = src.material, sp.clump[i] = src.clump, sp.fixed[i] = src.fixed;
+    sp.mass[i] = mats[src.material].density_kg_m3 * 4.0 / 3.0 * pi * std::pow(src.radius_m, 3);
+    sp.inv_inertia[i] = 1.0 / (0.4 * sp.mass[i] * src.radius_m * src.radius_m);
+    sp.contact_mass[i] = src.fixed ? 0.0 : sp.mass[i];
+    if (src.fixed) sp.w[i].setZero();
+  }
+  auto& cl = s.cl;
+  for (int c = 0; c < scene.clump_count(); ++c) {
+    const auto& src = scene.clumps()[c];
+    cl.x.push_back(src.position), cl.v.push_back(src.velocity), cl.q.push_back(src.orientation);
+    cl.m.push_back(src.shape.mass_kg), cl.inertia.push_back(src.shape.principal_inertia);
+    const Vec3 omega_body = src.orientation.conjugate() * src.angular_velocity;
+    cl.L.push_back(src.orientation * Vec3(omega_body.cwiseProduct(src.shape.principal_inertia)));
+    cl.f.push_back(cl.m.back() * s.opt.gravity), cl.t.push_back(Vec3::Zero());
+    cl.first.push_back(src.first_sphere), cl.count.push_back(static_cast<int>(src.shape.spheres.size()));
+    cl.fixed.push_back(src.fixed);
+    if (src.fixed) cl.L.back().setZero();
+    for (int k = src.first_sphere; k < src.first_sphere + cl.count.back(); ++k) {
+      sp.body_offset[k] = src.shape.spheres[k - src.first_sphere].centre;
+      sp.contact_mass[k] = src.fixed ? 0.0 : src.shape.mass_kg;
+      sp.mass[k] = src.shape.mass_kg / cl.count.back();
+      if (src.fixed) sp.fixed[k] = 1, sp.v[k] = src.velocity, sp.w[k].setZero();
+    }
+  }
+  sp.v_end = sp.v, sp.w_end = sp.w;
+  auto& b = s.bonds;
+  const int nb = scene.bond_count();
+  for (int k = 0; k < nb; ++k) {
+    const auto& src = scene.bonds()[k];
+    const auto& pr = src.parameters;
+    const double rb = pr.radius_m > 0.0 ? pr.radius_m : pr.disk_scale * std::min(sp.r[src.i], sp.r[src.j]);
+    b.i.push_back(src.i), b.j.push_back(src.j);
+    b.section.push_back(models::make_parallel_bond_section(rb, pr.normal_stiffness_pa_per_m, pr.shear_stiffness_pa_per_m,
+                                                           pr.critical_normal_stress_pa, pr.critical_shear_stress_pa,
+                                                           pr.unbreakable));
+    models::ParallelBondState st;
+    st.axis = (sp.x[src.j] - sp.x[src.i]).normalized();
+    b.state.push_back(st);
+  }
+  b.intact.assign(nb, 1), b.break_time.assign(nb, -1.0);
+  b.force.assign(nb, Vec3::Zero()), b.torque_i.assign(nb, Vec3::Zero()), b.torque_j.assign(nb, Vec3::Zero());
+  if (nb > 0) {
+    b.sphere_offsets.assign(n + 1, 0);
+    for (int k = 0; k < nb; ++k) ++b.sphere_offsets[b.i[k] + 1], ++b.sphere_offsets[b.j[k] + 1];
+    for (int i = 0; i < n; ++i) b.sphere_offsets[i + 1] += b.sphere_offsets[i];
+    b.sphere_entry.resize(2 * nb);
+    std::vector<int> fill(b.sphere_offsets.begin(), b.sphere_offsets.end() - 1);
+    for (int k = 0; k < nb; ++k) b.sphere_entry[fill[b.i[k]]++] = 2 * k, b.sphere_entry[fill[b.j[k]]++] = 2 * k + 1;
+  }
+  for (const auto& hb : scene.hinged_bodies()) {
+    detail::HingedState h;
+    h.body = hb;
+    h.theta = hb.initial_angle_rad;
+    const Vec3 arm = hb.centre_of_mass - hb.hinge_point;
+    const double d = (arm - arm.dot(hb.axis) * hb.axis).norm();
+    h.inertia = hb.moment_of_inertia_kg_m2 > 0.0 ? hb.moment_of_inertia_kg_m2 : hb.mass_kg * d * d;
+    s.hinged.push_back(h);
+  }
+  for (int k = 0; k < scene.wall_count(); ++k) {
+    detail::WallState w;
+    w.shape = detail::normalised(scene.walls()[k].shape);
+    w.material = scene.walls()[k].material;
+    w.motion = scene.walls()[k].motion;
+    w.owner = scene.wall_owners()[k];
+    w.parts = detail::wall_part_count(w.shape);
+    w.reference = w.owner >= 0 ? s.hinged[w.owner].body.hinge_point : detail::wall_reference_point(w.shape);
+    w.pivot = w.owner >= 0 ? w.reference : Vec3::Zero();
+    w.extent = w.owner >= 0 ? detail::wall_extent(w.shape, w.pivot) : 0.0;
+    s.walls.push_back(w);
+  }
+  double r_min = 0.0;
+  for (double r : sp.r) r_min = r_min == 0.0 ? r : std::min(r_min, r);
+  s.skin = s.opt.skin_m > 0.0 ? s.opt.skin_m : 0.2 * r_min;
+}
+
+}  // namespace
+
+Simulation::Simulation(Scene scene, const SimulationOptions& options) : s_(std::make_unique<State>()) {
+  State& s = *s_;
+  const auto msgs = options.validate();
+  if (!msgs.empty()) {
+    std::string all;
+    for (const auto& m : msgs) all += (all.empty() ? "" : "; ") + m;
+    throw CoreError("core.options.202", all);
+  }
+  s.opt = options;
+  const auto& contact = models::find_model(models::contact_models(), options.contact_model, "contact_model");
+  const auto& rolling = models::find_model(models::rolling_models(), options.rolling_model, "rolling_model");
+  models::find_model(models::bond_models(), options.bond_model, "bond_model");
+  const auto& damping = models::find_model(models::damping_models(), options.damping, "damping");
+  check_needs(rolling, "rolling", contact);
+  check_pairs(scene, options, rolling);
+  s.rolling = rolling.kind;
+  s.damping = damping.kind;
+  s.threads = options.threads > 0 ? options.threads : 1;
+#ifdef _OPENMP
+  // automatic: small scenes run on one thread (fork/join costs more than it saves)
+  if (options.threads <= 0 && scene.sphere_count() + scene.bond_count() >= 4000) s.threads = omp_get_max_threads();
+#endif
+  s.scene = std::move(scene);
+  s.estimate = estimate_time_step(s.scene, options.max_rayleigh_fraction);
+  if (options.time_step_s > 0.0) {
+    s.dt = options.time_step_s;
+    if (s.dt > s.estimate.stable_s) {
+      const std::string msg = "time_step_s = " + num(s.dt) + " s exceeds the " + s.estimate.brief_report() +
+                              "; use time_step_s <= " + num(s.estimate.stable_s) +
+                              " (or 0 for automatic), or set allow_unstable_time_step";
+      if (!options.allow_unstable_time_step) throw CoreError("core.timestep.301", msg);
+      std::fprintf(stderr, "\n*** WARNING [core.timestep.302] running with an UNSTABLE time step: %s ***\n\n", msg.c_str());
+    }
+  } else {
+    if (!std::isfinite(s.estimate.stable_s))
+      throw CoreError("core.timestep.303", "the scene has no spheres or bonds to derive a time step from; set time_step_s");
+    s.dt = options.auto_step_fraction * s.estimate.stable_s;
+  }
+  setup_stores(s);
+  // forces of the initial state (no history increments: dt = 0 for this pass)
+  const double dt = s.dt;
+  s.dt = 0.0;
+  detail::update_wall_poses(s);
+  detail::update_neighbours(s, true);
+  detail::compute_contacts(s);
+  detail::compute_bonds(s);
+  detail::apply_body_forces(s);
+  s.dt = dt;
+}
+
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+// One velocity-Verlet step: neighbours -> contacts -> bonds -> body forces -> integrate.
+void Simulation::step() {
+  State& s = *s_;
+  detail::integrate_first_half(s);        // kick with last forces, drift positions and walls
+  detail::update_neighbours(s, false);    // rebuild the Verlet lists only if something moved far enough
+  detail::compute_contacts(s);            // sphere-sphere and sphere-wall laws, stored per pair
+  detail::compute_bonds(s);               // parallel bonds, stored per bond; failures
+  detail::apply_body_forces(s);           // fixed-order sums, gravity, loads, damping, walls, hinges
+  detail::integrate_second_half(s);       // kick with the new forces
+}
+
+void Simulation::run_steps(long n) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < n; ++k) step();
+  s_->wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Simulation::run_for(double duration_s) {
+  run_steps(static_cast<long>(std::ceil(duration_s / s_->dt - 1e-9)));
+}
+
+double Simulation::time() const { return s_->t; }
+double Simulation::time_step() const { return s_->dt; }
+long Simulation::step_count() const { return s_->steps; }
+const TimeStepEstimate& Simulation::time_step_estimate() const { return s_->estimate; }
+const SimulationOptions& Simulation::options() const { return s_->opt; }
+const Scene& Simulation::scene() const { return s_->scene; }
+
+}  // namespace ricecal::core

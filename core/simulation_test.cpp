@@ -1,0 +1,177 @@
+// Whole-engine checks: energy conservation, the pendulum, time-step refusal,
+// kinematic walls, and bit-identical results on 1 and 2 threads.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <random>
+
+#include "error.hpp"
+#include "simulation.hpp"
+
+using namespace ricecal::core;
+
+TEST_CASE("An undamped elastic bouncing system conserves energy", "[core]") {
+  Scene scene;
+  const MaterialId m = scene.add_material({"rubber", 1e7, 0.3, 1000});
+  scene.set_pair(m, m, {.restitution = 1.0, .friction = 0.0});
+  const double r = 1e-3;
+  for (int k = 0; k < 6; ++k)
+    scene.add_sphere({0.7e-3 * k, 0.3e-3 * (k % 2), 3e-3 + 2.5e-3 * k}, r, m, {0.02 * (k % 3), 0.01, 0});
+  scene.add_wall({.name = "box", .shape = Box{.centre = {0, 0, 0.01}, .half_extents_m = {0.004, 0.004, 0.01}, .inside = true},
+                  .material = m});
+  Simulation sim(std::move(scene), {});
+  auto total = [&] {
+    const Energies e = sim.energies();
+    return e.kinetic + e.elastic + e.gravitational;
+  };
+  const double e0 = total();
+  const double scale = sim.energies().gravitational - 6 * 1000 * 4.0 / 3.0 * std::numbers::pi * r * r * r * 9.81 * 0.0;
+  double worst = 0.0;
+  int contacts = 0;
+  for (int k = 0; k < 300; ++k) {
+    sim.run_steps(200);
+    worst = std::max(worst, std::abs(total() - e0));
+    contacts = std::max(contacts, sim.contact_count());
+  }
+  CHECK(contacts > 0);
+  CHECK(worst < 1e-4 * std::abs(scale));
+  CHECK(sim.energies().dissipated == 0.0);
+}
+
+TEST_CASE("A pendulum with no particles keeps the exact large-amplitude period", "[core]") {
+  Scene scene;
+  const MaterialId steel = scene.add_material({"steel", 2e11, 0.3, 7800});
+  HingedBody p;
+  p.mass_kg = 0.3;
+  p.centre_of_mass = {0, 0, -0.3};
+  p.initial_angle_rad = std::numbers::pi / 3;
+  p.material = steel;
+  p.shapes.push_back(Cylinder{.base = {-0.01, 0, -0.3}, .axis = {1, 0, 0}, .length_m = 0.02, .radius_m = 0.01});
+  scene.add_hinged_body(p);
+  Simulation sim(std::move(scene), {.time_step_s = 1e-5});
+  // T = 4 sqrt(L/g) K(sin(theta0/2)), K(k) = pi / (2 AGM(1, sqrt(1 - k^2)))
+  const double k = std::sin(std::numbers::pi / 6);
+  double a = 1.0, b = std::sqrt(1 - k * k);
+  for (int it = 0; it < 20; ++it) {
+    const double an = 0.5 * (a + b);
+    b = std::sqrt(a * b), a = an;
+  }
+  const double period = 4.0 * std::sqrt(0.3 / 9.81) * std::numbers::pi / (2.0 * a);
+  // times of maximum angle: dtheta/dt changes sign from + to -, interpolated
+  std::vector<double> maxima;
+  double w_prev = sim.hinged_angular_velocity(0);
+  while (maxima.size() < 3 && sim.time() < 5.0) {
+    sim.step();
+    const double w = sim.hinged_angular_velocity(0);
+    if (w_prev > 0.0 && w <= 0.0) maxima.push_back(sim.time() - sim.time_step() * w / (w - w_prev));
+    w_prev = w;
+  }
+  REQUIRE(maxima.size() == 3);
+  CHECK((maxima[2] - maxima[0]) / 2 == Approx(period).epsilon(1e-5));
+  CHECK(std::abs(sim.hinged_angle(0)) <= std::numbers::pi / 3 + 1e-6);
+}
+
+TEST_CASE("A time step above the stable one is refused with the stable value in the message", "[core]") {
+  auto scene = [] {
+    Scene s;
+    const MaterialId m = s.add_material({"grain", 1e8, 0.3, 1000});
+    s.set_pair(m, m, {});
+    s.add_sphere({0, 0, 0}, 1e-3, m);
+    return s;
+  };
+  const double stable = estimate_time_step(scene(), 0.4).stable_s;
+  try {
+    Simulation sim(scene(), {.time_step_s = 2 * stable});
+    FAIL("no error");
+  } catch (const CoreError& e) {
+    CHECK(e.id() == "core.timestep.301");
+    std::ostringstream s;
+    s << stable;
+    CHECK_THAT(e.what(), Catch::Contains(s.str()) && Catch::Contains("allow_unstable_time_step"));
+  }
+  Simulation allowed(scene(), {.time_step_s = 2 * stable, .allow_unstable_time_step = true});
+  CHECK(allowed.time_step() == 2 * stable);
+}
+
+TEST_CASE("Bonds limit the stable time step by sqrt(m/k)", "[core]") {
+  Scene s;
+  const MaterialId m = s.add_material({"stalk", 1e6, 0.3, 1000});
+  s.set_pair(m, m, {});
+  s.add_sphere({0, 0, 0}, 1e-3, m);
+  s.add_sphere({2e-3, 0, 0}, 1e-3, m);
+  s.add_bond(0, 1, {.normal_stiffness_pa_per_m = 1e13, .shear_stiffness_pa_per_m = 1e12});
+  const TimeStepEstimate e = estimate_time_step(s, 0.4);
+  const double mass = 1000 * 4.0 / 3.0 * std::numbers::pi * 1e-9, k = 1e13 * std::numbers::pi * 1e-6;
+  CHECK(e.limited_by == "bonds (sqrt(m/k))");
+  CHECK(e.bond_limit_s <= std::sqrt(mass / k));
+}
+
+TEST_CASE("A kinematic wall follows its velocity schedule and reports the force it receives", "[core]") {
+  Scene scene;
+  const MaterialId m = scene.add_material({"grain", 1e7, 0.3, 1000});
+  scene.set_pair(m, m, {.restitution = 0.3, .friction = 0.5});
+  const SphereId s = scene.add_sphere({0, 0, 0.999e-3}, 1e-3, m);
+  scene.add_wall({.name = "floor", .shape = Plane{}, .material = m});
+  WallMotion probe_motion{{{0.0, {0, 0, -0.01}}, {0.05, {0, 0, 0.01}}, {0.1, {0, 0, 0}}}};
+  const WallId probe = scene.add_wall({.name = "probe",
+                                       .shape = Cylinder{.base = {0, -2e-3, 2.5e-3}, .axis = {0, 1, 0}, .length_m = 4e-3, .radius_m = 0.5e-3},
+                                       .material = m, .motion = probe_motion});
+  Simulation sim(std::move(scene), {});
+  sim.run_for(0.03);
+  CHECK(sim.wall_displacement(probe).z() == Approx(-3e-4).epsilon(1e-6));
+  sim.run_for(0.04);
+  CHECK(sim.wall_displacement(probe).z() == Approx(-5e-4 + 2e-4).epsilon(1e-3));
+  CHECK(sim.wall_force(probe).norm() == 0.0);  // 0.5 mm gap never closed
+  (void)s;
+}
+
+namespace {
+
+// A busy little scene: a pour of spheres and clumps with bonds, into a box.
+Scene busy_scene() {
+  Scene scene;
+  const MaterialId m = scene.add_material({"grain", 5e6, 0.3, 1000});
+  scene.set_pair(m, m, {.restitution = 0.4, .friction = 0.5, .rolling_friction = 0.05});
+  std::mt19937_64 rng(7);
+  auto uniform = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const double r = 1e-3;
+  const ClumpTemplate grain = make_clump_template({{{-1e-3, 0, 0}, 0.8e-3}, {{0, 0, 0}, 1e-3}, {{1e-3, 0, 0}, 0.8e-3}}, 1000);
+  for (int ix = 0; ix < 10; ++ix)
+    for (int iy = 0; iy < 10; ++iy)
+      for (int iz = 0; iz < 20; ++iz) {
+        const Vec3 x(-0.0095 + 2.1e-3 * ix, -0.0095 + 2.1e-3 * iy, 1.2e-3 + 2.1e-3 * iz);
+        const Vec3 v(0.1 * (uniform() - 0.5), 0.1 * (uniform() - 0.5), -0.2);
+        if ((ix + iy + iz) % 7 == 0 && ix % 2 == 0 && ix < 9)
+          scene.add_clump(grain, x + Vec3(1.05e-3, 0, 0), Quat::Identity(), m, v, {0, 0, 5});
+        else if (ix % 2 == 0 || (ix + iy + iz) % 7 != 0)
+          scene.add_sphere(x, r * (0.8 + 0.2 * uniform()), m, v);
+      }
+  scene.add_bonds_by_proximity(2e-4, {.normal_stiffness_pa_per_m = 1e10, .shear_stiffness_pa_per_m = 1e10,
+                                      .critical_normal_stress_pa = 2e4, .critical_shear_stress_pa = 2e4},
+                               {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20});
+  scene.add_wall({.name = "box", .shape = Box{.centre = {0, 0, 0.03}, .half_extents_m = {0.011, 0.011, 0.03}, .inside = true},
+                  .material = m});
+  return scene;
+}
+
+std::vector<double> run_busy(int threads) {
+  Simulation sim(busy_scene(), {.rolling_model = "cdt", .threads = threads});
+  sim.run_steps(3000);
+  std::vector<double> out;
+  for (int i = 0; i < sim.sphere_count(); ++i)
+    for (const Vec3& v : {sim.position(i), sim.velocity(i), sim.angular_velocity(i)}) out.insert(out.end(), v.data(), v.data() + 3);
+  out.push_back(sim.energies().dissipated);
+  out.push_back(sim.intact_bond_count());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("The same scene gives bit-identical results on 1 and 2 threads", "[core]") {
+  const auto one = run_busy(1);
+  const auto two = run_busy(2);
+  REQUIRE(one.size() == two.size());
+  CHECK(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)) == 0);
+}

@@ -1,0 +1,47 @@
+#pragma once
+// ricecal::doe::Error — the one error type of the statistics layer.
+//
+// what() reads "[doe.fit.201] fit/term AB: singular design: ..." : a stable id,
+// a location (which factor, term, run or option) and the message with the fix.
+// Ids are stable; tests and callers may match on id().
+//
+//   doe.coding.101   low >= high (or half-range <= 0)
+//   doe.coding.102   a level is NaN/Inf
+//   doe.design.111   Box–Behnken with k outside 3..7
+//   doe.design.112   Plackett–Burman: N not 12/20/24, or more factors than N-1
+//   doe.design.113   fractional-factorial generator malformed / refers to unknown factor
+//   doe.design.114   factorial / composite with too few or too many factors
+//   doe.design.115   central composite: bad alpha option
+//   doe.design.116   steepest path: bad options (zero coefficients, base factor out of range ...)
+//   doe.design.117   mismatched dimensions (design vs coding, corner lengths ...)
+//   doe.model.121    unknown factor name in a term
+//   doe.model.122    malformed term text
+//   doe.model.123    duplicate term in a model
+//   doe.fit.201      singular design: a term is aliased with earlier terms (named)
+//   doe.fit.202      fewer runs than model terms
+//   doe.fit.203      NaN/Inf in a response or a factor setting (names the run)
+//   doe.fit.204      mismatched dimensions (runs vs responses, factors vs model)
+//   doe.fit.205      lack of fit demanded but no replicated points
+//   doe.fit.206      bad fit options
+//   doe.optimize.301 bad response goal (limits, weight, importance)
+//   doe.optimize.302 bad optimiser options / mismatched fits
+#include <stdexcept>
+#include <string>
+
+namespace ricecal::doe {
+
+class Error : public std::runtime_error {
+ public:
+  Error(std::string id, std::string location, std::string message);
+
+  const std::string& id() const noexcept { return id_; }              // e.g. "doe.fit.201"
+  const std::string& location() const noexcept { return location_; }  // e.g. "term AB", "run 7"
+  const std::string& message() const noexcept { return message_; }    // text without id/location
+
+ private:
+  std::string id_;
+  std::string location_;
+  std::string message_;
+};
+
+}  // namespace ricecal::doe

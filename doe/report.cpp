@@ -1,0 +1,126 @@
+#include "doe/report.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace ricecal::doe {
+
+std::string format_number(double v, int significant) {
+  if (std::isnan(v)) return "N/A";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  std::ostringstream os;
+  const double a = std::abs(v);
+  if (a != 0.0 && (a < 1e-4 || a >= 1e6)) {
+    os << std::scientific << std::setprecision(significant - 1) << v;
+  } else {
+    int digits = a == 0.0 ? 0 : static_cast<int>(std::floor(std::log10(a))) + 1;
+    // rounding may carry into a new digit (0.99996 → 1.000): count digits of the rounded value
+    const double scale = std::pow(10.0, std::max(0, significant - digits));
+    const double rounded = std::round(a * scale) / scale;
+    if (rounded > 0.0) digits = static_cast<int>(std::floor(std::log10(rounded))) + 1;
+    os << std::fixed << std::setprecision(std::max(0, significant - digits)) << v;
+  }
+  return os.str();
+}
+
+namespace {
+// Design-Expert prints p-values with 4 decimals.
+std::string p_text(double p) {
+  if (p < 1e-4) return "< 0.0001";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(4) << p;
+  return os.str();
+}
+
+std::string pad(const std::string& s, std::size_t w, bool left = false) {
+  std::ostringstream os;
+  os << (left ? std::left : std::right) << std::setw(static_cast<int>(w)) << s;
+  return os.str();
+}
+}  // namespace
+
+std::string format_anova(const Fit& fit, const std::string& title) {
+  std::ostringstream os;
+  os << "ANOVA for " << title << " (" << (fit.model.size() - 1) << "-term model + intercept)\n";
+  os << pad("Source", 14, true) << pad("Sum of Squares", 16) << pad("df", 5) << pad("Mean Square", 14)
+     << pad("F-value", 11) << pad("p-value", 11) << "\n";
+  for (const auto& r : fit.anova.rows) {
+    os << pad(r.source, 14, true) << pad(format_number(r.ss), 16) << pad(format_number(r.df, 1).substr(0, 6), 5)
+       << pad(r.source == "Cor Total" ? "" : format_number(r.ms), 14) << pad(r.f ? format_number(*r.f) : "", 11)
+       << pad(r.p ? p_text(*r.p) : "", 11);
+    // Design-Expert words the Model and Lack of Fit rows only (5 % level).
+    if (r.p && (r.source == "Model" || r.source == "Lack of Fit"))
+      os << (*r.p < 0.05 ? "  significant" : "  not significant");
+    os << "\n";
+  }
+  if (!fit.anova.lack_of_fit_note.empty()) os << "Lack of Fit: " << fit.anova.lack_of_fit_note << "\n";
+  os << "Factor coding is Coded.\nSum of squares is "
+     << (fit.anova.type == SumOfSquaresType::partial_type_iii ? "Type III - Partial" : "Type I - Sequential") << "\n";
+  return os.str();
+}
+
+std::string format_fit_statistics(const Fit& fit) {
+  const auto& s = fit.statistics;
+  std::ostringstream os;
+  os << pad("Std. Dev.", 16, true) << pad(format_number(s.std_dev), 12) << "    " << pad("R²", 18, true) << format_number(s.r2) << "\n"
+     << pad("Mean", 16, true) << pad(format_number(s.mean), 12) << "    " << pad("Adjusted R²", 19, true) << format_number(s.adj_r2) << "\n"
+     << pad("C.V. %", 16, true) << pad(format_number(s.cv_pct), 12) << "    " << pad("Predicted R²", 19, true) << format_number(s.pred_r2) << "\n"
+     << pad("PRESS", 16, true) << pad(format_number(s.press), 12) << "    " << pad("Adeq Precision", 18, true) << format_number(s.adeq_precision) << "\n";
+  return os.str();
+}
+
+std::string format_coefficients(const Fit& fit) {
+  std::ostringstream os;
+  os << pad("Factor", 14, true) << pad("Coefficient", 14) << pad("df", 4) << pad("Std Error", 12) << pad("95% CI Low", 12)
+     << pad("95% CI High", 12) << pad("VIF", 8) << "\n";
+  for (const auto& c : fit.coefficients) {
+    os << pad(c.term, 14, true) << pad(format_number(c.estimate), 14) << pad("1", 4) << pad(format_number(c.std_error), 12)
+       << pad(format_number(c.ci_low), 12) << pad(format_number(c.ci_high), 12)
+       << pad(c.term == "Intercept" ? "" : format_number(c.vif), 8) << "\n";
+  }
+  return os.str();
+}
+
+std::string format_equation(const Polynomial& eq, const std::vector<std::string>& names, const std::string& response) {
+  std::ostringstream os;
+  os << response << " =";
+  for (std::size_t i = 0; i < eq.terms.size(); ++i) {
+    std::ostringstream c;
+    c << std::setprecision(6) << std::abs(eq.coefficients[i]);
+    os << (i == 0 ? (eq.coefficients[i] < 0 ? " -" : " ") : (eq.coefficients[i] < 0 ? " - " : " + ")) << c.str();
+    if (!eq.terms[i].is_intercept()) os << "*" << (names.empty() ? eq.terms[i].label() : eq.terms[i].label(names));
+  }
+  return os.str() + "\n";
+}
+
+std::string format_elimination(const Elimination& e) {
+  std::ostringstream os;
+  if (e.steps.empty()) os << "Backward elimination: no term removed\n";
+  for (const auto& s : e.steps) os << "Removed " << s.removed << " (p = " << format_number(s.p) << ")\n";
+  return os.str();
+}
+
+std::string format_solutions(const std::vector<Solution>& sols, const std::vector<Fit>& fits,
+                             const std::vector<ResponseGoal>& goals) {
+  std::ostringstream os;
+  if (sols.empty() || fits.empty()) return "No solutions\n";
+  const auto names = fits.front().factor_names();
+  os << pad("#", 4, true);
+  for (const auto& n : names) os << pad(n, 14);
+  for (const auto& g : goals) os << pad(g.response, 14) << pad("95% PI", 24);
+  os << pad("Desirability", 14) << "\n";
+  for (std::size_t i = 0; i < sols.size(); ++i) {
+    os << pad(std::to_string(i + 1), 4, true);
+    for (Eigen::Index j = 0; j < sols[i].actual.size(); ++j) os << pad(format_number(sols[i].actual(j)), 14);
+    for (const auto& r : sols[i].responses) {
+      std::ostringstream pi;
+      pi << '[' << format_number(r.pi_low) << ", " << format_number(r.pi_high) << ']';
+      os << pad(format_number(r.mean), 14) << pad(pi.str(), 24);
+    }
+    os << pad(format_number(sols[i].desirability, 3), 14) << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace ricecal::doe

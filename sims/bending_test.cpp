@@ -1,0 +1,157 @@
+#include "bending_test.hpp"
+
+#include "detail/run_setup.hpp"
+#include "detail/stalk_names.hpp"
+#include "plant_geometry.hpp"
+#include "plant_scene.hpp"
+
+#include <core/output.hpp>
+#include <core/simulation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+namespace ricecal::sims {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+RingBeam ring_beam(const StalkOptions& s, const BondParameters& b, double ring_mass) {
+  const double A = kPi * b.radius_m * b.radius_m, I = 0.25 * kPi * std::pow(b.radius_m, 4);
+  const double rc = 0.5 * s.ring_circle_diameter_m;
+  const int n = s.spheres_per_ring;
+  // sum_j y_j^2 = n rc^2 / 2 for n >= 3 spheres evenly on the circle.
+  RingBeam r;
+  r.EI_N_m2 = s.pitch_m() * b.kn_N_m3 * (A * n * rc * rc / 2 + n * I);
+  r.GA_N = s.pitch_m() * b.ks_N_m3 * n * A;
+  r.mass_per_length_kg_m = ring_mass / s.pitch_m();
+  return r;
+}
+
+double three_point_stiffness(const RingBeam& beam, double span) { return 1.0 / (std::pow(span, 3) / (48 * beam.EI_N_m2) + span / (4 * beam.GA_N)); }
+
+nlohmann::json BendingResult::responses() const {
+  return {{"peak_force_N", peak_force_N},
+          {"displacement_at_peak_m", displacement_at_peak_m},
+          {"beam_stiffness_N_m", beam_stiffness_N_m},
+          {"quasi_static", {{"kinetic_over_elastic_at_peak", kinetic_over_elastic_at_peak},
+                            {"force_imbalance_at_peak", force_imbalance_at_peak},
+                            {"loading_time_over_first_period", loading_time_over_period}}},
+          {"bonds", bonds},
+          {"bonds_broken", bonds_broken},
+          {"time_step_s", time_step_s},
+          {"physical_stable_step_s", physical_stable_step_s},
+          {"time_step_limited_by", time_step_limited_by},
+          {"steps", steps},
+          {"wall_seconds", wall_seconds}};
+}
+
+BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, const BondTable& bonds, const MaterialSet& materials, const RunOptions& run) {
+  throw_if_any(o.validate(plant));
+  throw_if_any(run.validate());
+  throw_if_any(bonds.validate());
+  const StalkOptions& stalk = plant.stalk(o.stalk);
+  const BondClass cls = detail::stalk_bond_class(o.stalk);
+  const int rings = o.rings(plant);
+  const double pitch = stalk.pitch_m();
+  const double x0 = -0.5 * (rings - 1) * pitch;
+  // Sample along x, one sphere of each ring on top (reference +z).
+  const PlantGeometry g = build_stalk_segment(stalk, rings, cls, detail::stalk_part(o.stalk), Eigen::Vector3d(x0, 0, 0), Eigen::Vector3d::UnitX(),
+                                              Eigen::Vector3d::UnitZ());
+  core::Scene scene;
+  const SceneMaterials mats = add_materials(scene, materials, run.density_scale);
+  const PlacedGeometry placed = add_geometry(scene, g, bonds, mats);
+
+  // Supports touch the lowest sphere surfaces, the probe starts the gap above the highest
+  // (rings of an odd sphere count are not symmetric top to bottom).
+  double z_low = 0, z_high = 0;
+  for (const auto& s : g.spheres) z_low = std::min(z_low, s.centre.z() - s.radius_m), z_high = std::max(z_high, s.centre.z() + s.radius_m);
+  const double ro = 0.5 * stalk.outer_diameter_m();
+  const double width = 2 * ro + 2 * std::max(o.probe_radius_m, o.support_radius_m);
+  std::vector<core::WallId> supports;
+  for (double side : {-1.0, 1.0}) {
+    core::Wall w;
+    w.name = side < 0 ? "support_left" : "support_right";
+    w.shape = core::Cylinder{core::Vec3(side * 0.5 * o.span_m, -0.5 * width, z_low - o.support_radius_m), core::Vec3::UnitY(), width, o.support_radius_m, false};
+    w.material = mats.steel;
+    supports.push_back(scene.add_wall(w));
+  }
+  const double t_turn = (o.probe_start_gap_m + o.descent_m) / o.loading_speed_m_s;
+  const double t_hold = t_turn + o.hold_s;
+  const double t_end = t_hold + (o.retract ? o.descent_m / o.retract_speed_m_s : 0.0);
+  core::Wall probe;
+  probe.name = "probe";
+  probe.shape = core::Cylinder{core::Vec3(0, -0.5 * width, z_high + o.probe_start_gap_m + o.probe_radius_m), core::Vec3::UnitY(), width, o.probe_radius_m, false};
+  probe.material = mats.steel;
+  probe.motion.segments = {{0.0, core::Vec3(0, 0, -o.loading_speed_m_s)}, {t_turn, core::Vec3::Zero()},
+                           {t_hold, core::Vec3(0, 0, o.retract ? o.retract_speed_m_s : 0.0)}};
+  const core::WallId probe_id = scene.add_wall(probe);
+
+  core::Simulation sim(std::move(scene), detail::core_options(run));
+  BendingResult r;
+  r.time_step_s = sim.time_step();
+  r.physical_stable_step_s = detail::physical_stable_step(sim, run.density_scale);
+  r.time_step_limited_by = sim.time_step_estimate().limited_by;
+  detail::check_article_step(r.warnings, o.article_time_step_s, sim, run.density_scale);
+
+  // Rings at mid-span and over the supports, for the beam deflection.
+  const int mid = (rings - 1) / 2;
+  auto ring_at = [&](double x) { return std::clamp(static_cast<int>(std::lround((x - x0) / pitch)), 0, rings - 1); };
+  const int left = ring_at(-0.5 * o.span_m), right = ring_at(0.5 * o.span_m);
+  double ring_mass = 0, weight = 0;
+  for (int i = 0; i < sim.sphere_count(); ++i) weight += sim.mass(i);
+  for (int s = 0; s < stalk.spheres_per_ring; ++s) ring_mass += sim.mass(placed.sphere[g.bodies[mid].first_sphere + s]);
+  weight *= 9.81 / run.density_scale;
+  const RingBeam beam = ring_beam(stalk, bonds[cls], ring_mass);
+  r.beam_stiffness_N_m = three_point_stiffness(beam, o.span_m);
+  const double omega1 = std::pow(kPi / o.span_m, 2) * std::sqrt(beam.EI_N_m2 / beam.mass_per_length_kg_m);
+  r.loading_time_over_period = (o.descent_m / o.loading_speed_m_s) / (2 * kPi / omega1);
+
+  const double interval = o.record_interval_m > 0 ? o.record_interval_m : o.descent_m / 200;
+  const long per_record = std::max(1L, static_cast<long>(std::lround(interval / o.loading_speed_m_s / sim.time_step())));
+  const int frames = run.vtk_frames;
+  const long total = static_cast<long>(std::ceil(t_end / sim.time_step()));
+  int frame = 0;
+  std::ofstream csv;
+  if (!run.csv_path.empty()) {
+    csv.open(run.csv_path);
+    if (!csv) throw SimsError("sims.run.301", "/run/csv_path", "cannot write '" + run.csv_path + "'");
+    csv << "time_s,probe_travel_m,displacement_m,deflection_m,force_N,support_force_N,kinetic_J,elastic_J\n";
+  }
+  while (sim.step_count() < total) {
+    sim.run_steps(std::min(per_record, total - sim.step_count()));
+    CurvePoint p;
+    p.time_s = sim.time();
+    p.probe_travel_m = -sim.wall_displacement(probe_id).z();
+    p.displacement_m = std::max(0.0, p.probe_travel_m - o.probe_start_gap_m);
+    const double z_mid = sim.clump_position(placed.clump[mid]).z();
+    const double z_sup = 0.5 * (sim.clump_position(placed.clump[left]).z() + sim.clump_position(placed.clump[right]).z());
+    p.deflection_m = z_sup - z_mid;
+    p.force_N = sim.wall_force(probe_id).z();
+    p.support_force_N = -(sim.wall_force(supports[0]).z() + sim.wall_force(supports[1]).z());
+    const core::Energies e = sim.energies();
+    p.kinetic_J = e.kinetic;
+    p.elastic_J = e.elastic;
+    r.curve.push_back(p);
+    if (csv) csv << p.time_s << ',' << p.probe_travel_m << ',' << p.displacement_m << ',' << p.deflection_m << ',' << p.force_N << ',' << p.support_force_N
+                 << ',' << p.kinetic_J << ',' << p.elastic_J << '\n';
+    if (frames > 0 && !run.vtk_prefix.empty() && sim.step_count() >= (frame * total) / frames) core::write_vtk(sim, run.vtk_prefix, frame++);
+    if (!std::isfinite(p.force_N))
+      throw SimsError("sims.run.302", "/run/time_step_s", "the run diverged (force is not finite) at t = " + std::to_string(p.time_s) + " s; use a smaller step");
+  }
+  for (const auto& p : r.curve)
+    if (p.time_s <= t_hold + 1e-12 && p.force_N > r.peak_force_N) {
+      r.peak_force_N = p.force_N;
+      r.displacement_at_peak_m = p.displacement_m;
+      r.kinetic_over_elastic_at_peak = p.elastic_J > 0 ? p.kinetic_J / p.elastic_J : 0;
+      r.force_imbalance_at_peak = std::abs(p.force_N + weight - p.support_force_N) / p.force_N;
+    }
+  r.bonds = sim.bond_count();
+  r.bonds_broken = r.bonds - sim.intact_bond_count();
+  r.steps = sim.step_count();
+  r.wall_seconds = sim.summary().wall_seconds;
+  return r;
+}
+
+}  // namespace ricecal::sims

@@ -1,0 +1,121 @@
+#pragma once
+// Settings of the virtual lab tests. Every field has a one-line comment; the
+// article's values come from data/article_defaults.json ("tests") through
+// each struct's article(); numerical settings that the article does not
+// prescribe (time-step fraction, damping) have neutral defaults here.
+// validate() returns messages naming the JSON path and the fix.
+#include "plant_options.hpp"
+#include "sims_error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ricecal::sims {
+
+// Numerics shared by all tests. Any quasi-static acceleration is explicit
+// here and reported with the run's quasi-static indicator.
+struct RunOptions {
+  double time_step_s = 0;           // explicit step; 0 = time_step_fraction x the stable step
+  double time_step_fraction = 0.5;  // used when time_step_s = 0, in (0, 1]
+  std::string damping = "none";     // "none" or "local" (PFC non-viscous; quasi-static tests only)
+  std::string rolling_model = "cdt";  // rolling resistance: "cdt" (EDEM's standard, constant torque) or "epsd"
+  double local_damping = 0.7;       // alpha of local damping, in [0, 1)
+  double density_scale = 1.0;       // mass scaling (quasi-static only): rho x this, gravity / this so weights stay true
+  int threads = 1;                  // OpenMP threads inside the run (results identical for any count)
+  int seed = 1;                     // varies the run (placement perturbations)
+  std::string csv_path;             // write the response curve here ("" = no file)
+  std::string vtk_prefix;           // write VTK snapshots with this prefix ("" = none)
+  int vtk_frames = 0;               // number of VTK snapshots over the run
+  std::vector<Problem> validate(const std::string& path = "/run") const;
+};
+
+struct BendingOptions {
+  std::string stalk;               // "primary_stalk" | "secondary_stalk" | "tertiary_stalk"
+  double sample_length_m = 0;      // sample length; a whole number of ring pitches
+  double span_m = 0;               // distance between the support axes; < sample length
+  double support_radius_m = 0;     // radius of the two cylindrical supports
+  double probe_radius_m = 0;       // radius of the cylindrical probe
+  double probe_start_gap_m = 0;    // gap between probe and sample top at t = 0
+  double loading_speed_m_s = 0;    // probe descent speed
+  double descent_m = 0;            // probe travel after contact, then retraction
+  double retract_speed_m_s = 0;    // probe retraction speed
+  bool retract = true;             // simulate the retraction (the peak is reached before it)
+  double hold_s = 0;               // hold the probe at full descent this long before retracting (relaxation)
+  double record_interval_m = 0;    // probe travel between curve points; 0 = descent / 200
+  double article_time_step_s = 0;  // the article's step, checked against the stable step and reported
+  static BendingOptions article();
+  int rings(const PlantOptions& plant) const;  // sample_length / ring pitch
+  std::vector<Problem> validate(const PlantOptions& plant, const std::string& path = "/bending") const;
+};
+
+struct ThreshingOptions {
+  double pendulum_mass_kg = 0;     // pendulum mass (arm + head as a point mass at arm length)
+  double arm_length_m = 0;         // hinge to the head's centre
+  double release_angle_deg = 0;    // release angle from the vertical, (0, 90]
+  double head_radius_m = 0.01;     // radius of the striking head (a cylinder across the spike)
+  double strike_height_m = 0;      // height of the strike above the plant's base; 0 = middle of the spike
+  int plants = 0;                  // plants per run (the article: 2)
+  double plant_spacing_m = 0.01;   // distance between two plants, along the hinge axis
+  double duration_s = 0;           // simulated time after release
+  double placement_jitter_m = 1e-4;  // seed-driven random shift of each plant (varies the run)
+  double article_time_step_s = 0;  // the article's step, checked and reported
+  static ThreshingOptions article();
+  std::vector<Problem> validate(const std::string& path = "/threshing") const;
+};
+
+struct StackOptions {
+  std::string kind;                // "grain-grain" (tube), "stalk-stalk" or "grain-stalk" (box)
+  double tube_diameter_m = 0;      // grain-grain: acrylic tube inner diameter
+  double tube_height_m = 0;        // grain-grain: tube height
+  double box_length_m = 0;         // box tests: inner length (the lifted wall is an end wall)
+  double box_width_m = 0;          // box tests: inner width
+  double box_height_m = 0;         // box tests: inner height
+  int grains = 0;                  // grains to fill in
+  int segments = 0;                // stalk segments to fill in (box tests)
+  double segment_length_m = 0;     // stalk segment length
+  std::string stalk;               // stalk of the segments
+  double lift_speed_m_s = 0;       // tube or wall lifting speed
+  std::string fill = "packed";     // "packed" (lattice start, settled) or "factory" (poured at a rate)
+  double factory_height_m = 0;     // factory fill: release height
+  double factory_rate_per_s = 0;   // factory fill: particles per second
+  double lift_start_s = 0;         // the tube or wall starts to lift at this time (fill settles before)
+  double duration_s = 0;           // total simulated time
+  double article_time_step_s = 0;  // the article's step, checked and reported
+  static StackOptions article(const std::string& kind);
+  std::vector<Problem> validate(const PlantOptions& plant, const std::string& path = "/stack") const;
+};
+
+// Tensile (kind "tensile") or shear ("shear") test of a sample of one
+// structure: the loop back to the bond derivation (Eqs 1-10).
+struct SampleTestOptions {
+  std::string kind;                // "tensile" or "shear"
+  std::string structure;           // Table A7 row of a member: primary_stalks, rachis, primary_branches, ...
+  double sample_length_m = 0;      // sample length (Section 2.3: 40 mm)
+  double speed_m_s = 0;            // clamp (tensile) or blade (shear) speed
+  double blade_thickness_m = 0;    // shear: blade thickness
+  double max_strain = 0.05;        // tensile: stop after this strain if nothing broke
+  static SampleTestOptions article(const std::string& kind);
+  std::vector<Problem> validate(const PlantOptions& plant, const std::string& path) const;
+};
+
+// JSON readers over a base (only keys present change) and writers.
+RunOptions run_options_from_json(const nlohmann::json& j, const std::string& path, RunOptions base = {});
+BendingOptions bending_options_from_json(const nlohmann::json& j, const std::string& path, BendingOptions base = BendingOptions::article());
+ThreshingOptions threshing_options_from_json(const nlohmann::json& j, const std::string& path, ThreshingOptions base = ThreshingOptions::article());
+StackOptions stack_options_from_json(const nlohmann::json& j, const std::string& path, StackOptions base);
+SampleTestOptions sample_options_from_json(const nlohmann::json& j, const std::string& path, SampleTestOptions base);
+nlohmann::json to_json(const RunOptions& o);
+nlohmann::json to_json(const BendingOptions& o);
+nlohmann::json to_json(const ThreshingOptions& o);
+nlohmann::json to_json(const StackOptions& o);
+nlohmann::json to_json(const SampleTestOptions& o);
+// "key: help" lines for `ricecal sim --list`.
+std::vector<std::string> describe_run_options();
+std::vector<std::string> describe_bending_options();
+std::vector<std::string> describe_threshing_options();
+std::vector<std::string> describe_stack_options();
+std::vector<std::string> describe_sample_options();
+
+}  // namespace ricecal::sims
