@@ -15,6 +15,8 @@ add_library(ricecal_calibration
   analysis/term_label.cpp
   analysis/text_report.cpp
   audit/audit.cpp
+  audit/audit_equations.cpp
+  audit/audit_tables.cpp
   audit/coding_search.cpp
   audit/comparison.cpp
   audit/scale_factor.cpp
@@ -29,6 +31,7 @@ target_compile_options(ricecal_calibration PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno
 # --- the command line -------------------------------------------------------
 add_executable(ricecal
   cli/analyze_verb.cpp
+  cli/bench_verb.cpp
   cli/check_verb.cpp
   cli/design_verb.cpp
   cli/main.cpp

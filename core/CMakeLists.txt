@@ -12,6 +12,8 @@ add_library(ricecal_core STATIC
   simulation_readout.cpp
   time_step.cpp
   wall.cpp
+  bench/bonded_bending.cpp
+  bench/dense_bed.cpp
   detail/body_forces.cpp
   detail/bond_pass.cpp
   detail/cell_grid.cpp
@@ -29,6 +31,14 @@ add_library(ricecal_core STATIC
 # Include as <core/scene.hpp>, <core/simulation.hpp>, ...
 target_include_directories(ricecal_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ricecal_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ricecal_options)
+
+# Benchmarks (measure, never assert; in the library so `ricecal bench` can run them): core/bench/README.md
+add_executable(core_bench bench/core_bench.cpp)
+target_link_libraries(core_bench PRIVATE ricecal_core ricecal_options)
+
+# The worked example of core/README.md
+add_executable(core_example_pour_on_beam examples/pour_on_beam.cpp)
+target_link_libraries(core_example_pour_on_beam PRIVATE ricecal_core ricecal_options)
 
 ricecal_add_test(NAME core_tests
   SOURCES

@@ -158,3 +158,37 @@ TEST_CASE("A bonded beam in three-point bending deflects as Euler-Bernoulli with
   // the supports carry the load
   CHECK(sim.wall_force(0).z() + sim.wall_force(1).z() == Approx(-load).epsilon(1e-3));
 }
+
+TEST_CASE("Bonds join spheres of different clumps and carry a load between them", "[core]") {
+  Scene scene;
+  const MaterialId m = scene.add_material({"stalk", 1e8, 0.3, 500});
+  scene.set_pair(m, m, {.restitution = 0.5, .friction = 0.3});
+  const double r = 0.5e-3;
+  std::vector<ClumpSphere> ring;
+  for (int k = 0; k < 8; ++k) {
+    const double phi = 2 * kPi * k / 8;
+    ring.push_back({{0, 1.5e-3 * std::cos(phi), 1.5e-3 * std::sin(phi)}, r});
+  }
+  Quat to_body;
+  const ClumpTemplate shape = make_clump_template(ring, 500, {}, &to_body);
+  scene.add_fixed_clump(shape, {0, 0, 0}, to_body.conjugate(), m);
+  const ClumpId free_ring = scene.add_clump(shape, {2 * r, 0, 0}, to_body.conjugate(), m);
+  BondParameters bp{.normal_stiffness_pa_per_m = 1e10, .shear_stiffness_pa_per_m = 1e10,
+                    .critical_normal_stress_pa = 1e9, .critical_shear_stress_pa = 1e9, .unbreakable = true};
+  REQUIRE(scene.add_bonds_by_proximity(1e-7, bp) == 8);
+  const SphereId pulled = scene.clumps()[free_ring].first_sphere;  // off-axis: the load also twists/bends
+  Simulation sim(std::move(scene), {.gravity = Vec3::Zero(), .damping = "local", .local_damping = 0.7});
+  const Vec3 load(1e-3, 0, 0);
+  sim.set_external_force(pulled, load);
+  sim.run_steps(60000);
+  Vec3 bond_sum = Vec3::Zero();
+  for (int b = 0; b < sim.bond_count(); ++b) {
+    const BondView v = sim.bond(b);
+    const Vec3 axis = (sim.position(v.j) - sim.position(v.i)).normalized();
+    bond_sum += v.normal_force_n * axis + v.shear_force_n;  // force on the fixed ring's spheres (i)
+  }
+  // statics: the bonds hold the load, and the reaction reaches the fixed clump's spheres
+  CHECK((bond_sum - load).norm() < 0.01 * load.norm());
+  CHECK(sim.clump_velocity(free_ring).norm() < 1e-6);
+  CHECK(sim.clump_angular_velocity(free_ring).norm() < 1e-3);
+}

@@ -12,32 +12,46 @@
 
 using namespace ricecal::core;
 
-TEST_CASE("An undamped elastic bouncing system conserves energy", "[core]") {
+namespace {
+
+// Six spheres bouncing in a closed box, e = 1, no friction: the largest drift
+// of kinetic + elastic + gravitational energy, relative to the kinetic energy
+// gained by falling 1 cm.
+double bouncing_energy_drift(double auto_step_fraction) {
   Scene scene;
   const MaterialId m = scene.add_material({"rubber", 1e7, 0.3, 1000});
   scene.set_pair(m, m, {.restitution = 1.0, .friction = 0.0});
   const double r = 1e-3;
   for (int k = 0; k < 6; ++k)
-    scene.add_sphere({0.7e-3 * k, 0.3e-3 * (k % 2), 3e-3 + 2.5e-3 * k}, r, m, {0.02 * (k % 3), 0.01, 0});
+    scene.add_sphere({0.5e-3 * k, 0.3e-3 * (k % 2), 3e-3 + 2.5e-3 * k}, r, m, {0.02 * (k % 3), 0.01, 0});
   scene.add_wall({.name = "box", .shape = Box{.centre = {0, 0, 0.01}, .half_extents_m = {0.004, 0.004, 0.01}, .inside = true},
                   .material = m});
-  Simulation sim(std::move(scene), {});
+  Simulation sim(std::move(scene), {.auto_step_fraction = auto_step_fraction});
   auto total = [&] {
     const Energies e = sim.energies();
     return e.kinetic + e.elastic + e.gravitational;
   };
   const double e0 = total();
-  const double scale = sim.energies().gravitational - 6 * 1000 * 4.0 / 3.0 * std::numbers::pi * r * r * r * 9.81 * 0.0;
+  const double scale = 6 * 1000 * 4.0 / 3.0 * std::numbers::pi * r * r * r * 9.81 * 0.01;
   double worst = 0.0;
   int contacts = 0;
-  for (int k = 0; k < 300; ++k) {
-    sim.run_steps(200);
+  while (sim.time() < 0.15) {
+    sim.run_steps(100);
     worst = std::max(worst, std::abs(total() - e0));
     contacts = std::max(contacts, sim.contact_count());
   }
-  CHECK(contacts > 0);
-  CHECK(worst < 1e-4 * std::abs(scale));
-  CHECK(sim.energies().dissipated == 0.0);
+  REQUIRE(contacts > 0);
+  REQUIRE(sim.energies().dissipated == 0.0);
+  return worst / scale;
+}
+
+}  // namespace
+
+TEST_CASE("An undamped elastic bouncing system conserves energy", "[core]") {
+  // dt = 0.1 and 0.05 Rayleigh times: the drift is small and falls at least as dt^2
+  const double coarse = bouncing_energy_drift(0.25), fine = bouncing_energy_drift(0.125);
+  CHECK(fine < 1e-4);
+  CHECK(coarse / fine > 3.0);  // 4 for a smooth force; the onset of each contact is not smooth
 }
 
 TEST_CASE("A pendulum with no particles keeps the exact large-amplitude period", "[core]") {
@@ -112,19 +126,24 @@ TEST_CASE("A kinematic wall follows its velocity schedule and reports the force 
   Scene scene;
   const MaterialId m = scene.add_material({"grain", 1e7, 0.3, 1000});
   scene.set_pair(m, m, {.restitution = 0.3, .friction = 0.5});
-  const SphereId s = scene.add_sphere({0, 0, 0.999e-3}, 1e-3, m);
-  scene.add_wall({.name = "floor", .shape = Plane{}, .material = m});
+  scene.add_sphere({0, 0, 0.999e-3}, 1e-3, m);
+  const WallId floor = scene.add_wall({.name = "floor", .shape = Plane{}, .material = m});
+  // a probe 0.25 mm above the sphere descends 0.5 mm, then retracts
   WallMotion probe_motion{{{0.0, {0, 0, -0.01}}, {0.05, {0, 0, 0.01}}, {0.1, {0, 0, 0}}}};
   const WallId probe = scene.add_wall({.name = "probe",
-                                       .shape = Cylinder{.base = {0, -2e-3, 2.5e-3}, .axis = {0, 1, 0}, .length_m = 4e-3, .radius_m = 0.5e-3},
+                                       .shape = Cylinder{.base = {0, -2e-3, 2.75e-3}, .axis = {0, 1, 0}, .length_m = 4e-3, .radius_m = 0.5e-3},
                                        .material = m, .motion = probe_motion});
   Simulation sim(std::move(scene), {});
   sim.run_for(0.03);
-  CHECK(sim.wall_displacement(probe).z() == Approx(-3e-4).epsilon(1e-6));
-  sim.run_for(0.04);
-  CHECK(sim.wall_displacement(probe).z() == Approx(-5e-4 + 2e-4).epsilon(1e-3));
-  CHECK(sim.wall_force(probe).norm() == 0.0);  // 0.5 mm gap never closed
-  (void)s;
+  CHECK(sim.wall_displacement(probe).z() == Approx(-0.01 * sim.time()).epsilon(1e-9));
+  sim.run_for(0.02);
+  // pressing: the probe is pushed up, the floor down, by the same force (plus the sphere's weight)
+  const double weight = 1000 * 4.0 / 3.0 * std::numbers::pi * 1e-9 * 9.81;
+  CHECK(sim.wall_force(probe).z() > 100 * weight);
+  CHECK(sim.wall_force(probe).z() == Approx(-sim.wall_force(floor).z() - weight).epsilon(0.02));
+  sim.run_for(0.06);
+  CHECK(sim.wall_displacement(probe).z() == Approx(0.0).margin(1e-6));
+  CHECK(sim.wall_force(probe).norm() == 0.0);  // retracted
 }
 
 namespace {
@@ -174,4 +193,39 @@ TEST_CASE("The same scene gives bit-identical results on 1 and 2 threads", "[cor
   const auto two = run_busy(2);
   REQUIRE(one.size() == two.size());
   CHECK(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)) == 0);
+}
+
+TEST_CASE("A released pendulum strikes a sphere and angular momentum about the hinge is shared", "[core]") {
+  Scene scene;
+  const MaterialId steel = scene.add_material({"steel", 2e9, 0.3, 7800});
+  const MaterialId grain = scene.add_material({"grain", 1e8, 0.3, 1200});
+  scene.set_pair(grain, steel, {.restitution = 0.5, .friction = 0.0});
+  scene.set_pair(grain, grain, {});
+  const double arm = 0.3, head = 0.01;
+  HingedBody p;
+  p.mass_kg = 0.3;
+  p.hinge_point = {0, 0, arm};
+  p.centre_of_mass = {0, 0, 0};  // the head hangs at z = 0 when theta = 0
+  p.initial_angle_rad = 0.05;    // head on the -x side, swinging toward +x (no gravity: the sphere must not fall)
+  p.initial_angular_velocity_rad_s = -2.0;
+  p.material = steel;
+  p.shapes.push_back(Box{.centre = {0, 0, 0}, .half_extents_m = {0.5 * head, 0.01, 0.01}});
+  scene.add_hinged_body(p);
+  const double r = 2e-3;
+  const SphereId s = scene.add_sphere({0.5 * head + r + 1e-4, 0, 0}, r, grain);
+  Simulation sim(std::move(scene), {.gravity = Vec3::Zero(), .time_step_s = 4e-6});
+  const double inertia = p.mass_kg * arm * arm;
+  double before = 0.0;
+  while (sim.velocity(s).x() == 0.0 && sim.time() < 0.1) {
+    before = inertia * sim.hinged_angular_velocity(0);
+    sim.step();
+  }
+  REQUIRE(sim.time() < 0.1);
+  for (int k = 0; k < 20000 && sim.contact_count() > 0; ++k) sim.step();  // until the sphere leaves the head
+  const double mass = 1200 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  // no external torque about the hinge: I w before = I w after + (r x m v)_y of the sphere
+  const Vec3 lever = sim.position(s) - Vec3(0, 0, arm);
+  const double after = inertia * sim.hinged_angular_velocity(0) + mass * lever.cross(sim.velocity(s)).y();
+  CHECK(sim.velocity(s).x() > 0.0);
+  CHECK(after == Approx(before).epsilon(0.01));
 }

@@ -3,6 +3,7 @@
 add_library(ricecal_doe
   anova.cpp
   box_behnken.cpp
+  canonical.cpp
   central_composite.cpp
   coding.cpp
   desirability.cpp
@@ -15,6 +16,7 @@ add_library(ricecal_doe
   error.cpp
   factorial.cpp
   fit.cpp
+  fit_summary.cpp
   model.cpp
   optimize.cpp
   plackett_burman.cpp
@@ -37,12 +39,14 @@ ricecal_add_test(NAME doe_tests
   SOURCES
     anova_test.cpp
     box_behnken_test.cpp
+    canonical_test.cpp
     central_composite_test.cpp
     coding_test.cpp
     desirability_test.cpp
     elimination_test.cpp
     equation_test.cpp
     factorial_test.cpp
+    fit_summary_test.cpp
     fit_test.cpp
     model_test.cpp
     optimize_test.cpp

@@ -23,6 +23,7 @@
 //   doe.fit.204      mismatched dimensions (runs vs responses, factors vs model)
 //   doe.fit.205      lack of fit demanded but no replicated points
 //   doe.fit.206      bad fit options
+//   doe.fit.207      canonical analysis of a model with terms of degree > 2
 //   doe.optimize.301 bad response goal (limits, weight, importance)
 //   doe.optimize.302 bad optimiser options / mismatched fits
 #include <stdexcept>

@@ -199,3 +199,16 @@ TEST_CASE("Bad fit inputs give errors naming the run, the dimension or the missi
   o.confidence = 1.5;
   CHECK(error_id([&] { fit_model(Model::linear(2), d, y, o); }) == "doe.fit.206");
 }
+
+TEST_CASE("A saturated fit (runs = terms) has no residual degrees of freedom and no F tests", "[doe]") {
+  const Design d = full_factorial(default_coding(2));
+  Eigen::VectorXd y(4);
+  y << 1.0, 2.5, 3.0, 6.5;
+  const Fit f = fit_model(Model::two_factor_interaction(2), d, y);
+  CHECK(f.df_residual == 0);
+  CHECK(f.beta(3) == Approx(0.5));  // AB = (1 − 2.5 − 3 + 6.5)/4
+  CHECK_FALSE(f.anova.row("Model")->f.has_value());
+  CHECK_FALSE(f.anova.row("AB")->p.has_value());
+  CHECK(std::isnan(f.statistics.std_dev));
+  CHECK(f.statistics.r2 == Approx(1.0));
+}

@@ -5,9 +5,9 @@
 // the best distinct solutions (de-duplicated by coded distance) are returned, each with
 // coded and actual settings, predicted responses with prediction intervals
 // (ŷ ± t·s·√(1 + x0ᵀ(XᵀX)⁻¹x0)), the individual d_i and D. Deterministic given the seed.
-// Desirability has flat zero plateaus; like DX's "tail", the search maximises
-// D + tail·(Σ_i counted soft desirabilities) with a tail that vanishes at the end
-// (final solutions are polished and ranked on D alone).
+// Desirability has flat zero plateaus; like DX's "tail", the first search maximises
+// D + 10⁻³·mean_i(s_i), where s_i is an unbounded linear version of d_i that keeps a slope
+// outside the limits; each distinct optimum is then polished on D alone and ranked on D.
 #include <Eigen/Dense>
 #include <cstdint>
 #include <functional>

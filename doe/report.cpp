@@ -33,10 +33,15 @@ std::string p_text(double p) {
   return os.str();
 }
 
+// Pads to w display columns (UTF-8 aware, so "R²" counts as two columns).
 std::string pad(const std::string& s, std::size_t w, bool left = false) {
-  std::ostringstream os;
-  os << (left ? std::left : std::right) << std::setw(static_cast<int>(w)) << s;
-  return os.str();
+  std::size_t width = 0;
+  for (unsigned char c : s) width += (c & 0xC0) != 0x80;
+  if (width >= w) return s;
+  std::string fill(w - width, ' ');
+  if (left) return s + fill;
+  fill += s;
+  return fill;
 }
 }  // namespace
 
@@ -63,10 +68,10 @@ std::string format_anova(const Fit& fit, const std::string& title) {
 std::string format_fit_statistics(const Fit& fit) {
   const auto& s = fit.statistics;
   std::ostringstream os;
-  os << pad("Std. Dev.", 16, true) << pad(format_number(s.std_dev), 12) << "    " << pad("R²", 18, true) << format_number(s.r2) << "\n"
+  os << pad("Std. Dev.", 16, true) << pad(format_number(s.std_dev), 12) << "    " << pad("R²", 19, true) << format_number(s.r2) << "\n"
      << pad("Mean", 16, true) << pad(format_number(s.mean), 12) << "    " << pad("Adjusted R²", 19, true) << format_number(s.adj_r2) << "\n"
      << pad("C.V. %", 16, true) << pad(format_number(s.cv_pct), 12) << "    " << pad("Predicted R²", 19, true) << format_number(s.pred_r2) << "\n"
-     << pad("PRESS", 16, true) << pad(format_number(s.press), 12) << "    " << pad("Adeq Precision", 18, true) << format_number(s.adeq_precision) << "\n";
+     << pad("PRESS", 16, true) << pad(format_number(s.press), 12) << "    " << pad("Adeq Precision", 19, true) << format_number(s.adeq_precision) << "\n";
   return os.str();
 }
 
@@ -120,6 +125,38 @@ std::string format_solutions(const std::vector<Solution>& sols, const std::vecto
     }
     os << pad(format_number(sols[i].desirability, 3), 14) << "\n";
   }
+  return os.str();
+}
+
+std::string format_fit_summary(const FitSummary& s) {
+  std::ostringstream os;
+  os << "Sequential Model Sum of Squares [Type I]\n"
+     << pad("Source", 20, true) << pad("Sum of Squares", 16) << pad("df", 5) << pad("Mean Square", 14) << pad("F-value", 11)
+     << pad("p-value", 11) << "\n";
+  for (const auto& r : s.sequential) {
+    os << pad(r.source, 20, true);
+    if (r.aliased) {
+      os << pad("Aliased", 16) << "\n";
+      continue;
+    }
+    os << pad(format_number(r.ss), 16) << pad(format_number(r.df, 1), 5) << pad(format_number(r.ms), 14)
+       << pad(r.f ? format_number(*r.f) : "", 11) << pad(r.p ? p_text(*r.p) : "", 11) << "\n";
+  }
+  os << "\nModel Summary Statistics\n"
+     << pad("Source", 12, true) << pad("Std. Dev.", 12) << pad("R²", 10) << pad("Adjusted R²", 14) << pad("Predicted R²", 15)
+     << pad("PRESS", 12) << pad("LoF p", 10) << "\n";
+  for (const auto& o : s.orders) {
+    os << pad(o.order, 12, true);
+    if (o.aliased) {
+      os << pad("Aliased", 12) << "\n";
+      continue;
+    }
+    const auto& t = o.statistics;
+    os << pad(format_number(t.std_dev), 12) << pad(format_number(t.r2), 10) << pad(format_number(t.adj_r2), 14)
+       << pad(format_number(t.pred_r2), 15) << pad(format_number(t.press), 12)
+       << pad(o.lack_of_fit_p ? p_text(*o.lack_of_fit_p) : "", 10) << "\n";
+  }
+  os << "Suggested: " << s.suggested << "\n";
   return os.str();
 }
 

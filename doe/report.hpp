@@ -7,6 +7,7 @@
 #include "doe/elimination.hpp"
 #include "doe/equation.hpp"
 #include "doe/fit.hpp"
+#include "doe/fit_summary.hpp"
 #include "doe/optimize.hpp"
 
 namespace ricecal::doe {
@@ -24,6 +25,8 @@ std::string format_equation(const Polynomial& equation, const std::vector<std::s
 std::string format_elimination(const Elimination& elimination);
 std::string format_solutions(const std::vector<Solution>& solutions, const std::vector<Fit>& fits,
                              const std::vector<ResponseGoal>& goals);
+// Fit Summary: sequential model sum of squares and per-order statistics, with the suggestion.
+std::string format_fit_summary(const FitSummary& summary);
 // DX-style number: 4 significant digits, scientific outside [1e-4, 1e6).
 std::string format_number(double v, int significant = 4);
 

@@ -18,6 +18,11 @@ TEST_CASE("The ANOVA page lists every source in Design-Expert's layout", "[doe]"
   CHECK_THAT(format_equation(coded_equation(f), {}, "F1"), Catch::StartsWith("F1 = 1.0488 + 0.12325*A"));
 }
 
+TEST_CASE("The fit summary page names the suggested order", "[doe]") {
+  const std::string s = format_fit_summary(fit_summary(table8_coded(), table8_y1()));
+  CHECK_THAT(s, Catch::Contains("Quadratic vs 2FI") && Catch::Contains("Aliased") && Catch::Contains("Suggested: Quadratic"));
+}
+
 TEST_CASE("Numbers print with 4 significant digits like Design-Expert", "[doe]") {
   CHECK(format_number(0.123456) == "0.1235");
   CHECK(format_number(0.99996) == "1.000");

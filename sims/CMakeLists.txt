@@ -16,10 +16,12 @@ add_library(ricecal_sims
   plant_options.cpp
   plant_scene.cpp
   sample_test.cpp
+  stack_test.cpp
   virtual_tests.cpp
   geometry_vtk.cpp
   material_set.cpp
   test_options.cpp
+  threshing_test.cpp
   sims_error.cpp
 )
 target_include_directories(ricecal_sims
@@ -29,8 +31,24 @@ target_link_libraries(ricecal_sims PUBLIC ricecal_core nlohmann_json::nlohmann_j
 
 ricecal_add_test(NAME sims_tests
   SOURCES
+    bending_test_test.cpp
     bond_derivation_test.cpp
     plant_geometry_test.cpp
     plant_scene_test.cpp
+    sample_test_test.cpp
+    stack_test_test.cpp
     test_options_test.cpp
+    threshing_test_test.cpp
+    virtual_tests_test.cpp
   LIBS ricecal_sims)
+
+# The command line end to end (`ricecal` is defined in calibration/).
+add_test(NAME "sims cli: ricecal sim --list exits 0" COMMAND ricecal sim --list)
+add_test(NAME "sims cli: ricecal sim derive-bonds prints the Table A7 comparison" COMMAND ricecal sim derive-bonds)
+set_tests_properties("sims cli: ricecal sim derive-bonds prints the Table A7 comparison" PROPERTIES PASS_REGULAR_EXPRESSION "Verdicts and what the data imply")
+add_test(NAME "sims cli: ricecal sim plant reads the example settings" COMMAND ricecal sim plant ${PROJECT_SOURCE_DIR}/studies/sims/plant.json --json)
+set_tests_properties("sims cli: ricecal sim plant reads the example settings" PROPERTIES PASS_REGULAR_EXPRESSION "\"primary_stalks\": 7878")
+add_test(NAME "sims cli: a span longer than the sample exits 2 naming the field"
+  COMMAND sh -c "$<TARGET_FILE:ricecal> sim bending ${CMAKE_CURRENT_SOURCE_DIR}/testdata/span_too_long.json 2>&1; test $? -eq 2")
+set_tests_properties("sims cli: a span longer than the sample exits 2 naming the field" PROPERTIES PASS_REGULAR_EXPRESSION "/bending/span_m: 0.16 m exceeds")
+add_test(NAME "sims cli: an unknown test exits 2" COMMAND sh -c "$<TARGET_FILE:ricecal> sim no-such-test; test $? -eq 2")

@@ -112,6 +112,7 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   const long per_record = std::max(1L, static_cast<long>(std::lround(interval / o.loading_speed_m_s / sim.time_step())));
   const int frames = run.vtk_frames;
   const long total = static_cast<long>(std::ceil(t_end / sim.time_step()));
+  detail::check_budget(sim, total, run, "raise run.density_scale (quasi-static only; check the indicators), raise the loading speed, or shorten the descent");
   int frame = 0;
   std::ofstream csv;
   if (!run.csv_path.empty()) {

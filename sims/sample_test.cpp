@@ -48,6 +48,10 @@ Member make_member(const SampleTestOptions& o, const PlantOptions& p, BondClass 
 
 // Least-squares slope of force over travel between 10 % and 50 % of the peak
 // force, before the first failure (the start carries the clamp's wave).
+double fail_travel_estimate(const SampleTestOptions& o, const BondParameters& bp, int n) {
+  return o.kind == "tensile" ? (n - 1) * bp.sigma_c_Pa / bp.kn_N_m3 : bp.tau_c_Pa / bp.ks_N_m3;
+}
+
 double loading_slope(const std::vector<double>& x, const std::vector<double>& y) {
   const auto peak_it = std::max_element(y.begin(), y.end());
   const double peak = *peak_it;
@@ -66,7 +70,7 @@ nlohmann::json SampleTestResult::responses() const {
   return {{"stiffness_N_m", stiffness_N_m},         {"failure_force_N", failure_force_N},   {"stiffness_eq5_N_m", stiffness_eq5_N_m},
           {"stiffness_bonds_N_m", stiffness_bonds_N_m}, {"failure_eq_N", failure_eq_N},     {"failure_bonds_N", failure_bonds_N},
           {"measured_stiffness_N_m", measured_stiffness_N_m}, {"measured_failure_N", measured_failure_N},
-          {"rings", rings},                         {"bonds_broken", bonds_broken},         {"steps", steps},
+          {"loading_time_over_first_period", loading_time_over_period}, {"rings", rings},                         {"bonds_broken", bonds_broken},         {"steps", steps},
           {"time_step_s", time_step_s}};
 }
 
@@ -131,7 +135,22 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
   // Run until every load bond has broken or the clamp has travelled max_strain x length.
   const double max_travel = tensile ? o.max_strain * o.sample_length_m : 0.5 * o.sample_length_m;
   const long total = static_cast<long>(std::ceil(max_travel / o.speed_m_s / sim.time_step()));
-  const long per_record = std::max(1L, total / 400);
+  detail::check_budget(sim, std::min(total, static_cast<long>(3 * fail_travel_estimate(o, bonds[cls], n) / o.speed_m_s / sim.time_step()) + 1), run,
+                       "raise run.density_scale or the speed");
+  // Resolve the expected failure travel by ~200 points: a bond fails at a
+  // normal displacement sigma_c/S_n (N-1 in series) or a shear one tau_c/S_t.
+  const double fail_travel = tensile ? (n - 1) * bp.sigma_c_Pa / bp.kn_N_m3 : bp.tau_c_Pa / bp.ks_N_m3;
+  if (tensile) {
+    // First axial mode of a fixed-fixed chain of N-1 springs: T1 = 2 (N-1) sqrt(m/k).
+    double ring_mass = 0;
+    for (int i = 0; i < g.bodies[1].sphere_count; ++i) ring_mass += sim.mass(placed.sphere[g.bodies[1].first_sphere + i]);
+    const double k_pair = m.per_ring * a_b * bp.kn_N_m3;
+    r.loading_time_over_period = (fail_travel / o.speed_m_s) / (2.0 * (n - 1) * std::sqrt(ring_mass / k_pair));
+    if (r.loading_time_over_period < 20)
+      r.warnings.push_back("not quasi-static: the time to failure is only " + std::to_string(r.loading_time_over_period) +
+                           " first axial periods (want >= 20); lower run.density_scale or the speed");
+  }
+  const long per_record = std::max(1L, std::min(total / 400, static_cast<long>(fail_travel / 200 / (o.speed_m_s * sim.time_step()))));
   while (sim.step_count() < total) {
     sim.run_steps(per_record);
     double f = 0;

@@ -13,7 +13,7 @@ namespace {
 using detail::Field;
 using detail::num;
 
-const std::array<Field<RunOptions>, 11> kRunFields{{
+const std::array<Field<RunOptions>, 12> kRunFields{{
     {"time_step_s", &RunOptions::time_step_s, "explicit time step (s); 0 = time_step_fraction x stable step"},
     {"time_step_fraction", &RunOptions::time_step_fraction, "fraction of the stable step, (0, 1]"},
     {"damping", &RunOptions::damping, "\"none\" or \"local\" (quasi-static tests only)"},
@@ -25,6 +25,7 @@ const std::array<Field<RunOptions>, 11> kRunFields{{
     {"csv_path", &RunOptions::csv_path, "write the response curve as CSV here"},
     {"vtk_prefix", &RunOptions::vtk_prefix, "write VTK snapshots with this prefix"},
     {"vtk_frames", &RunOptions::vtk_frames, "number of VTK snapshots"},
+    {"max_bond_steps", &RunOptions::max_bond_steps, "refuse runs costing more bonds x steps"},
 }};
 const std::array<Field<BendingOptions>, 13> kBendingFields{{
     {"stalk", &BendingOptions::stalk, "primary_stalk | secondary_stalk | tertiary_stalk"},
@@ -53,7 +54,7 @@ const std::array<Field<ThreshingOptions>, 10> kThreshingFields{{
     {"placement_jitter_m", &ThreshingOptions::placement_jitter_m, "seed-driven random shift of each plant (m)"},
     {"article_time_step_s", &ThreshingOptions::article_time_step_s, "the article's time step (s)"},
 }};
-const std::array<Field<StackOptions>, 17> kStackFields{{
+const std::array<Field<StackOptions>, 19> kStackFields{{
     {"kind", &StackOptions::kind, "grain-grain | stalk-stalk | grain-stalk"},
     {"tube_diameter_m", &StackOptions::tube_diameter_m, "grain-grain: tube inner diameter (m)"},
     {"tube_height_m", &StackOptions::tube_height_m, "grain-grain: tube height (m)"},
@@ -61,6 +62,8 @@ const std::array<Field<StackOptions>, 17> kStackFields{{
     {"box_width_m", &StackOptions::box_width_m, "box: inner width (m)"},
     {"box_height_m", &StackOptions::box_height_m, "box: inner height (m)"},
     {"grains", &StackOptions::grains, "grains to fill in"},
+    {"particle", &StackOptions::particle, "grain-grain: grain | sphere"},
+    {"sphere_diameter_m", &StackOptions::sphere_diameter_m, "particle sphere: diameter (m)"},
     {"segments", &StackOptions::segments, "stalk segments to fill in"},
     {"segment_length_m", &StackOptions::segment_length_m, "stalk segment length (m)"},
     {"stalk", &StackOptions::stalk, "stalk of the segments"},
@@ -100,6 +103,7 @@ std::vector<Problem> RunOptions::validate(const std::string& path) const {
   detail::require_range(out, path + "/density_scale", density_scale, 1.0, 1e12);
   detail::require_count(out, path + "/threads", threads, 0, "thread count");
   detail::require_count(out, path + "/vtk_frames", vtk_frames, 0, "frame count");
+  detail::require_positive(out, path + "/max_bond_steps", max_bond_steps);
   return out;
 }
 
@@ -186,6 +190,8 @@ std::vector<Problem> StackOptions::validate(const PlantOptions& plant, const std
     detail::require_positive(out, path + "/tube_diameter_m", tube_diameter_m);
     detail::require_positive(out, path + "/tube_height_m", tube_height_m);
     detail::require_count(out, path + "/grains", grains, 1, "grain count");
+    if (particle != "grain" && particle != "sphere") out.push_back({"sims.settings.235", path + "/particle", "'" + particle + "': use \"grain\" or \"sphere\""});
+    detail::require_positive(out, path + "/sphere_diameter_m", sphere_diameter_m);
   } else {
     detail::require_positive(out, path + "/box_length_m", box_length_m);
     detail::require_positive(out, path + "/box_width_m", box_width_m);

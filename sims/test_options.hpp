@@ -28,6 +28,7 @@ struct RunOptions {
   std::string csv_path;             // write the response curve here ("" = no file)
   std::string vtk_prefix;           // write VTK snapshots with this prefix ("" = none)
   int vtk_frames = 0;               // number of VTK snapshots over the run
+  double max_bond_steps = 2e10;     // refuse runs costing more (bonds x steps; ~2 h at the engine's ~3e6 bond-steps/s)
   std::vector<Problem> validate(const std::string& path = "/run") const;
 };
 
@@ -73,6 +74,8 @@ struct StackOptions {
   double box_width_m = 0;          // box tests: inner width
   double box_height_m = 0;         // box tests: inner height
   int grains = 0;                  // grains to fill in
+  std::string particle = "grain";  // grain-grain: "grain" (5-sphere clumps) or "sphere" (single spheres, for checks)
+  double sphere_diameter_m = 0.004;  // particle = "sphere": diameter
   int segments = 0;                // stalk segments to fill in (box tests)
   double segment_length_m = 0;     // stalk segment length
   std::string stalk;               // stalk of the segments

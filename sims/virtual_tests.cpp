@@ -8,7 +8,9 @@
 #include "material_set.hpp"
 #include "plant_geometry.hpp"
 #include "sample_test.hpp"
+#include "stack_test.hpp"
 #include "test_options.hpp"
+#include "threshing_test.hpp"
 
 #include <array>
 
@@ -95,16 +97,13 @@ json plant_run(const json& s) {
   return envelope("plant", r, {});
 }
 
-// --- tests whose settings exist but whose run is not implemented yet ------------
-json not_implemented(const std::string& test) {
-  throw SimsError("sims.run.390", "/" + test, "the run of '" + test + "' is not implemented yet (its settings validate; see `ricecal sim --list`)");
-}
+// --- threshing and stack angles ---------------------------------------------------
 json threshing_defaults() { return {{"test", "threshing"}, {"threshing", to_json(ThreshingOptions::article())}, {"run", to_json(article_run("threshing"))}}; }
 json threshing_run(const json& s) {
   const Common c = read_common(s, "threshing", "threshing");
   const ThreshingOptions o = s.contains("threshing") ? threshing_options_from_json(s["threshing"], "/threshing") : ThreshingOptions::article();
-  throw_if_any(o.validate());
-  return not_implemented("threshing");
+  const ThreshingResult r = run_threshing(o, c.plant, c.bonds, c.materials, c.run);
+  return envelope("threshing", r.responses(), r.warnings);
 }
 template <int K>
 json stack_defaults() {
@@ -119,8 +118,8 @@ json stack_run(const json& s) {
   const Common c = read_common(s, names[K], "stack");
   StackOptions o = StackOptions::article(kinds[K]);
   if (s.contains("stack")) o = stack_options_from_json(s["stack"], "/stack", o);
-  throw_if_any(o.validate(c.plant));
-  return not_implemented(names[K]);
+  const StackResult r = run_stack(o, c.plant, c.materials, c.run);
+  return envelope(names[K], r.responses(), r.warnings);
 }
 template <int K>
 json sample_defaults() {
@@ -146,7 +145,7 @@ const std::array<VirtualTest, 9> kTests{{
      [] { return std::vector<std::string>{}; }},
     {"shear", "shear of a 40 mm sample of one structure: shear_stiffness_N_m, failure_force_N", "shear", true, sample_defaults<0>, sample_run<0>,
      describe_sample_options},
-    {"stack-grain-grain", "grain-grain stack angle (30 mm tube lifted): repose_angle_deg", "stack", false, stack_defaults<0>, stack_run<0>,
+    {"stack-grain-grain", "grain-grain stack angle (30 mm tube lifted): repose_angle_deg", "stack", true, stack_defaults<0>, stack_run<0>,
      describe_stack_options},
     {"stack-grain-stalk", "grain-stalk stack angle (box, side wall lifted): repose_angle_deg", "stack", false, stack_defaults<1>, stack_run<1>,
      describe_stack_options},
@@ -154,7 +153,7 @@ const std::array<VirtualTest, 9> kTests{{
      describe_stack_options},
     {"tensile", "tension of a 40 mm sample of one structure: stiffness_N_m, failure_force_N (checks Eqs 5 and 9)", "tensile", true,
      sample_defaults<1>, sample_run<1>, describe_sample_options},
-    {"threshing", "pendulum impact on the plant: threshing_rate_pct", "threshing", false, threshing_defaults, threshing_run,
+    {"threshing", "pendulum impact on the plant: threshing_rate_pct", "threshing", true, threshing_defaults, threshing_run,
      describe_threshing_options},
 }};
 }  // namespace

@@ -84,3 +84,7 @@ foreach(name 01_pb_bending_primary 02_pb_bending_secondary 03_pb_bending_tertiar
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_check.cmake
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The seed article reproduced from studies/paper, with the audit's verdicts.
+ricecal_add_test(NAME paper_tests SOURCES paper_reproduction_test.cpp LIBS ricecal_calibration)
+target_compile_options(paper_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)

@@ -55,9 +55,11 @@ struct FileAudit {
 };
 
 // `directory_levels` = collect_levels() of every file in the same directory (this one included).
+// The returned blocks point into `file.printed`: keep `file` alive while using them.
 FileAudit audit_file(const AnalyzeFile& file, const Analysis& analysis, const std::vector<LevelSource>& directory_levels);
 
-// Printed-beside-computed listing with verdicts, then the explanations.
-std::string audit_text(const FileAudit& audit);
+// Printed-beside-computed listing with verdicts, then the explanations. `brief`: list
+// only the cells that disagree (block headers still show the counts).
+std::string audit_text(const FileAudit& audit, bool brief = false);
 
 }  // namespace ricecal::calibration

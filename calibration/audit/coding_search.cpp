@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "doe/report.hpp"
@@ -10,6 +12,20 @@ namespace ricecal::calibration {
 
 namespace {
 bool same(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
+
+// A value recovered from rounded printed numbers, snapped to a preferred value (a level)
+// or to the shortest decimal within `tol` (4.24999e8 -> 4.25e8).
+double snap(double v, double tol, const std::vector<double>& prefer) {
+  for (double p : prefer)
+    if (std::abs(p - v) <= tol) return p;
+  for (int sig = 1; sig <= 8; ++sig) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*e", sig - 1, v);
+    const double r = std::strtod(buf, nullptr);
+    if (std::abs(r - v) <= tol) return r;
+  }
+  return v;
+}
 
 struct Score {
   std::size_t matches = 0;
@@ -45,12 +61,12 @@ std::vector<doe::Coding> with_coding(const std::vector<doe::Coding>& own, const 
 }  // namespace
 
 std::vector<CodingCandidate> coding_candidates(const doe::Coding& own, const std::vector<LevelValue>& values) {
-  std::vector<CodingCandidate> out{{own.centre, own.half_range, "the file's coding"}};
-  auto add = [&](double c, double h, std::string origin) {
+  std::vector<CodingCandidate> out{{own.centre, own.half_range, "the file's coding", "the file's coding"}};
+  auto add = [&](double c, double h, std::string co, std::string ho) {
     if (!(h > 0) || !std::isfinite(c)) return;
     for (const auto& o : out)
       if (same(o.centre, c) && same(o.half_range, h)) return;
-    out.push_back({c, h, std::move(origin)});
+    out.push_back({c, h, std::move(co), std::move(ho)});
   };
   std::vector<LevelValue> v;
   for (const auto& x : values) {
@@ -62,10 +78,13 @@ std::vector<CodingCandidate> coding_candidates(const doe::Coding& own, const std
     for (std::size_t j = 0; j < v.size(); ++j) {
       if (i == j) continue;
       const double a = v[i].value, b = v[j].value;
-      if (a < b) add(0.5 * (a + b), 0.5 * (b - a), "low " + doe::format_number(a, 6) + " (" + v[i].origin + "), high " +
-                                                      doe::format_number(b, 6) + " (" + v[j].origin + ")");
-      add(a, std::abs(b - a), "centre " + doe::format_number(a, 6) + " (" + v[i].origin + "), one coded unit = |" +
-                                  doe::format_number(b, 6) + " - centre| (" + v[j].origin + ")");
+      if (a < b) {
+        const std::string both = "levels " + doe::format_number(a, 6) + " (" + v[i].origin + ") and " +
+                                 doe::format_number(b, 6) + " (" + v[j].origin + ")";
+        add(0.5 * (a + b), 0.5 * (b - a), both, both);
+      }
+      add(a, std::abs(b - a), doe::format_number(a, 6) + " (" + v[i].origin + ")",
+          "distance to " + doe::format_number(b, 6) + " (" + v[j].origin + ")");
     }
   return out;
 }
@@ -134,10 +153,11 @@ CodingSearch search_coding(const doe::Polynomial& coded, const std::vector<doe::
       if (!(ratio > 0)) continue;
       const std::string why = "implied by the printed " + t->label(names);
       if (idx[0] == idx[1]) {
-        implied[idx[0]].emplace_back(std::sqrt(ratio), why);
+        implied[idx[0]].emplace_back(snap(std::sqrt(ratio), 1e-4 * std::sqrt(ratio), {}), why);
       } else {
-        implied[idx[1]].emplace_back(ratio / current[idx[0]].half_range, why);
-        implied[idx[0]].emplace_back(ratio / current[idx[1]].half_range, why);
+        const double h1 = ratio / current[idx[0]].half_range, h0 = ratio / current[idx[1]].half_range;
+        implied[idx[1]].emplace_back(snap(h1, 1e-4 * h1, {}), why);
+        implied[idx[0]].emplace_back(snap(h0, 1e-4 * h0, {}), why);
       }
     }
     bool added = false;
@@ -146,7 +166,7 @@ CodingSearch search_coding(const doe::Polynomial& coded, const std::vector<doe::
       for (const auto& c : cand[f]) {
         bool dup = false;
         for (const auto& x : centres) dup = dup || same(x.first, c.centre);
-        if (!dup) centres.emplace_back(c.centre, c.origin);
+        if (!dup) centres.emplace_back(c.centre, c.centre_origin);
       }
       for (const auto& [h, why] : implied[f]) {
         bool known = false;
@@ -154,7 +174,7 @@ CodingSearch search_coding(const doe::Polynomial& coded, const std::vector<doe::
         for (const auto& c : cand[f]) known = known || std::abs(c.half_range - h) <= 1e-4 * h;
         if (known) continue;
         for (const auto& [c, origin] : centres) {
-          cand[f].push_back({c, h, "centre " + doe::format_number(c, 6) + ", half-range " + doe::format_number(h, 6) + " " + why});
+          cand[f].push_back({c, h, origin, why});
           added = true;
         }
       }
@@ -168,8 +188,7 @@ CodingSearch search_coding(const doe::Polynomial& coded, const std::vector<doe::
     if (best_pick[f] == 0 || same(r.best[f].centre, own[f].centre)) continue;
     auto trial = r.best;
     trial[f].centre = own[f].centre;
-    trial[f].origin = "the file's centre " + doe::format_number(own[f].centre, 6) + "; half-range " +
-                      doe::format_number(trial[f].half_range, 6) + " from " + r.best[f].origin;
+    trial[f].centre_origin = "the file's centre";
     const Score s = score(coded, with_coding(own, trial), printed, nullptr);
     if (s.matches >= best.matches) r.best = trial;
   }
@@ -178,6 +197,97 @@ CodingSearch search_coding(const doe::Polynomial& coded, const std::vector<doe::
   r.best_matches = score(coded, with_coding(own, r.best), printed, &r.best_values).matches;
   for (std::size_t i = 0; i < printed.size(); ++i)
     r.matched.push_back(!std::isnan(r.best_values[i]) && printed[i].second.agrees(r.best_values[i]));
+
+  // Centres implied by the printed linear terms (least squares over the determined centres).
+  {
+    bool second_order = true;
+    for (const auto& t : coded.terms) second_order = second_order && t.degree() <= 2;
+    std::vector<std::pair<std::size_t, double>> linear;  // factor, printed a_i
+    for (const auto& [t, p] : printed)
+      if (t && t->degree() == 1 && p.kind == PrintedValue::Kind::exact)
+        for (std::size_t f = 0; f < k; ++f)
+          if (t->powers[f] == 1) linear.emplace_back(f, p.value);
+    if (second_order && linear.size() >= 1) {
+      auto coefficient = [&](std::vector<int> powers) {
+        doe::Term t;
+        t.powers = std::move(powers);
+        return coded.coefficient(t);
+      };
+      Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(linear.size()), static_cast<Eigen::Index>(k));
+      Eigen::VectorXd rhs(static_cast<Eigen::Index>(linear.size()));
+      for (std::size_t row = 0; row < linear.size(); ++row) {
+        const std::size_t i = linear[row].first;
+        std::vector<int> pw(k, 0);
+        pw[i] = 1;
+        const double hi = r.best[i].half_range;
+        rhs(static_cast<Eigen::Index>(row)) = coefficient(pw) / hi - linear[row].second;
+        for (std::size_t j = 0; j < k; ++j) {
+          std::vector<int> q(k, 0);
+          q[i] += 1;
+          q[j] += 1;
+          const double bij = coefficient(q);
+          m(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(j)) =
+              (i == j ? 2.0 * bij / (hi * hi) : bij / (hi * r.best[j].half_range));
+        }
+      }
+      // Unknowns: centres with a non-zero column; the others keep the best coding's centre.
+      std::vector<std::size_t> unknown;
+      for (std::size_t j = 0; j < k; ++j)
+        if (m.col(static_cast<Eigen::Index>(j)).norm() > 0) unknown.push_back(j);
+      if (!unknown.empty() && unknown.size() <= linear.size()) {
+        Eigen::MatrixXd mu(m.rows(), static_cast<Eigen::Index>(unknown.size()));
+        Eigen::VectorXd known = rhs;
+        for (std::size_t j = 0, u = 0; j < k; ++j) {
+          if (u < unknown.size() && unknown[u] == j) mu.col(static_cast<Eigen::Index>(u++)) = m.col(static_cast<Eigen::Index>(j));
+          else known -= m.col(static_cast<Eigen::Index>(j)) * r.best[j].centre;
+        }
+        // Scale rows by h_i and unknowns by h_j (c_j = h_j u_j): raw stiffness-like factors
+        // make the entries span 1e-18..1, which a rank test would misread.
+        for (std::size_t row = 0; row < linear.size(); ++row) {
+          const double hi = r.best[linear[row].first].half_range;
+          mu.row(static_cast<Eigen::Index>(row)) *= hi;
+          known(static_cast<Eigen::Index>(row)) *= hi;
+        }
+        for (std::size_t u = 0; u < unknown.size(); ++u) mu.col(static_cast<Eigen::Index>(u)) *= r.best[unknown[u]].half_range;
+        const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(mu);
+        if (qr.rank() == static_cast<Eigen::Index>(unknown.size())) {
+          Eigen::VectorXd c = qr.solve(known);
+          for (std::size_t u = 0; u < unknown.size(); ++u) c(static_cast<Eigen::Index>(u)) *= r.best[unknown[u]].half_range;
+          std::vector<CodingCandidate> trial = r.best;
+          for (std::size_t u = 0; u < unknown.size(); ++u) {
+            const std::size_t f = unknown[u];
+            std::vector<double> prefer;
+            for (const auto& x : cand[f]) prefer.push_back(x.centre);
+            for (const auto& x : values[f]) prefer.push_back(x.value);
+            trial[f].centre = snap(c(static_cast<Eigen::Index>(u)), 1e-3 * trial[f].half_range, prefer);
+          }
+          for (const auto& t : trial) r.implied_centres.push_back(t.centre);
+          r.implied_matches = score(coded, with_coding(own, trial), printed, nullptr).matches;
+          if (r.implied_matches > r.best_matches) {
+            // Adopt it: the centres come from the data (the printed linear terms), not from levels.
+            for (std::size_t u = 0; u < unknown.size(); ++u) {
+              auto& t = trial[unknown[u]];
+              if (same(t.centre, r.best[unknown[u]].centre)) continue;
+              t.centre_origin = "implied by the printed linear terms";
+            }
+            r.best = trial;
+            r.changed.clear();
+            for (std::size_t f = 0; f < k; ++f)
+              r.changed.push_back(std::abs(r.best[f].centre - own[f].centre) > 1e-6 * own[f].half_range ||
+                                  !same(r.best[f].half_range, own[f].half_range));
+            r.best_matches = score(coded, with_coding(own, r.best), printed, &r.best_values).matches;
+            r.matched.clear();
+            for (std::size_t i = 0; i < printed.size(); ++i)
+              r.matched.push_back(!std::isnan(r.best_values[i]) && printed[i].second.agrees(r.best_values[i]));
+          }
+          const doe::Polynomial actual = doe::to_actual_units(coded, with_coding(own, trial));
+          doe::Term intercept;
+          intercept.powers.assign(k, 0);
+          r.implied_intercept = actual.coefficient(intercept);
+        }
+      }
+    }
+  }
 
   // What single printed terms imply: a pure quadratic b_ii x_i^2 gives a_ii = b_ii/h_i^2, so
   // h_i = sqrt(b_ii/a_ii); an interaction gives h_i h_j = b_ij/a_ij.

@@ -27,7 +27,8 @@ struct LevelValue {
 struct CodingCandidate {
   double centre = 0.0;
   double half_range = 1.0;
-  std::string origin;  // how it was built
+  std::string centre_origin;  // where the centre comes from
+  std::string half_origin;    // where the half-range comes from
 };
 
 struct CodingSearch {
@@ -39,6 +40,11 @@ struct CodingSearch {
   std::vector<double> best_values;     // per printed term, computed under the best coding (NaN if absent)
   std::size_t evaluated = 0;           // codings tried
   std::vector<std::string> implied;    // half-ranges implied by single printed terms
+  // Centres implied by the printed linear terms given the best half-ranges (second-order
+  // models): a_i = b_i/h_i − 2 b_ii c_i/h_i² − Σ_j b_ij c_j/(h_i h_j) is linear in c.
+  std::vector<double> implied_centres;  // empty when not determined
+  std::size_t implied_matches = 0;      // printed terms reproduced with those centres
+  double implied_intercept = 0.0;       // the intercept they give
 };
 
 // Candidate (c, h) per factor from level values; the file's own coding comes first.

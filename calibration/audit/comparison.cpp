@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "calibration/analysis/term_label.hpp"
+#include "doe/steepest_path.hpp"
 #include "doe/report.hpp"
 
 namespace ricecal::calibration {
@@ -32,6 +33,9 @@ const doe::Fit& block_fit(const PrintedBlock& b, const AnalyzeFile& file, const 
   const auto& r = a.responses[file.response_index(b.response)];
   return b.reduced ? r.final_fit() : r.full;
 }
+
+std::pair<double, double> prediction_span(const doe::Fit&, const std::vector<doe::Coding>&,
+                                          const std::vector<std::pair<std::size_t, PrintedValue>>&, const Eigen::VectorXd&);
 
 namespace {
 
@@ -84,27 +88,6 @@ std::optional<double> statistic(const doe::FitStatistics& s, const std::string& 
   if (key == "press") return s.press;
   if (key == "adeq_precision") return s.adeq_precision;
   return std::nullopt;
-}
-
-// ŷ over the box spanned by the printed settings ± half a unit of their last digit.
-std::pair<double, double> prediction_span(const doe::Fit& fit, const std::vector<doe::Coding>& coding,
-                                          const std::vector<std::pair<std::size_t, PrintedValue>>& settings,
-                                          const Eigen::VectorXd& centre_actual) {
-  const std::size_t m = settings.size();
-  double lo = INFINITY, hi = -INFINITY;
-  for (std::size_t mask = 0; mask < (std::size_t{1} << m); ++mask) {
-    Eigen::VectorXd x = centre_actual;
-    for (std::size_t i = 0; i < m; ++i) {
-      const auto& [f, p] = settings[i];
-      x(static_cast<Eigen::Index>(f)) = p.value + ((mask >> i) & 1 ? p.half_unit : -p.half_unit);
-    }
-    Eigen::VectorXd coded(x.size());
-    for (Eigen::Index f = 0; f < x.size(); ++f) coded(f) = coding[static_cast<std::size_t>(f)].to_coded(x(f));
-    const double y = fit.predict(coded);
-    lo = std::min(lo, y);
-    hi = std::max(hi, y);
-  }
-  return {lo, hi};
 }
 
 void compare_optimum(const PrintedBlock& b, const AnalyzeFile& file, const Analysis& a, BlockComparison& out) {
@@ -178,6 +161,48 @@ void compare_path(const PrintedBlock& b, const AnalyzeFile& file, const Analysis
       coded_step << (k ? ", " : "") << b.factors[k] << " " << doe::format_number(d, 4);
     }
     if (nb > 0 && nd > 0) {
+      // The true steepest path (doe::steepest_path) over the same factors, the others at their
+      // centres: steps ∝ the coded coefficients, the largest moving as far per step as on the
+      // printed path (in the printed direction: ascent or descent).
+      Eigen::VectorXd b_path = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(file.factors.size()));
+      double base_move = 0;
+      std::size_t base = 0;
+      for (std::size_t k = 0; k < b.factors.size(); ++k) {
+        const std::size_t f = file.factor_index(b.factors[k]);
+        doe::Term t;
+        t.powers.assign(file.factors.size(), 0);
+        t.powers[f] = 1;
+        const std::size_t idx = fit.model.index_of(t);
+        b_path(static_cast<Eigen::Index>(f)) = idx < fit.model.size() ? fit.beta(static_cast<Eigen::Index>(idx)) : 0.0;
+        if (std::abs(b_path(static_cast<Eigen::Index>(f))) > std::abs(b_path(static_cast<Eigen::Index>(base)))) base = f;
+      }
+      for (std::size_t k = 0; k < b.factors.size(); ++k)
+        if (file.factor_index(b.factors[k]) == base)
+          base_move = std::abs(b.steps.back()[k].value - b.steps.front()[k].value) / a.coding[base].half_range /
+                      static_cast<double>(n - 1);
+      if (base_move > 0) {
+        doe::SteepestPathOptions so;
+        so.base_factor = base;
+        so.base_step = base_move;
+        so.steps = n - 1;
+        so.descent = dot < 0;
+        so.include_origin = true;
+        try {
+          const doe::Design path = doe::steepest_path(b_path, a.coding, so);
+          const Eigen::MatrixXd act = path.actual();
+          std::ostringstream sp;
+          sp << "steepest " << (so.descent ? "descent" : "ascent") << " from the centre with the same step of " << file.factors[base].name
+             << " (actual):";
+          for (Eigen::Index r = 0; r < act.rows(); ++r) {
+            sp << (r ? "; " : " ");
+            for (std::size_t k = 0; k < b.factors.size(); ++k)
+              sp << (k ? ", " : "") << doe::format_number(act(r, static_cast<Eigen::Index>(file.factor_index(b.factors[k]))), 5);
+          }
+          out.notes.push_back(sp.str());
+        } catch (const std::exception&) {
+          // a degenerate path (zero coefficients) has no steepest direction; the angle note suffices
+        }
+      }
       const double cosine = dot / std::sqrt(nb * nd);
       const double angle = std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi;
       std::ostringstream os;
@@ -190,6 +215,26 @@ void compare_path(const PrintedBlock& b, const AnalyzeFile& file, const Analysis
 }
 
 }  // namespace
+
+std::pair<double, double> prediction_span(const doe::Fit& fit, const std::vector<doe::Coding>& coding,
+                                          const std::vector<std::pair<std::size_t, PrintedValue>>& settings,
+                                          const Eigen::VectorXd& centre_actual) {
+  const std::size_t m = settings.size();
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t mask = 0; mask < (std::size_t{1} << m); ++mask) {
+    Eigen::VectorXd x = centre_actual;
+    for (std::size_t i = 0; i < m; ++i) {
+      const auto& [f, p] = settings[i];
+      x(static_cast<Eigen::Index>(f)) = p.value + ((mask >> i) & 1 ? p.half_unit : -p.half_unit);
+    }
+    Eigen::VectorXd coded(x.size());
+    for (Eigen::Index f = 0; f < x.size(); ++f) coded(f) = coding[static_cast<std::size_t>(f)].to_coded(x(f));
+    const double y = fit.predict(coded);
+    lo = std::min(lo, y);
+    hi = std::max(hi, y);
+  }
+  return {lo, hi};
+}
 
 std::vector<BlockComparison> compare_printed(const AnalyzeFile& file, const Analysis& a) {
   std::vector<BlockComparison> out;

@@ -41,6 +41,12 @@ std::vector<BlockComparison> compare_printed(const AnalyzeFile& file, const Anal
 // The DX-style ANOVA row name for a printed label ("lack_of_fit" → "Lack of Fit"), or "".
 std::string special_anova_row(const std::string& label);
 
+// The range of ŷ over the box spanned by printed settings ± half a unit of their last
+// digit (factors not set stay at `centre_actual`), coded with `coding`.
+std::pair<double, double> prediction_span(const doe::Fit& fit, const std::vector<doe::Coding>& coding,
+                                          const std::vector<std::pair<std::size_t, PrintedValue>>& settings,
+                                          const Eigen::VectorXd& centre_actual);
+
 // The fitted model (full or reduced) a printed block refers to.
 const doe::Fit& block_fit(const PrintedBlock& block, const AnalyzeFile& file, const Analysis& analysis);
 

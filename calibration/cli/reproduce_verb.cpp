@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "calibration/analysis/analysis.hpp"
 #include "calibration/analysis/text_report.hpp"
@@ -21,10 +22,12 @@ void add_reproduce_verb(CLI::App& app, int& exit_code) {
     std::string dir;
     bool strict = false;
     bool analyses = false;
+    bool brief = false;
   };
   auto args = std::make_shared<Args>();
   sub->add_option("DIR", args->dir, "folder of analyze-files (*.json), e.g. studies/paper")->required();
   sub->add_flag("--strict", args->strict, "exit 1 when a disagreement stays unexplained");
+  sub->add_flag("--brief", args->brief, "list only the printed values that disagree (with the block counts)");
   sub->add_flag("--analyses", args->analyses, "also print each file's full analysis (ANOVA pages, equations, optimum)");
   sub->callback([args, &exit_code] {
     namespace fs = std::filesystem;
@@ -53,7 +56,7 @@ void add_reproduce_verb(CLI::App& app, int& exit_code) {
       const auto analysis = calibration::analyze(f);
       if (args->analyses) std::cout << calibration::text_report(f, analysis) << "\n";
       const auto audit = calibration::audit_file(f, analysis, levels);
-      std::cout << calibration::audit_text(audit) << "\n";
+      std::cout << calibration::audit_text(audit, args->brief) << "\n";
       agree += audit.agreeing();
       disagree += audit.disagreeing();
       for (const auto& b : audit.blocks)
@@ -62,6 +65,11 @@ void add_reproduce_verb(CLI::App& app, int& exit_code) {
             ++unexplained;
       for (const auto& e : audit.explanations) summary.push_back(f.name + ": " + e.kind + ": " + e.block);
     }
+    std::map<std::string, std::size_t> kinds;
+    for (const auto& line : summary) ++kinds[line.substr(line.find(": ") + 2, line.find(": ", line.find(": ") + 2) - line.find(": ") - 2)];
+    std::cout << "== explanations by kind:";
+    for (const auto& [k, n] : kinds) std::cout << " " << k << " " << n << ";";
+    std::cout << "\n";
     std::cout << "== reproduce " << args->dir << ": " << files.size() << " files, " << agree << " printed values agree, "
               << disagree << " disagree (" << (disagree - unexplained) << " explained, " << unexplained << " unexplained)\n";
     exit_code = args->strict && unexplained > 0 ? kDifference : kOk;

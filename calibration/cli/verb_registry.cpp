@@ -6,6 +6,7 @@
 namespace ricecal::cli {
 
 void add_analyze_verb(CLI::App& app, int& exit_code);
+void add_bench_verb(CLI::App& app, int& exit_code);
 void add_check_verb(CLI::App& app, int& exit_code);
 void add_design_verb(CLI::App& app, int& exit_code);
 void add_reproduce_verb(CLI::App& app, int& exit_code);
@@ -13,6 +14,7 @@ void add_sim_verb(CLI::App& app, int& exit_code);
 
 static const Verb kVerbs[] = {
     {"analyze", add_analyze_verb},
+    {"bench", add_bench_verb},
     {"check", add_check_verb},
     {"design", add_design_verb},
     {"reproduce", add_reproduce_verb},

@@ -36,7 +36,7 @@ void apply_body_forces(State& s) {
   const Vec3 g = s.opt.gravity;
   const bool has_bonds = !b.sphere_offsets.empty();
 
-#pragma omp parallel for num_threads(s.threads) schedule(static)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
   for (int i = 0; i < n; ++i) {
     Vec3 f = sp.f_ext[i], t = Vec3::Zero();
     double power = 0.0;
@@ -77,7 +77,7 @@ void apply_body_forces(State& s) {
 
   auto& cl = s.cl;
   std::vector<double> clump_power(cl.size(), 0.0);
-#pragma omp parallel for num_threads(s.threads) schedule(static)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
   for (int c = 0; c < cl.size(); ++c) {
     Vec3 f = cl.m[c] * g, t = Vec3::Zero();
     for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k) {

@@ -12,7 +12,7 @@ void compute_bonds(State& s) {
   const auto& sp = s.sp;
   const int n = b.size();
   int broke = 0;
-#pragma omp parallel for num_threads(s.threads) schedule(static) reduction(| : broke)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static) reduction(| : broke)
   for (int k = 0; k < n; ++k) {
     if (!b.intact[k]) continue;
     const int i = b.i[k], j = b.j[k];

@@ -13,7 +13,7 @@ void CellGrid::build(const std::vector<Vec3>& x, double cell_size) {
     hi = hi.cwiseMax(p);
   }
   if (n == 0) lo = hi = Vec3::Zero();
-  cell = cell_size;
+  cell = cell_size > 0.0 ? cell_size : 1.0;
   // keep the grid at most ~2 cells per sphere (sparse scenes: fewer, larger cells)
   const double limit = std::max(8.0, 2.0 * n);
   for (;;) {

@@ -48,7 +48,7 @@ void sphere_pairs(State& s) {
   const int n_spheres = sp.size();
   const int nm = s.materials;
   const double dt = s.dt;
-#pragma omp parallel for num_threads(s.threads) schedule(static)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
   for (int i = 0; i < n_spheres; ++i) {
     const Vec3 xi = sp.x[i];
     const double ri = sp.r[i];
@@ -106,7 +106,7 @@ void wall_pairs(State& s) {
   const int n_spheres = sp.size();
   const int nm = s.materials;
   const double dt = s.dt;
-#pragma omp parallel for num_threads(s.threads) schedule(static)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
   for (int i = 0; i < n_spheres; ++i) {
     for (int k = w.offsets[i]; k < w.offsets[i + 1]; ++k) {
       const WallState& wall = s.walls[w.wall_part[k] / 8];

@@ -80,7 +80,7 @@ void integrate_first_half(State& s) {
   const double dt = s.dt, half = 0.5 * dt;
   auto& sp = s.sp;
   const int n = sp.size();
-#pragma omp parallel for num_threads(s.threads) schedule(static)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
   for (int i = 0; i < n; ++i) {
     if (sp.fixed[i]) {
       sp.x[i] += dt * sp.v[i];
@@ -97,7 +97,7 @@ void integrate_first_half(State& s) {
     }
   }
   auto& cl = s.cl;
-#pragma omp parallel for num_threads(s.threads) schedule(static)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
   for (int c = 0; c < cl.size(); ++c) {
     if (cl.fixed[c]) {  // its spheres drift by themselves (they are fixed spheres)
       cl.x[c] += dt * cl.v[c];
@@ -129,14 +129,14 @@ void integrate_second_half(State& s) {
   const double half = 0.5 * s.dt;
   auto& sp = s.sp;
   const int n = sp.size();
-#pragma omp parallel for num_threads(s.threads) schedule(static)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
   for (int i = 0; i < n; ++i) {
     if (sp.fixed[i] || sp.clump[i] >= 0) continue;
     sp.v[i] += (half / sp.mass[i]) * sp.f[i];
     sp.w[i] += (half * sp.inv_inertia[i]) * sp.t[i];
   }
   auto& cl = s.cl;
-#pragma omp parallel for num_threads(s.threads) schedule(static)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
   for (int c = 0; c < cl.size(); ++c) {
     if (cl.fixed[c]) continue;
     cl.v[c] += (half / cl.m[c]) * cl.f[c];

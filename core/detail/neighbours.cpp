@@ -64,7 +64,7 @@ template <typename Candidates>
 void build_lists(const State& s, Candidates&& cand, std::vector<int>& offsets, std::vector<int>& items) {
   const int n = s.sp.size();
   offsets.assign(n + 1, 0);
-#pragma omp parallel for num_threads(s.threads) schedule(dynamic, 256)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(dynamic, 256)
   for (int i = 0; i < n; ++i) {
     int c = 0;
     cand(i, [&c](int) { ++c; });
@@ -72,7 +72,7 @@ void build_lists(const State& s, Candidates&& cand, std::vector<int>& offsets, s
   }
   for (int i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
   items.resize(offsets[n]);
-#pragma omp parallel for num_threads(s.threads) schedule(dynamic, 256)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(dynamic, 256)
   for (int i = 0; i < n; ++i) {
     int k = offsets[i];
     cand(i, [&](int j) { items[k++] = j; });
@@ -87,7 +87,7 @@ void carry_history(const State& s, const std::vector<int>& old_off, const std::v
   const int n = s.sp.size();
   hist.assign(items.size(), Vec3::Zero());
   if (old_hist.empty() || old_off.size() != off.size()) return;
-#pragma omp parallel for num_threads(s.threads) schedule(static)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
   for (int i = 0; i < n; ++i) {
     int a = old_off[i];
     for (int k = off[i]; k < off[i + 1]; ++k) {
@@ -163,7 +163,7 @@ void update_neighbours(State& s, bool force) {
   const int n = sp.size();
   double max_move2 = 0.0;
   if (!force && !s.rebuild_needed && static_cast<int>(sp.x_at_build.size()) == n) {
-#pragma omp parallel for num_threads(s.threads) schedule(static) reduction(max : max_move2)
+#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static) reduction(max : max_move2)
     for (int i = 0; i < n; ++i) max_move2 = std::max(max_move2, (sp.x[i] - sp.x_at_build[i]).squaredNorm());
   } else {
     force = true;

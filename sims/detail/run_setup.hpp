@@ -1,10 +1,12 @@
 #pragma once
 // Shared run set-up of the virtual tests: core options from RunOptions, and
 // the check of the article's printed time step against the stable one.
+#include "../sims_error.hpp"
 #include "../test_options.hpp"
 
 #include <core/simulation.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -41,6 +43,20 @@ inline void check_article_step(std::vector<std::string>& warnings, double articl
                   density_scale != 1 ? " (with density scaling)" : "");
     warnings.emplace_back(buf);
   }
+}
+
+// Refuses a run whose cost (bonds x steps) exceeds run.max_bond_steps, with
+// the figures and the ways to make it cheaper.
+inline void check_budget(const core::Simulation& sim, long steps, const RunOptions& run, const std::string& cheaper) {
+  // Cost in element-steps: bonds (bonded tests) or spheres (granular tests), whichever is more.
+  const double cost = static_cast<double>(std::max({1, sim.bond_count(), sim.sphere_count()})) * static_cast<double>(steps);
+  if (cost <= run.max_bond_steps) return;
+  char buf[600];
+  std::snprintf(buf, sizeof buf,
+                "this run needs %.3g steps of %.3g s over %d bonds / %d spheres = %.3g element-steps (about %.3g h at ~3e6 per s), above max_bond_steps %.3g; %s, "
+                "or raise run.max_bond_steps",
+                static_cast<double>(steps), sim.time_step(), sim.bond_count(), sim.sphere_count(), cost, cost / 3e6 / 3600, run.max_bond_steps, cheaper.c_str());
+  throw SimsError("sims.run.310", "/run/max_bond_steps", buf);
 }
 
 }  // namespace ricecal::sims::detail

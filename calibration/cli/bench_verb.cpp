@@ -1,0 +1,48 @@
+// `ricecal bench dense-bed --threads N [--json]`: the engine's dense-bed
+// benchmark (core/bench/dense_bed.hpp): 17 355 settled spheres, 10 000 timed
+// steps, particle-steps per second. The settled bed is poured once and cached
+// beside the ricecal executable (bench_cache/), so reruns take seconds.
+#include <cstdio>
+#include <filesystem>
+
+#include "core/bench/dense_bed.hpp"
+#include "core/error.hpp"
+#include "verb.hpp"
+
+namespace ricecal::cli {
+
+void add_bench_verb(CLI::App& app, int& exit_code) {
+  auto* bench = app.add_subcommand("bench", "Benchmarks of the DEM engine");
+  bench->require_subcommand(1);
+  auto* dense = bench->add_subcommand("dense-bed", "Time 10 000 steps of a settled bed of 17 355 spheres");
+  struct Args {
+    int threads = 1;
+    long steps = 10000;
+    bool json = false;
+    std::string cache;
+  };
+  auto args = std::make_shared<Args>();
+  dense->add_option("--threads", args->threads, "OpenMP threads")->check(CLI::Range(1, 256));
+  dense->add_option("--steps", args->steps, "timed steps")->check(CLI::Range(1L, 100000000L));
+  dense->add_flag("--json", args->json, "print one JSON object (particle_steps_per_s, ...)");
+  dense->add_option("--cache", args->cache, "folder of the cached settled bed (default: bench_cache/ beside ricecal)");
+  dense->callback([args, &exit_code] {
+    core::bench::DenseBedOptions o;
+    o.threads = args->threads;
+    o.timed_steps = args->steps;
+    o.verbose = !args->json;
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    o.cache_dir = !args->cache.empty() ? args->cache : (ec ? std::string("bench_cache") : (exe.parent_path() / "bench_cache").string());
+    try {
+      const auto r = core::bench::run_dense_bed(o);
+      std::puts(args->json ? r.json().c_str() : r.brief_report().c_str());
+      exit_code = kOk;
+    } catch (const core::CoreError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      exit_code = kBadInput;
+    }
+  });
+}
+
+}  // namespace ricecal::cli

@@ -1,0 +1,159 @@
+#include "dense_bed.hpp"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "../error.hpp"
+#include "../simulation.hpp"
+
+namespace ricecal::core::bench {
+
+namespace {
+
+constexpr double kRadius = 1.25e-3, kHalf = 0.03;
+
+
+MaterialId add_grain(Scene& scene) {
+  const MaterialId m = scene.add_material({"grain", 2.8735e8, 0.34, 1005});
+  scene.set_pair(m, m, {.restitution = 0.383, .friction = 0.898, .rolling_friction = 0.05});
+  return m;
+}
+
+void add_box(Scene& scene, MaterialId m) {
+  scene.add_wall({.name = "floor", .shape = Plane{{0, 0, 0}, {0, 0, 1}}, .material = m});
+  scene.add_wall({.name = "x-", .shape = Plane{{-kHalf, 0, 0}, {1, 0, 0}}, .material = m});
+  scene.add_wall({.name = "x+", .shape = Plane{{kHalf, 0, 0}, {-1, 0, 0}}, .material = m});
+  scene.add_wall({.name = "y-", .shape = Plane{{0, -kHalf, 0}, {0, 1, 0}}, .material = m});
+  scene.add_wall({.name = "y+", .shape = Plane{{0, kHalf, 0}, {0, -1, 0}}, .material = m});
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Random, non-overlapping insertion in the anchor's region (LIGGGHTS insert/pack), velocity -0.5 m/s.
+Scene poured_scene(int count) {
+  Scene scene;
+  const MaterialId m = add_grain(scene);
+  add_box(scene, m);
+  std::mt19937_64 rng(32452843);
+  auto uniform = [&rng](double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53); };
+  const double lo_xy = -0.0285 + kRadius, hi_xy = 0.0285 - kRadius, lo_z = 0.0015 + kRadius, hi_z = 0.148 - kRadius;
+  // cell grid of side 2r for the overlap check
+  const double cell = 2 * kRadius;
+  const int nx = static_cast<int>((hi_xy - lo_xy) / cell) + 1, nz = static_cast<int>((hi_z - lo_z) / cell) + 1;
+  std::vector<std::vector<Vec3>> cells(static_cast<std::size_t>(nx) * nx * nz);
+  auto index = [&](int ix, int iy, int iz) { return (static_cast<std::size_t>(iz) * nx + iy) * nx + ix; };
+  int placed = 0;
+  for (long attempt = 0; placed < count && attempt < 100L * count; ++attempt) {
+    const Vec3 x(uniform(lo_xy, hi_xy), uniform(lo_xy, hi_xy), uniform(lo_z, hi_z));
+    const int cx = static_cast<int>((x.x() - lo_xy) / cell), cy = static_cast<int>((x.y() - lo_xy) / cell),
+              cz = static_cast<int>((x.z() - lo_z) / cell);
+    bool free = true;
+    for (int dz = -1; dz <= 1 && free; ++dz)
+      for (int dy = -1; dy <= 1 && free; ++dy)
+        for (int dx = -1; dx <= 1 && free; ++dx) {
+          const int ix = cx + dx, iy = cy + dy, iz = cz + dz;
+          if (ix < 0 || iy < 0 || iz < 0 || ix >= nx || iy >= nx || iz >= nz) continue;
+          for (const Vec3& y : cells[index(ix, iy, iz)])
+            if ((x - y).squaredNorm() < 4 * kRadius * kRadius) free = false;
+        }
+    if (!free) continue;
+    cells[index(cx, cy, cz)].push_back(x);
+    ++placed;
+  }
+  if (placed < count) throw CoreError("core.bench.501", "could not place " + std::to_string(count) + " spheres");
+  // add in spatial (cell) order: neighbours in space are neighbours in memory
+  for (const auto& c : cells)
+    for (const Vec3& x : c) scene.add_sphere(x, kRadius, m, {0, 0, -0.5});
+  return scene;
+}
+
+std::string cache_name(const DenseBedOptions& o) {
+  std::ostringstream s;
+  s << o.cache_dir << "/dense_bed_" << o.spheres << "_" << o.pour_time_s << "s_v1.txt";
+  return s.str();
+}
+
+}  // namespace
+
+std::string DenseBedResult::json() const {
+  std::ostringstream s;
+  s.precision(6);
+  s << "{\"benchmark\": \"dense-bed\", \"spheres\": " << spheres << ", \"threads\": " << threads
+    << ", \"steps\": " << steps << ", \"wall_seconds\": " << wall_seconds
+    << ", \"particle_steps_per_s\": " << particle_steps_per_s << ", \"contacts_per_sphere\": " << contacts_per_sphere
+    << ", \"bytes_per_sphere\": " << bytes_per_sphere << ", \"neighbour_rebuilds\": " << neighbour_rebuilds
+    << ", \"bed_from_cache\": " << (bed_from_cache ? "true" : "false") << ", \"cache_file\": \"" << cache_file << "\"}";
+  return s.str();
+}
+
+std::string DenseBedResult::brief_report() const {
+  std::ostringstream s;
+  s << "dense bed: " << spheres << " spheres, " << threads << " thread(s), " << steps << " steps in " << wall_seconds
+    << " s = " << particle_steps_per_s << " particle-steps/s; " << contacts_per_sphere << " contacts/sphere, "
+    << bytes_per_sphere << " bytes/sphere, " << neighbour_rebuilds << " rebuilds"
+    << (bed_from_cache ? " (bed from cache " : " (bed poured now, ") << cache_file << ")";
+  return s.str();
+}
+
+DenseBedResult run_dense_bed(const DenseBedOptions& o) {
+  DenseBedResult r;
+  r.cache_file = cache_name(o);
+  std::vector<std::array<double, 9>> bed;
+  if (std::ifstream in(r.cache_file); in) {
+    std::array<double, 9> row;
+    while (in >> row[0] >> row[1] >> row[2] >> row[3] >> row[4] >> row[5] >> row[6] >> row[7] >> row[8]) bed.push_back(row);
+    r.bed_from_cache = static_cast<int>(bed.size()) == o.spheres;
+    if (!r.bed_from_cache) bed.clear();
+  }
+  if (!r.bed_from_cache) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Simulation pour(poured_scene(o.spheres), {.time_step_s = o.pour_time_step_s, .rolling_model = "cdt", .threads = o.threads});
+    const long steps = static_cast<long>(o.pour_time_s / o.pour_time_step_s);
+    for (long k = 0; k < steps; k += 5000) {
+      pour.run_steps(std::min(5000L, steps - k));
+      if (o.verbose)
+        std::fprintf(stderr, "pour: t = %.3f s, kinetic %.3g J, %d contacts\n", pour.time(), pour.energies().kinetic,
+                     pour.contact_count());
+    }
+    r.pour_wall_seconds = seconds_since(t0);
+    for (int i = 0; i < pour.sphere_count(); ++i) {
+      const Vec3 x = pour.position(i), v = pour.velocity(i), w = pour.angular_velocity(i);
+      bed.push_back({x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z()});
+    }
+    std::filesystem::create_directories(o.cache_dir);
+    std::ofstream out(r.cache_file);
+    out.precision(17);
+    for (const auto& row : bed) {
+      for (double v : row) out << v << ' ';
+      out << '\n';
+    }
+  }
+  Scene scene;
+  const MaterialId m = add_grain(scene);
+  add_box(scene, m);
+  for (const auto& row : bed) scene.add_sphere({row[0], row[1], row[2]}, kRadius, m, {row[3], row[4], row[5]}, {row[6], row[7], row[8]});
+  Simulation sim(std::move(scene), {.time_step_s = 2e-6, .rolling_model = "cdt", .skin_m = 0.5e-3, .threads = o.threads});
+  sim.run_steps(200);  // warm-up (history builds, caches fill)
+  const int rebuilds0 = sim.summary().neighbour_rebuilds;
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run_steps(o.timed_steps);
+  r.wall_seconds = seconds_since(t0);
+  r.spheres = sim.sphere_count();
+  r.threads = o.threads;
+  r.steps = o.timed_steps;
+  r.particle_steps_per_s = r.spheres * static_cast<double>(r.steps) / r.wall_seconds;
+  r.contacts_per_sphere = static_cast<double>(sim.contact_count()) / r.spheres;
+  r.bytes_per_sphere = sim.bytes_per_sphere();
+  r.neighbour_rebuilds = sim.summary().neighbour_rebuilds - rebuilds0;
+  return r;
+}
+
+}  // namespace ricecal::core::bench

@@ -1,0 +1,43 @@
+#pragma once
+// Stack (repose) angle tests (Section 2.7). Implemented: grain-grain, the
+// 30 mm acrylic tube on a flat floor, filled (packed fill: a jittered
+// lattice settled under gravity), then lifted at the lift speed; the grains
+// run out and form a heap. The angle is the slope of a least-squares line
+// through the heap's surface profile (the highest sphere top in radial bins),
+// like the article's contour fit of the binarised image (Figure 9).
+// Not implemented: the box tests (stalk-stalk, grain-stalk) and the factory fill.
+#include "material_set.hpp"
+#include "plant_options.hpp"
+#include "test_options.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ricecal::sims {
+
+struct SurfacePoint {
+  double r_m = 0;  // distance from the tube axis
+  double z_m = 0;  // highest particle surface in the bin
+};
+
+// Least-squares line z = a + b r through the profile points on the heap's
+// flank: heights between layer + 10 % and layer + 90 % of (highest - layer),
+// `layer` = one particle thickness (the bed the heap stands on). The angle is
+// atan(-b) in degrees; 0 for a bed at most 1.5 layers high. Pure function.
+double repose_angle_deg(const std::vector<SurfacePoint>& profile, double layer_m);
+
+struct StackResult {
+  double repose_angle_deg = 0;
+  std::vector<SurfacePoint> profile;
+  int particles = 0;
+  long steps = 0;
+  double time_step_s = 0;
+  std::vector<std::string> warnings;
+  nlohmann::json responses() const;
+};
+
+StackResult run_stack(const StackOptions& options, const PlantOptions& plant, const MaterialSet& materials, const RunOptions& run);
+
+}  // namespace ricecal::sims

@@ -1,0 +1,139 @@
+#include "threshing_test.hpp"
+
+#include "detail/run_setup.hpp"
+#include "plant_geometry.hpp"
+#include "plant_scene.hpp"
+
+#include <core/hinged_body.hpp>
+#include <core/output.hpp>
+#include <core/simulation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+namespace ricecal::sims {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kG = 9.81;
+
+int find(std::vector<int>& parent, int a) {
+  while (parent[a] != a) a = parent[a] = parent[parent[a]];
+  return a;
+}
+}  // namespace
+
+int detached_grains(int bodies, const std::vector<int>& grains, const std::vector<int>& roots, const std::vector<std::pair<int, int>>& links) {
+  std::vector<int> parent(bodies);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (auto [a, b] : links) parent[find(parent, a)] = find(parent, b);
+  std::vector<char> rooted(bodies, 0);
+  for (int r : roots) rooted[find(parent, r)] = 1;
+  int n = 0;
+  for (int g : grains) n += rooted[find(parent, g)] ? 0 : 1;
+  return n;
+}
+
+nlohmann::json ThreshingResult::responses() const {
+  return {{"threshing_rate_pct", threshing_rate_pct}, {"threshed", threshed}, {"grains", grains}, {"impact_speed_m_s", impact_speed_m_s},
+          {"pendulum_angle_start_deg", pendulum_angle_start_deg}, {"pendulum_angle_end_deg", pendulum_angle_end_deg}, {"bonds_broken", bonds_broken}, {"steps", steps}, {"time_step_s", time_step_s},
+          {"physical_stable_step_s", physical_stable_step_s}};
+}
+
+ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& plant, const BondTable& bonds, const MaterialSet& materials,
+                              const RunOptions& run, int held_rings) {
+  throw_if_any(o.validate());
+  throw_if_any(run.validate());
+  throw_if_any(bonds.validate());
+  if (run.density_scale != 1)
+    throw SimsError("sims.settings.250", "/run/density_scale", "density scaling changes an impact's dynamics; use 1 for threshing");
+  if (run.damping != "none")
+    throw SimsError("sims.settings.251", "/run/damping", "local damping must be off for the impact test; use \"none\"");
+  const PlantGeometry one = build_plant(plant);
+  // Plants side by side along the hinge axis (x), each shifted by a seeded jitter.
+  std::mt19937_64 rng(static_cast<std::uint64_t>(run.seed));
+  std::uniform_real_distribution<double> jitter(-o.placement_jitter_m, o.placement_jitter_m);
+  PlantGeometry g;
+  std::vector<int> roots, first_body;
+  for (int k = 0; k < o.plants; ++k) {
+    const double x = (k - 0.5 * (o.plants - 1)) * o.plant_spacing_m;
+    first_body.push_back(static_cast<int>(g.bodies.size()));
+    g.append(one, Eigen::Vector3d(x + jitter(rng), jitter(rng), 0));
+  }
+  // Held: the lowest `held_rings` rings of each plant's tertiary stalk.
+  std::vector<char> held(g.bodies.size(), 0);
+  for (int k = 0; k < o.plants; ++k)
+    for (int b = first_body[k]; b < static_cast<int>(g.bodies.size()) && (k + 1 == o.plants || b < first_body[k + 1]); ++b)
+      if (g.bodies[b].part == Part::tertiary_stalk && g.bodies[b].index_in_part < held_rings) held[b] = 1, roots.push_back(b);
+
+  core::Scene scene;
+  const SceneMaterials mats = add_materials(scene, materials, 1.0);
+  const PlacedGeometry placed = add_geometry(scene, g, bonds, mats, [&](int b) -> std::optional<Eigen::Vector3d> {
+    if (held[b]) return Eigen::Vector3d::Zero();
+    return std::nullopt;
+  });
+
+  // Strike height: middle of the spike unless given.
+  double spike_lo = 1e300, spike_hi = -1e300, reach = 0;
+  for (const auto& s : g.spheres) {
+    const Part p = g.bodies[s.body].part;
+    if (p == Part::rachis || p == Part::primary_branch || p == Part::grain || p == Part::grain_stalk) {
+      spike_lo = std::min(spike_lo, s.centre.z());
+      spike_hi = std::max(spike_hi, s.centre.z());
+      reach = std::max(reach, -s.centre.y() + s.radius_m);  // extent toward the pendulum (-y)
+    }
+  }
+  const double z_strike = o.strike_height_m > 0 ? o.strike_height_m : 0.5 * (spike_lo + spike_hi);
+  const double L = o.arm_length_m, rh = o.head_radius_m;
+  const double head_len = o.plants * o.plant_spacing_m + 0.06;
+  core::HingedBody h;
+  h.name = "pendulum";
+  h.hinge_point = core::Vec3(0, 0, z_strike + L);
+  h.axis = core::Vec3::UnitX();
+  h.mass_kg = o.pendulum_mass_kg;
+  h.centre_of_mass = core::Vec3(0, 0, z_strike);
+  h.material = mats.steel;
+  h.shapes = {core::Cylinder{core::Vec3(-0.5 * head_len, 0, z_strike), core::Vec3::UnitX(), head_len, rh, false}};
+  // Start just before contact (0.1 mm gap) with the swing's angular velocity.
+  const double y_contact = -(reach + rh + 1e-4);
+  const double theta_c = std::asin(std::clamp(y_contact / L, -1.0, 1.0));  // negative: on the -y side
+  const double theta0 = o.release_angle_deg * kPi / 180;
+  ThreshingResult r;
+  if (std::abs(theta_c) >= theta0) {
+    r.warnings.push_back("the pendulum released at " + std::to_string(o.release_angle_deg) + " deg does not reach the spike");
+  }
+  const double omega = std::sqrt(std::max(0.0, 2 * kG * (std::cos(theta_c) - std::cos(theta0)) / L));
+  h.initial_angle_rad = theta_c;
+  h.initial_angular_velocity_rad_s = omega;
+  scene.add_hinged_body(h);
+  r.impact_speed_m_s = omega * L;
+  r.pendulum_angle_start_deg = theta_c * 180 / kPi;
+
+  core::Simulation sim(std::move(scene), detail::core_options(run));
+  r.time_step_s = sim.time_step();
+  r.physical_stable_step_s = detail::physical_stable_step(sim, 1.0);
+  detail::check_article_step(r.warnings, o.article_time_step_s, sim, 1.0);
+  const long total = static_cast<long>(std::ceil(o.duration_s / sim.time_step()));
+  detail::check_budget(sim, total, run, "shorten threshing.duration_s (the strike itself lasts milliseconds), use 1 plant, or shorten the stalks (plant.*_stalk.rings and length_m)");
+  const int frames = run.vtk_frames;
+  int frame = 0;
+  while (sim.step_count() < total) {
+    const long chunk = frames > 0 ? std::max(1L, total / frames) : total;
+    sim.run_steps(std::min(chunk, total - sim.step_count()));
+    if (frames > 0 && !run.vtk_prefix.empty()) core::write_vtk(sim, run.vtk_prefix, frame++);
+  }
+  std::vector<std::pair<int, int>> links;
+  for (std::size_t b = 0; b < g.bonds.size(); ++b)
+    if (sim.bond(placed.bond[b]).intact) links.emplace_back(g.spheres[g.bonds[b].i].body, g.spheres[g.bonds[b].j].body);
+  const std::vector<int> grains = g.bodies_of(Part::grain);
+  r.grains = static_cast<int>(grains.size());
+  r.threshed = detached_grains(static_cast<int>(g.bodies.size()), grains, roots, links);
+  r.threshing_rate_pct = r.grains > 0 ? 100.0 * r.threshed / r.grains : 0;
+  r.pendulum_angle_end_deg = sim.hinged_angle(0) * 180 / kPi;
+  r.bonds_broken = sim.bond_count() - sim.intact_bond_count();
+  r.steps = sim.step_count();
+  return r;
+}
+
+}  // namespace ricecal::sims
