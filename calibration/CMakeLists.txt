@@ -16,6 +16,7 @@ add_library(ricecal_calibration
   analysis/text_report.cpp
   audit/audit.cpp
   audit/audit_equations.cpp
+  audit/audit_json.cpp
   audit/audit_tables.cpp
   audit/coding_search.cpp
   audit/comparison.cpp

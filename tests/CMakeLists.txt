@@ -62,6 +62,10 @@ ricecal_expect(NAME "cli: design bbd with 2 factors exits 2" EXIT 2 MATCH "doe.d
 ricecal_expect(NAME "cli: reproduce studies/paper prints verdicts and the audit" EXIT 0
                MATCH "Table 5, y1.*DISAGREES.*scale_factor.*k = 25 = 5\\^2.*target 38.71 differs from the measured mean 39.71 .*label.*x1x4.*x1\\*x5.*reproduce studies/paper: 8 files"
                ARGS reproduce studies/paper)
+ricecal_expect(NAME "cli: reproduce --strict exits 1 while a disagreement stays unexplained" EXIT 1
+               MATCH "3 unexplained" ARGS reproduce studies/paper --strict --brief)
+ricecal_expect(NAME "cli: reproduce --json writes the audit" EXIT 0 MATCH "8 files"
+               ARGS reproduce studies/paper --brief --json ${CMAKE_CURRENT_BINARY_DIR}/paper_audit.json)
 ricecal_expect(NAME "cli: reproduce of a folder without analyze-files exits 2" EXIT 2 MATCH "no \\*.json" ARGS reproduce tests/golden/..)
 ricecal_expect(NAME "cli: check of a result against itself exits 0" EXIT 0 MATCH "no value moved"
                ARGS check tests/golden/07_pb_threshing.golden.json --against tests/golden/07_pb_threshing.golden.json)

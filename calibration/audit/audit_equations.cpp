@@ -210,6 +210,7 @@ void Auditor::levels(BlockComparison& b) {
     const auto& c = b.cells[i];
     if (c.agrees || !c.computed) continue;
     const std::size_t f = file_.factor_index(c.row);
+    if (f >= file_.factors.size()) continue;  // not a level row (e.g. a target block)
     for (const auto& [response, coding] : found_coding_) {
       const double lv[3] = {coding[f].low(), coding[f].centre, coding[f].high()};
       for (double v : lv)

@@ -17,7 +17,7 @@ using namespace ricecal::calibration;
 
 namespace {
 
-enum class Plant { none, scale, swap, coding, power_of_ten, sign, target };
+enum class Plant { none, scale, swap, coding, power_of_ten, sign, target, digit };
 
 std::string base_json() {
   // 3-factor Box–Behnken with 5 centre points; y from a known quadratic plus a fixed
@@ -95,7 +95,19 @@ AnalyzeFile planted(Plant plant, std::vector<LevelSource>& levels) {
     const std::string name = term_name(actual.terms[i], f.factors);
     if (plant == Plant::power_of_ten && name == "x2") v *= 1000.0;
     if (plant == Plant::sign && name == "x1*x2") v = -v;
-    eq.entries.push_back({name, printed(v, 6), ""});
+    PrintedValue pv = printed(v, 6);
+    if (plant == Plant::digit && name == "x3") {
+      // Change the third significant digit of the printed text (a transcription slip).
+      std::string t = pv.text;
+      int seen = 0;
+      for (char& ch : t)
+        if (ch >= '0' && ch <= '9' && (seen > 0 || ch != '0') && ++seen == 3) {
+          ch = static_cast<char>('0' + (ch - '0' + 3) % 10);
+          break;
+        }
+      pv = *parse_printed(t);
+    }
+    eq.entries.push_back({name, pv, ""});
   }
   f.printed.push_back(eq);
 
@@ -161,4 +173,8 @@ TEST_CASE("The audit finds a sign slip in one coefficient", "[calibration][audit
 
 TEST_CASE("The audit finds a target that differs from its measurement", "[calibration][audit]") {
   CHECK(kinds(Plant::target) == std::multiset<std::string>{"target"});
+}
+
+TEST_CASE("The audit finds a single changed digit in one coefficient", "[calibration][audit]") {
+  CHECK(kinds(Plant::digit) == std::multiset<std::string>{"digit"});
 }

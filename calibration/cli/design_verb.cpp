@@ -49,7 +49,6 @@ void add_design_verb(CLI::App& app, int& exit_code) {
     std::vector<std::string> factors;
     std::size_t runs = 12;
     std::size_t centre = 0;
-    bool centre_given = false;
     std::vector<std::string> generators;
     std::string alpha = "rotatable";
     long long seed = -1;
@@ -66,7 +65,9 @@ void add_design_verb(CLI::App& app, int& exit_code) {
                                  "centre points (default: bbd 5, ccd 6, others 0)");
   sub->add_option("-g,--generator", args->generators, "fractional factorial generator, e.g. D=ABC (once per added factor)");
   sub->add_option("--alpha", args->alpha, "ccd axial distance: face, rotatable, orthogonal, or a number (default rotatable)");
-  sub->add_option("--seed", args->seed, "randomise the run order with this seed (default: standard order)");
+  sub->add_option("--seed", args->seed, "randomise the run order with this seed >= 0 (default: standard order)")
+      ->check(CLI::Validator([](std::string& v) { return !v.empty() && v[0] == '-' ? std::string("the seed must be >= 0") : std::string(); },
+                             "SEED >= 0"));
   sub->add_option("--format", args->format, "csv or json (default csv)")->check(CLI::IsMember({"csv", "json"}));
   sub->add_option("--units", args->units, "coded or actual (default actual)")->check(CLI::IsMember({"coded", "actual"}));
   sub->add_option("-o,--output", args->output, "write to this file (atomically) instead of stdout");

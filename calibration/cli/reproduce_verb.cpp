@@ -9,7 +9,9 @@
 
 #include "calibration/analysis/analysis.hpp"
 #include "calibration/analysis/text_report.hpp"
+#include "calibration/analysis/atomic_write.hpp"
 #include "calibration/audit/audit.hpp"
+#include "calibration/audit/audit_json.hpp"
 #include "calibration/error.hpp"
 #include "verb.hpp"
 
@@ -23,10 +25,12 @@ void add_reproduce_verb(CLI::App& app, int& exit_code) {
     bool strict = false;
     bool analyses = false;
     bool brief = false;
+    std::string json;
   };
   auto args = std::make_shared<Args>();
   sub->add_option("DIR", args->dir, "folder of analyze-files (*.json), e.g. studies/paper")->required();
   sub->add_flag("--strict", args->strict, "exit 1 when a disagreement stays unexplained");
+  sub->add_option("--json", args->json, "also write the audit as JSON (ricecal-reproduce/1) to this file (atomically)");
   sub->add_flag("--brief", args->brief, "list only the printed values that disagree (with the block counts)");
   sub->add_flag("--analyses", args->analyses, "also print each file's full analysis (ANOVA pages, equations, optimum)");
   sub->callback([args, &exit_code] {
@@ -51,12 +55,14 @@ void add_reproduce_verb(CLI::App& app, int& exit_code) {
       levels.insert(levels.end(), l.begin(), l.end());
     }
     std::size_t agree = 0, disagree = 0, unexplained = 0;
+    nlohmann::ordered_json json_files = nlohmann::ordered_json::array();
     std::vector<std::string> summary;
     for (const auto& f : files) {
       const auto analysis = calibration::analyze(f);
       if (args->analyses) std::cout << calibration::text_report(f, analysis) << "\n";
       const auto audit = calibration::audit_file(f, analysis, levels);
       std::cout << calibration::audit_text(audit, args->brief) << "\n";
+      if (!args->json.empty()) json_files.push_back(calibration::audit_json(audit));
       agree += audit.agreeing();
       disagree += audit.disagreeing();
       for (const auto& b : audit.blocks)
@@ -72,6 +78,12 @@ void add_reproduce_verb(CLI::App& app, int& exit_code) {
     std::cout << "\n";
     std::cout << "== reproduce " << args->dir << ": " << files.size() << " files, " << agree << " printed values agree, "
               << disagree << " disagree (" << (disagree - unexplained) << " explained, " << unexplained << " unexplained)\n";
+    if (!args->json.empty()) {
+      nlohmann::ordered_json j = {{"format", "ricecal-reproduce/1"}, {"dir", args->dir}, {"files", json_files},
+                                  {"summary", {{"agree", agree}, {"disagree", disagree}, {"explained", disagree - unexplained},
+                                               {"unexplained", unexplained}, {"kinds", kinds}}}};
+      calibration::write_file_atomically(args->json, j.dump(1) + "\n");
+    }
     exit_code = args->strict && unexplained > 0 ? kDifference : kOk;
   });
 }

@@ -161,6 +161,7 @@ void rebuild(State& s) {
 void update_neighbours(State& s, bool force) {
   const auto& sp = s.sp;
   const int n = sp.size();
+  if (n == 0 && !s.pairs.offsets.empty() && !force) return;  // nothing can touch anything
   double max_move2 = 0.0;
   if (!force && !s.rebuild_needed && static_cast<int>(sp.x_at_build.size()) == n) {
 #pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static) reduction(max : max_move2)
