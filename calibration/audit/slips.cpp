@@ -95,6 +95,9 @@ std::optional<Slip> find_slip(const PrintedValue& p, double c) {
       if (s < 2) continue;
       const std::string edit = single_digit_edit(significant_digits(c, s), pd);
       if (edit.empty()) continue;
+      // One digit fewer is only evidence when the extra printed digit is not the last one
+      // (a wrong trailing digit is no more than a rounding difference).
+      if (s == p.significant - 1 && edit.find("at position " + std::to_string(pd.size())) != std::string::npos) continue;
       edits += (edits.empty() ? "" : " or ") + doe::format_number(c, s) + " with " + edit;
     }
     if (!edits.empty()) return Slip{"digit", "printed " + p.text + " is the computed value with one digit slip: " + edits};

@@ -4,6 +4,7 @@
 // the same for any thread count. Then gravity, loads and damping.
 #include <cmath>
 
+#include "parallel.hpp"
 #include "state.hpp"
 
 namespace ricecal::core::detail {
@@ -36,8 +37,7 @@ void apply_body_forces(State& s) {
   const Vec3 g = s.opt.gravity;
   const bool has_bonds = !b.sphere_offsets.empty();
 
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
-  for (int i = 0; i < n; ++i) {
+  for_each_index(s.threads, n, [&](int i) {
     Vec3 f = sp.f_ext[i], t = Vec3::Zero();
     double power = 0.0;
     for (int k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
@@ -73,12 +73,11 @@ void apply_body_forces(State& s) {
     sp.f[i] = f;
     sp.t[i] = t;
     sp.power[i] = power;
-  }
+  });
 
   auto& cl = s.cl;
   std::vector<double> clump_power(cl.size(), 0.0);
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
-  for (int c = 0; c < cl.size(); ++c) {
+  for_each_index(s.threads, cl.size(), [&](int c) {
     Vec3 f = cl.m[c] * g, t = Vec3::Zero();
     for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k) {
       f += sp.f[k];
@@ -91,7 +90,7 @@ void apply_body_forces(State& s) {
     }
     cl.f[c] = f;
     cl.t[c] = t;
-  }
+  });
 
   for (auto& wall : s.walls) wall.force.setZero(), wall.torque.setZero();
   for (int k = 0; k < w.size(); ++k) {

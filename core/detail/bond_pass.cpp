@@ -3,6 +3,7 @@
 // never re-forms; the neighbour lists are rebuilt so its spheres can touch.
 // Moment arms are taken from the sphere centres; for clump spheres the clump
 // reduction (body_forces.cpp) adds the arm to the clump centre.
+#include "parallel.hpp"
 #include "state.hpp"
 
 namespace ricecal::core::detail {
@@ -11,10 +12,9 @@ void compute_bonds(State& s) {
   auto& b = s.bonds;
   const auto& sp = s.sp;
   const int n = b.size();
-  int broke = 0;
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static) reduction(| : broke)
-  for (int k = 0; k < n; ++k) {
-    if (!b.intact[k]) continue;
+  std::vector<unsigned char> broke(n, 0);
+  for_each_index(s.threads, n, [&](int k) {
+    if (!b.intact[k]) return;
     const int i = b.i[k], j = b.j[k];
     const Vec3 d = sp.x[j] - sp.x[i];
     const double dist = d.norm();
@@ -31,14 +31,15 @@ void compute_bonds(State& s) {
       b.force[k].setZero();
       b.torque_i[k].setZero();
       b.torque_j[k].setZero();
-      broke = 1;
-      continue;
+      broke[k] = 1;
+      return;
     }
     b.force[k] = r.force_on_i;
     b.torque_i[k] = (centre - sp.x[i]).cross(r.force_on_i) + r.moment_on_i;
     b.torque_j[k] = (centre - sp.x[j]).cross(-r.force_on_i) - r.moment_on_i;
-  }
-  if (broke) s.rebuild_needed = true;
+  });
+  for (unsigned char x : broke)
+    if (x) s.rebuild_needed = true;
 }
 
 }  // namespace ricecal::core::detail

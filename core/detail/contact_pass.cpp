@@ -7,6 +7,7 @@
 
 #include "../models/rolling_cdt.hpp"
 #include "../models/rolling_epsd.hpp"
+#include "parallel.hpp"
 #include "state.hpp"
 #include "wall_geometry.hpp"
 
@@ -48,8 +49,7 @@ void sphere_pairs(State& s) {
   const int n_spheres = sp.size();
   const int nm = s.materials;
   const double dt = s.dt;
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
-  for (int i = 0; i < n_spheres; ++i) {
+  for_each_index(s.threads, n_spheres, [&](int i) {
     const Vec3 xi = sp.x[i];
     const double ri = sp.r[i];
     for (int k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
@@ -96,7 +96,7 @@ void sphere_pairs(State& s) {
       p.torque_j[k] = -crj * n_x_ft - roll;
       p.power[k] = power;
     }
-  }
+  });
 }
 
 template <RollingKind Rolling>
@@ -106,8 +106,7 @@ void wall_pairs(State& s) {
   const int n_spheres = sp.size();
   const int nm = s.materials;
   const double dt = s.dt;
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
-  for (int i = 0; i < n_spheres; ++i) {
+  for_each_index(s.threads, n_spheres, [&](int i) {
     for (int k = w.offsets[i]; k < w.offsets[i + 1]; ++k) {
       const WallState& wall = s.walls[w.wall_part[k] / 8];
       const int part = w.wall_part[k] % 8;
@@ -154,7 +153,7 @@ void wall_pairs(State& s) {
       w.wall_torque[k] = (cp - ref).cross(-force) - roll;
       w.power[k] = power;
     }
-  }
+  });
 }
 
 template <RollingKind Rolling>

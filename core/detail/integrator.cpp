@@ -7,6 +7,7 @@
 // sub-rotation preserves |L| exactly; the energy error stays bounded, O(dt^2).
 #include <cmath>
 
+#include "parallel.hpp"
 #include "state.hpp"
 
 namespace ricecal::core::detail {
@@ -80,8 +81,7 @@ void integrate_first_half(State& s) {
   const double dt = s.dt, half = 0.5 * dt;
   auto& sp = s.sp;
   const int n = sp.size();
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
-  for (int i = 0; i < n; ++i) {
+  for_each_index(s.threads, n, [&](int i) {
     if (sp.fixed[i]) {
       sp.x[i] += dt * sp.v[i];
       sp.v_end[i] = sp.v[i];
@@ -95,13 +95,12 @@ void integrate_first_half(State& s) {
       sp.v_end[i] = sp.v[i] + dv;
       sp.w_end[i] = sp.w[i] + dw;
     }
-  }
+  });
   auto& cl = s.cl;
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
-  for (int c = 0; c < cl.size(); ++c) {
+  for_each_index(s.threads, cl.size(), [&](int c) {
     if (cl.fixed[c]) {  // its spheres drift by themselves (they are fixed spheres)
       cl.x[c] += dt * cl.v[c];
-      continue;
+      return;
     }
     cl.v[c] += (half / cl.m[c]) * cl.f[c];
     cl.L[c] += half * cl.t[c];
@@ -110,7 +109,7 @@ void integrate_first_half(State& s) {
     rotate_free_rigid_body(cl.q[c], pi, cl.inertia[c], dt);
     cl.L[c] = cl.q[c] * pi;
     update_clump_spheres(s, c, true);
-  }
+  });
   for (auto& h : s.hinged) {
     if (!h.released && s.t + dt >= h.body.release_time_s - 1e-15) {
       h.released = true;
@@ -129,20 +128,18 @@ void integrate_second_half(State& s) {
   const double half = 0.5 * s.dt;
   auto& sp = s.sp;
   const int n = sp.size();
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
-  for (int i = 0; i < n; ++i) {
-    if (sp.fixed[i] || sp.clump[i] >= 0) continue;
+  for_each_index(s.threads, n, [&](int i) {
+    if (sp.fixed[i] || sp.clump[i] >= 0) return;
     sp.v[i] += (half / sp.mass[i]) * sp.f[i];
     sp.w[i] += (half * sp.inv_inertia[i]) * sp.t[i];
-  }
+  });
   auto& cl = s.cl;
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
-  for (int c = 0; c < cl.size(); ++c) {
-    if (cl.fixed[c]) continue;
+  for_each_index(s.threads, cl.size(), [&](int c) {
+    if (cl.fixed[c]) return;
     cl.v[c] += (half / cl.m[c]) * cl.f[c];
     cl.L[c] += half * cl.t[c];
     update_clump_spheres(s, c, false);
-  }
+  });
   for (auto& h : s.hinged)
     if (h.released) h.theta_dot += half * h.alpha;
 }

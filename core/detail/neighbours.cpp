@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "parallel.hpp"
 #include "state.hpp"
 #include "wall_geometry.hpp"
 
@@ -64,20 +65,18 @@ template <typename Candidates>
 void build_lists(const State& s, Candidates&& cand, std::vector<int>& offsets, std::vector<int>& items) {
   const int n = s.sp.size();
   offsets.assign(n + 1, 0);
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(dynamic, 256)
-  for (int i = 0; i < n; ++i) {
+  for_each_index_dynamic(s.threads, n, [&](int i) {
     int c = 0;
     cand(i, [&c](int) { ++c; });
     offsets[i + 1] = c;
-  }
+  });
   for (int i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
   items.resize(offsets[n]);
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(dynamic, 256)
-  for (int i = 0; i < n; ++i) {
+  for_each_index_dynamic(s.threads, n, [&](int i) {
     int k = offsets[i];
     cand(i, [&](int j) { items[k++] = j; });
     std::sort(items.begin() + offsets[i], items.begin() + offsets[i + 1]);
-  }
+  });
 }
 
 // Moves history from (old_off, old_items) to (off, items): both sorted per sphere.
@@ -87,14 +86,13 @@ void carry_history(const State& s, const std::vector<int>& old_off, const std::v
   const int n = s.sp.size();
   hist.assign(items.size(), Vec3::Zero());
   if (old_hist.empty() || old_off.size() != off.size()) return;
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static)
-  for (int i = 0; i < n; ++i) {
+  for_each_index(s.threads, n, [&](int i) {
     int a = old_off[i];
     for (int k = off[i]; k < off[i + 1]; ++k) {
       while (a < old_off[i + 1] && old_items[a] < items[k]) ++a;
       if (a < old_off[i + 1] && old_items[a] == items[k]) hist[k] = old_hist[a];
     }
-  }
+  });
 }
 
 void rebuild(State& s) {
@@ -164,8 +162,12 @@ void update_neighbours(State& s, bool force) {
   if (n == 0 && !s.pairs.offsets.empty() && !force) return;  // nothing can touch anything
   double max_move2 = 0.0;
   if (!force && !s.rebuild_needed && static_cast<int>(sp.x_at_build.size()) == n) {
-#pragma omp parallel for num_threads(s.threads) if (s.threads > 1) schedule(static) reduction(max : max_move2)
-    for (int i = 0; i < n; ++i) max_move2 = std::max(max_move2, (sp.x[i] - sp.x_at_build[i]).squaredNorm());
+    if (s.threads <= 1) {
+      for (int i = 0; i < n; ++i) max_move2 = std::max(max_move2, (sp.x[i] - sp.x_at_build[i]).squaredNorm());
+    } else {
+#pragma omp parallel for num_threads(s.threads) schedule(static) reduction(max : max_move2)
+      for (int i = 0; i < n; ++i) max_move2 = std::max(max_move2, (sp.x[i] - sp.x_at_build[i]).squaredNorm());
+    }
   } else {
     force = true;
   }
