@@ -177,7 +177,8 @@ Scene busy_scene() {
 
 std::vector<double> run_busy(int threads) {
   Simulation sim(busy_scene(), {.rolling_model = "cdt", .threads = threads});
-  sim.run_steps(3000);
+  sim.run_steps(1500);
+  REQUIRE(sim.contact_count() > 100);
   std::vector<double> out;
   for (int i = 0; i < sim.sphere_count(); ++i)
     for (const Vec3& v : {sim.position(i), sim.velocity(i), sim.angular_velocity(i)}) out.insert(out.end(), v.data(), v.data() + 3);

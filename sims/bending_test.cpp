@@ -57,11 +57,16 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   const double pitch = stalk.pitch_m();
   const double x0 = -0.5 * (rings - 1) * pitch;
   // Sample along x, one sphere of each ring on top (reference +z).
-  const PlantGeometry g = build_stalk_segment(stalk, rings, cls, detail::stalk_part(o.stalk), Eigen::Vector3d(x0, 0, 0), Eigen::Vector3d::UnitX(),
-                                              Eigen::Vector3d::UnitZ());
+  const int m = o.rings_per_body;
+  const PlantGeometry g =
+      m == 1 ? build_stalk_segment(stalk, rings, cls, detail::stalk_part(o.stalk), Eigen::Vector3d(x0, 0, 0), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ())
+             : build_coarse_stalk_segment(stalk, rings, m, cls, detail::stalk_part(o.stalk), Eigen::Vector3d(x0, 0, 0), Eigen::Vector3d::UnitX(),
+                                          Eigen::Vector3d::UnitZ());
+  BondTable used = bonds;
+  used[cls] = coarse_bond(bonds[cls], m);
   core::Scene scene;
   const SceneMaterials mats = add_materials(scene, materials, run.density_scale);
-  const PlacedGeometry placed = add_geometry(scene, g, bonds, mats);
+  const PlacedGeometry placed = add_geometry(scene, g, used, mats);
 
   // Supports touch the lowest sphere surfaces, the probe starts the gap above the highest
   // (rings of an odd sphere count are not symmetric top to bottom).
@@ -99,9 +104,17 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   const int mid = (rings - 1) / 2;
   auto ring_at = [&](double x) { return std::clamp(static_cast<int>(std::lround((x - x0) / pitch)), 0, rings - 1); };
   const int left = ring_at(-0.5 * o.span_m), right = ring_at(0.5 * o.span_m);
+  // Ring k's spheres: body k / m, offset (k % m) n in it.
+  const int nr = stalk.spheres_per_ring;
+  auto ring_sphere = [&](int k, int j) { return placed.sphere[g.bodies[k / m].first_sphere + (k % m) * nr + j]; };
+  auto ring_z = [&](int k) {
+    double z = 0;
+    for (int j = 0; j < nr; ++j) z += sim.position(ring_sphere(k, j)).z();
+    return z / nr;
+  };
   double ring_mass = 0, weight = 0;
   for (int i = 0; i < sim.sphere_count(); ++i) weight += sim.mass(i);
-  for (int s = 0; s < stalk.spheres_per_ring; ++s) ring_mass += sim.mass(placed.sphere[g.bodies[mid].first_sphere + s]);
+  for (int j = 0; j < nr; ++j) ring_mass += sim.mass(ring_sphere(mid, j));
   weight *= 9.81 / run.density_scale;
   const RingBeam beam = ring_beam(stalk, bonds[cls], ring_mass);
   r.beam_stiffness_N_m = three_point_stiffness(beam, o.span_m);
@@ -126,8 +139,8 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
     p.time_s = sim.time();
     p.probe_travel_m = -sim.wall_displacement(probe_id).z();
     p.displacement_m = std::max(0.0, p.probe_travel_m - o.probe_start_gap_m);
-    const double z_mid = sim.clump_position(placed.clump[mid]).z();
-    const double z_sup = 0.5 * (sim.clump_position(placed.clump[left]).z() + sim.clump_position(placed.clump[right]).z());
+    const double z_mid = ring_z(mid);
+    const double z_sup = 0.5 * (ring_z(left) + ring_z(right));
     p.deflection_m = z_sup - z_mid;
     p.force_N = sim.wall_force(probe_id).z();
     p.support_force_N = -(sim.wall_force(supports[0]).z() + sim.wall_force(supports[1]).z());

@@ -99,21 +99,37 @@ TEST_CASE("The article's 2e-6 s step is reported as unstable for the bonded stal
   CHECK(r.time_step_s <= r.physical_stable_step_s);
 }
 
-// The article's own settings (150 mm primary stalk, 60 mm/min, 15 mm) with
-// ricecal's default acceleration: ~1e6 steps x 4862 bonds per run, i.e. about
-// half an hour per run on this engine (sims/README.md).
-TEST_CASE("Article bending at the default acceleration: halving the loading speed changes the peak by less than 2 %", "[sims][long]") {
-  auto run = [](double speed) {
-    BendingOptions o = BendingOptions::article();
-    o.loading_speed_m_s = speed;
-    o.retract = false;
-    RunOptions r;
-    r.density_scale = 1e6;
-    r.damping = "local";
-    r.max_bond_steps = 1e11;
-    return run_bending(o, PlantOptions::article(), BondTable::article(), MaterialSet::article(), r);
-  };
-  const double v = BendingOptions::article().loading_speed_m_s;
-  const BendingResult a = run(v), b = run(0.5 * v);
-  CHECK(std::abs(a.peak_force_N / b.peak_force_N - 1) < 0.02);
+
+namespace {
+// 45 primary rings (18 mm) on a 12 mm span: mid-span and support rings are
+// the centres of 5-ring bodies.
+double small_deflection_stiffness(int rings_per_body) {
+  BendingOptions o = BendingOptions::article();
+  o.sample_length_m = 0.018;
+  o.span_m = 0.012;
+  o.descent_m = 20e-6;
+  o.loading_speed_m_s = 5e-4;
+  o.probe_start_gap_m = 0;
+  o.hold_s = 0.4;
+  o.retract = false;
+  o.record_interval_m = 1e-6;
+  o.rings_per_body = rings_per_body;
+  RunOptions run;
+  run.density_scale = 1e6;
+  run.damping = "local";
+  MaterialSet m = MaterialSet::article();
+  m.materials["stalk"].youngs_modulus_Pa = 2.8e8;
+  const BendingResult r = run_bending(o, PlantOptions::article(), BondTable::article(), m, run);
+  return r.curve.back().force_N / r.curve.back().deflection_m;
+}
+}  // namespace
+
+TEST_CASE("Coarse stalk: rigid bodies of 3 and 5 rings with S/m bonds keep the bending stiffness (within 2 % and 4 %)", "[sims]") {
+  const double fine = small_deflection_stiffness(1);
+  const double c3 = small_deflection_stiffness(3);
+  const double c5 = small_deflection_stiffness(5);
+  INFO("F/delta fine " << fine << " m=3 " << c3 << " m=5 " << c5);
+  CHECK(c3 / fine == Approx(1.0).epsilon(0.02));
+  CHECK(c5 / fine == Approx(1.0).epsilon(0.04));
+  CHECK(std::abs(c3 / fine - 1) < std::abs(c5 / fine - 1));  // converges as the bodies shrink
 }

@@ -210,6 +210,43 @@ PlantGeometry build_stalk_segment(const StalkOptions& s, int rings, BondClass c,
   return g;
 }
 
+PlantGeometry build_coarse_stalk_segment(const StalkOptions& s, int rings, int m, BondClass c, Part part, const Eigen::Vector3d& origin,
+                                         const Eigen::Vector3d& axis0, const Eigen::Vector3d& reference, double phase) {
+  if (m < 1 || rings % m != 0)
+    throw SimsError("sims.settings.123", "rings_per_body", std::to_string(rings) + " rings do not split into bodies of " + std::to_string(m) +
+                                                               "; use a divisor of the ring count");
+  PlantGeometry g;
+  const Vec3 axis = axis0.normalized();
+  const Vec3 e1 = (reference - reference.dot(axis) * axis).normalized();
+  const Vec3 e2 = axis.cross(e1);
+  GeometryShape seg;
+  const std::vector<Vec3> ring = ring_centres(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.5 * s.ring_circle_diameter_m, s.spheres_per_ring, phase);
+  for (int k = 0; k < m; ++k)
+    for (const auto& x : ring) seg.centres.push_back(x + Vec3(0, 0, k * s.pitch_m()));
+  seg.radii_m.assign(seg.centres.size(), 0.5 * s.sphere_diameter_m);
+  g.shapes.push_back(seg);
+  Eigen::Matrix3d rot;
+  rot.col(0) = e1;
+  rot.col(1) = e2;
+  rot.col(2) = axis;
+  const int n = s.spheres_per_ring;
+  int previous = -1;
+  for (int b = 0; b < rings / m; ++b) {
+    const int id = add_shaped_body(g, part, b, -1, 0, origin + (b * m) * s.pitch_m() * axis, rot);
+    if (previous >= 0)
+      for (int j = 0; j < n; ++j) add_bond(g, g.bodies[previous].first_sphere + (m - 1) * n + j, g.bodies[id].first_sphere + j, c);
+    previous = id;
+  }
+  return g;
+}
+
+BondParameters coarse_bond(const BondParameters& fine, int m) {
+  BondParameters b = fine;
+  b.kn_N_m3 /= m;
+  b.ks_N_m3 /= m;
+  return b;
+}
+
 PlantGeometry build_chain(int count, double d, BondClass c, Part part, const Eigen::Vector3d& origin, const Eigen::Vector3d& axis0) {
   PlantGeometry g;
   const Vec3 axis = axis0.normalized();

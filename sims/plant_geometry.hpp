@@ -90,6 +90,19 @@ PlantGeometry build_stalk_segment(const StalkOptions& stalk, int rings, BondClas
                                   const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ(),
                                   const Eigen::Vector3d& reference = Eigen::Vector3d::UnitX(), double phase_rad = 0.0);
 
+// The coarse stalk: the same spheres, but every `rings_per_body` consecutive
+// rings form one rigid body, and only the ring pairs across body boundaries
+// are bonded. With the boundary bonds' stiffnesses divided by rings_per_body
+// (coarse_bond) the axial, bending and shear compliance per length equal the
+// ring-resolved stalk's (m bond layers in series become one of m times the
+// compliance); strengths are unchanged (the layer carries the same forces).
+// Time step grows ~m-fold and the bond count falls m-fold.
+PlantGeometry build_coarse_stalk_segment(const StalkOptions& stalk, int rings, int rings_per_body, BondClass bond_class, Part part,
+                                         const Eigen::Vector3d& origin = Eigen::Vector3d::Zero(),
+                                         const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ(),
+                                         const Eigen::Vector3d& reference = Eigen::Vector3d::UnitX(), double phase_rad = 0.0);
+BondParameters coarse_bond(const BondParameters& fine, int rings_per_body);
+
 // A straight chain of `count` spheres of diameter `d` (rachis, branch,
 // grain stalk samples for the tensile and shear tests).
 PlantGeometry build_chain(int count, double d, BondClass bond_class, Part part, const Eigen::Vector3d& origin = Eigen::Vector3d::Zero(),

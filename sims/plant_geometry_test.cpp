@@ -248,3 +248,18 @@ TEST_CASE("Multi-sphere bodies share shapes: 3 ring shapes and one grain shape p
     CHECK(b.rotation.determinant() == Approx(1.0));
   }
 }
+
+TEST_CASE("A coarse stalk segment keeps the spheres and bonds only the ring pairs across its bodies", "[sims]") {
+  const auto& s = PlantOptions::article().primary_stalk;
+  const PlantGeometry fine = build_stalk_segment(s, 30, BondClass::primary_stalks, Part::primary_stalk);
+  const PlantGeometry coarse = build_coarse_stalk_segment(s, 30, 5, BondClass::primary_stalks, Part::primary_stalk);
+  REQUIRE(coarse.spheres.size() == fine.spheres.size());
+  for (std::size_t i = 0; i < fine.spheres.size(); ++i) CHECK((coarse.spheres[i].centre - fine.spheres[i].centre).norm() < 1e-15);
+  CHECK(coarse.bodies.size() == 6);
+  CHECK(coarse.bonds.size() == 5 * 13);
+  BondParameters b;
+  b.kn_N_m3 = 10, b.ks_N_m3 = 5, b.sigma_c_Pa = 3, b.radius_m = 1;
+  CHECK(coarse_bond(b, 5).kn_N_m3 == 2);
+  CHECK(coarse_bond(b, 5).sigma_c_Pa == 3);
+  CHECK_THROWS_WITH(build_coarse_stalk_segment(s, 30, 7, BondClass::primary_stalks, Part::primary_stalk), Catch::Contains("divisor"));
+}

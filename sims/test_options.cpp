@@ -27,7 +27,7 @@ const std::array<Field<RunOptions>, 12> kRunFields{{
     {"vtk_frames", &RunOptions::vtk_frames, "number of VTK snapshots"},
     {"max_bond_steps", &RunOptions::max_bond_steps, "refuse runs costing more bonds x steps"},
 }};
-const std::array<Field<BendingOptions>, 13> kBendingFields{{
+const std::array<Field<BendingOptions>, 14> kBendingFields{{
     {"stalk", &BendingOptions::stalk, "primary_stalk | secondary_stalk | tertiary_stalk"},
     {"sample_length_m", &BendingOptions::sample_length_m, "sample length (m), a whole number of ring pitches"},
     {"span_m", &BendingOptions::span_m, "distance between the supports (m)"},
@@ -39,6 +39,7 @@ const std::array<Field<BendingOptions>, 13> kBendingFields{{
     {"retract_speed_m_s", &BendingOptions::retract_speed_m_s, "probe retraction speed (m/s)"},
     {"retract", &BendingOptions::retract, "simulate the retraction"},
     {"hold_s", &BendingOptions::hold_s, "hold at full descent before retracting (s)"},
+    {"rings_per_body", &BendingOptions::rings_per_body, "coarse stalk: rings per rigid body (1 = ring-resolved)"},
     {"record_interval_m", &BendingOptions::record_interval_m, "probe travel between curve points (m); 0 = descent/200"},
     {"article_time_step_s", &BendingOptions::article_time_step_s, "the article's time step, checked and reported (s)"},
 }};
@@ -145,6 +146,9 @@ std::vector<Problem> BendingOptions::validate(const PlantOptions& plant, const s
                    num(sample_length_m) + " m is not a whole number of ring pitches (" + num(pitch) + " m) of the " + stalk + "; use " +
                        num(n * pitch) + " m (" + std::to_string(n) + " rings)"});
   if (n < 3) out.push_back({"sims.settings.213", path + "/sample_length_m", "the sample needs at least 3 rings"});
+  if (rings_per_body < 1 || (n > 0 && n % std::max(1, rings_per_body) != 0))
+    out.push_back({"sims.settings.214", path + "/rings_per_body",
+                   std::to_string(rings_per_body) + " does not divide the sample's " + std::to_string(n) + " rings; use a divisor of it"});
   return out;
 }
 

@@ -44,6 +44,7 @@ struct BendingOptions {
   double retract_speed_m_s = 0;    // probe retraction speed
   bool retract = true;             // simulate the retraction (the peak is reached before it)
   double hold_s = 0;               // hold the probe at full descent this long before retracting (relaxation)
+  int rings_per_body = 1;          // coarse stalk: rings per rigid body (bond stiffness / this; see build_coarse_stalk_segment)
   double record_interval_m = 0;    // probe travel between curve points; 0 = descent / 200
   double article_time_step_s = 0;  // the article's step, checked against the stable step and reported
   static BendingOptions article();

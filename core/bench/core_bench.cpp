@@ -1,5 +1,5 @@
 // core_bench: the engine's benchmarks from the command line.
-//   core_bench dense-bed [threads] [cache_dir]
+//   core_bench dense-bed [threads] [cache_dir] [timed_steps]
 //   core_bench bonded-bending [threads]
 // (`ricecal bench dense-bed --threads N [--json]` runs the first one too.)
 #include <cstdio>
@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     DenseBedOptions o;
     o.threads = threads;
     o.cache_dir = argc > 3 ? argv[3] : "bench_cache";
+    if (argc > 4) o.timed_steps = std::atol(argv[4]);
     const auto r = run_dense_bed(o);
     std::printf("%s\n%s\n", r.brief_report().c_str(), r.json().c_str());
     return 0;
