@@ -18,24 +18,26 @@ endif()
 add_library(ricecal_catch_main OBJECT ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp)
 target_link_libraries(ricecal_catch_main PUBLIC Catch2::Catch2)
 
-# ricecal_add_test(NAME <exe> SOURCES <files...> LIBS <libs...> [LABELS <labels...>])
+# ricecal_add_test(NAME <exe> SOURCES <files...> LIBS <libs...>)
 # A test executable whose Catch2 test cases are registered with CTest one by
 # one. Catch tags become CTest labels via the [tag] names; long validations
 # carry the tag [long] and are excluded from the default run (ctest -LE long).
 function(ricecal_add_test)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES} $<TARGET_OBJECTS:ricecal_catch_main>)
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} Catch2::Catch2 ricecal_options)
   # Two discoveries: everything but [long] (the default suite), and the
   # [long] validations under the CTest label "long" (ctest -L long).
+  # One label each: Catch's discovery script flattens a list-valued
+  # property, so "a;b" would not reach CTest as two labels.
   catch_discover_tests(${T_NAME}
     TEST_SPEC "~[long]"
     TEST_PREFIX "${T_NAME}: "
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${T_NAME};${T_LABELS}")
+    PROPERTIES LABELS "${T_NAME}")
   catch_discover_tests(${T_NAME}
     TEST_SPEC "[long]"
     TEST_PREFIX "${T_NAME}: "
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${T_NAME};long;${T_LABELS}")
+    PROPERTIES LABELS long)
 endfunction()

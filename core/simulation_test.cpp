@@ -230,3 +230,16 @@ TEST_CASE("A released pendulum strikes a sphere and angular momentum about the h
   CHECK(sim.velocity(s).x() > 0.0);
   CHECK(after == Approx(before).epsilon(0.01));
 }
+
+TEST_CASE("Long: bit-identical results on 1 and 2 threads over 6000 steps of the busy scene", "[core][long]") {
+  auto run = [](int threads) {
+    Simulation sim(busy_scene(), {.rolling_model = "epsd", .threads = threads});
+    sim.run_steps(6000);
+    std::vector<double> out;
+    for (int i = 0; i < sim.sphere_count(); ++i)
+      for (const Vec3& v : {sim.position(i), sim.velocity(i)}) out.insert(out.end(), v.data(), v.data() + 3);
+    return out;
+  };
+  const auto one = run(1), two = run(2);
+  CHECK(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)) == 0);
+}

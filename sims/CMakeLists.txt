@@ -53,9 +53,8 @@ add_test(NAME "sims cli: a span longer than the sample exits 2 naming the field"
 set_tests_properties("sims cli: a span longer than the sample exits 2 naming the field" PROPERTIES PASS_REGULAR_EXPRESSION "/bending/span_m: 0.16 m exceeds")
 add_test(NAME "sims cli: an unknown test exits 2" COMMAND sh -c "$<TARGET_FILE:ricecal> sim no-such-test; test $? -eq 2")
 
-# Long validations, run by hand (`build/.../sims/sims_long_tests`): not
-# registered with CTest, because ricecal_add_test's "long" label does not reach
-# CTest at present (the LABELS list is flattened in set_tests_properties), so a
-# [long] case would join the default suite. ~40 min per run of this file.
-add_executable(sims_long_tests bending_long_test.cpp $<TARGET_OBJECTS:ricecal_catch_main>)
-target_link_libraries(sims_long_tests PRIVATE ricecal_sims Catch2::Catch2 ricecal_options)
+# Long validations ([long]: CTest label "long", excluded from the default
+# suite; run with `ctest --preset long`). Tens of minutes on a loaded machine.
+ricecal_add_test(NAME sims_long_tests
+  SOURCES bending_long_test.cpp
+  LIBS ricecal_sims)

@@ -1,5 +1,6 @@
 #include "dense_bed.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -136,6 +137,12 @@ DenseBedResult run_dense_bed(const DenseBedOptions& o) {
       out << '\n';
     }
   }
+  // spatial sort (cells of one diameter, z-y-x order): spheres near in space are near in memory
+  auto cell_key = [](const std::array<double, 9>& row) {
+    auto c = [](double x) { return static_cast<long>(std::floor((x + 0.1) / (2 * kRadius))); };
+    return (c(row[2]) * 1000 + c(row[1])) * 1000 + c(row[0]);
+  };
+  std::stable_sort(bed.begin(), bed.end(), [&](const auto& a, const auto& b) { return cell_key(a) < cell_key(b); });
   Scene scene;
   const MaterialId m = add_grain(scene);
   add_box(scene, m);

@@ -19,6 +19,7 @@ HertzMindlinPair mix_hertz_mindlin(const Material& mi, const Material& mj, doubl
   const double ln_e = std::log(pair.restitution);
   p.beta = ln_e / std::sqrt(ln_e * ln_e + std::numbers::pi * std::numbers::pi);
   p.friction = pair.friction;
+  p.damping_ratio_t = 2.0 * std::sqrt(p.g_star / p.e_star);
   return p;
 }
 

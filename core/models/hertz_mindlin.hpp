@@ -26,6 +26,7 @@ struct HertzMindlinPair {
   double m_star = 0.0;    // m* [kg]
   double beta = 0.0;      // from the restitution coefficient, <= 0
   double friction = 0.0;  // mu_s
+  double damping_ratio_t = 0.0;  // gamma_t / gamma_n = sqrt(S_t / S_n) = 2 sqrt(G*/E*) (saves a sqrt per contact)
 };
 
 // Mixes the constants; pass radius_j = mass_j = 0 for a wall.
@@ -48,7 +49,7 @@ struct HertzMindlinForce {
 // used by the dashpots -- a half-step velocity there makes the restitution
 // coefficient first-order in dt (6 % low at e = 0.1 with dt = 0.1 Rayleigh).
 // shear: the tangential spring (history), updated.
-inline HertzMindlinForce hertz_mindlin(const HertzMindlinPair& p, double delta, const Vec3& n, const Vec3& v_rel,
+[[gnu::always_inline]] inline HertzMindlinForce hertz_mindlin(const HertzMindlinPair& p, double delta, const Vec3& n, const Vec3& v_rel,
                                        const Vec3& v_damp, double dt, Vec3& shear) {
   constexpr double kDampingFactor = -1.8257418583505538;  // -2 sqrt(5/6)
   HertzMindlinForce out;
@@ -56,7 +57,7 @@ inline HertzMindlinForce hertz_mindlin(const HertzMindlinPair& p, double delta, 
   const double s_n = 2.0 * p.e_star * sqrt_rd;
   const double s_t = 8.0 * p.g_star * sqrt_rd;
   const double gamma_n = kDampingFactor * p.beta * std::sqrt(s_n * p.m_star);
-  const double gamma_t = kDampingFactor * p.beta * std::sqrt(s_t * p.m_star);
+  const double gamma_t = gamma_n * p.damping_ratio_t;  // = -2 sqrt(5/6) beta sqrt(S_t m*)
 
   const double v_n = v_damp.dot(n);          // > 0: separating
   const Vec3 v_t_damp = v_damp - v_n * n;
