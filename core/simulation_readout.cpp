@@ -45,32 +45,28 @@ std::string RunSummary::brief_report() const {
 }
 
 int Simulation::sphere_count() const { return s_->sp.size(); }
-#define RICECAL_SPHERE(s) check((s) >= 0 && (s) < s_->sp.size(), "sphere", s, s_->sp.size())
-Vec3 Simulation::position(SphereId s) const { RICECAL_SPHERE(s); return s_->sp.x[s]; }
-Vec3 Simulation::velocity(SphereId s) const { RICECAL_SPHERE(s); return s_->sp.v[s]; }
-Vec3 Simulation::angular_velocity(SphereId s) const { RICECAL_SPHERE(s); return s_->sp.w[s]; }
-Vec3 Simulation::force(SphereId s) const { RICECAL_SPHERE(s); return s_->sp.f[s]; }
-Vec3 Simulation::torque(SphereId s) const { RICECAL_SPHERE(s); return s_->sp.t[s]; }
-double Simulation::radius(SphereId s) const { RICECAL_SPHERE(s); return s_->sp.r[s]; }
-double Simulation::mass(SphereId s) const { RICECAL_SPHERE(s); return s_->sp.mass[s]; }
-ClumpId Simulation::clump_of(SphereId s) const { RICECAL_SPHERE(s); return s_->sp.clump[s]; }
-void Simulation::set_external_force(SphereId s, const Vec3& force) { RICECAL_SPHERE(s); s_->sp.f_ext[s] = force; }
-#undef RICECAL_SPHERE
+Vec3 Simulation::position(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.x[s]; }
+Vec3 Simulation::velocity(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.v[s]; }
+Vec3 Simulation::angular_velocity(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.w[s]; }
+Vec3 Simulation::force(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.f[s]; }
+Vec3 Simulation::torque(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.t[s]; }
+double Simulation::radius(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.r[s]; }
+double Simulation::mass(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.mass[s]; }
+ClumpId Simulation::clump_of(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.clump[s]; }
+void Simulation::set_external_force(SphereId s, const Vec3& force) { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); s_->sp.f_ext[s] = force; }
 
 int Simulation::clump_count() const { return s_->cl.size(); }
-#define RICECAL_CLUMP(c) check((c) >= 0 && (c) < s_->cl.size(), "clump", c, s_->cl.size())
-Vec3 Simulation::clump_position(ClumpId c) const { RICECAL_CLUMP(c); return s_->cl.x[c]; }
-Quat Simulation::clump_orientation(ClumpId c) const { RICECAL_CLUMP(c); return s_->cl.q[c]; }
-Vec3 Simulation::clump_velocity(ClumpId c) const { RICECAL_CLUMP(c); return s_->cl.v[c]; }
-Vec3 Simulation::clump_angular_momentum(ClumpId c) const { RICECAL_CLUMP(c); return s_->cl.L[c]; }
-Vec3 Simulation::clump_force(ClumpId c) const { RICECAL_CLUMP(c); return s_->cl.f[c]; }
-Vec3 Simulation::clump_torque(ClumpId c) const { RICECAL_CLUMP(c); return s_->cl.t[c]; }
+Vec3 Simulation::clump_position(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.x[c]; }
+Quat Simulation::clump_orientation(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.q[c]; }
+Vec3 Simulation::clump_velocity(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.v[c]; }
+Vec3 Simulation::clump_angular_momentum(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.L[c]; }
+Vec3 Simulation::clump_force(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.f[c]; }
+Vec3 Simulation::clump_torque(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.t[c]; }
 Vec3 Simulation::clump_angular_velocity(ClumpId c) const {
-  RICECAL_CLUMP(c);
+  check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size());
   const Mat3 rot = s_->cl.q[c].toRotationMatrix();
   return rot * (rot.transpose() * s_->cl.L[c]).cwiseQuotient(s_->cl.inertia[c]);
 }
-#undef RICECAL_CLUMP
 
 int Simulation::bond_count() const { return s_->bonds.size(); }
 BondView Simulation::bond(BondId k) const {
@@ -96,12 +92,11 @@ int Simulation::intact_bond_count() const {
 }
 
 int Simulation::wall_count() const { return static_cast<int>(s_->walls.size()); }
-#define RICECAL_WALL(w) check((w) >= 0 && (w) < wall_count(), "wall", w, wall_count())
-Vec3 Simulation::wall_force(WallId w) const { RICECAL_WALL(w); return s_->walls[w].force; }
-Vec3 Simulation::wall_torque(WallId w) const { RICECAL_WALL(w); return s_->walls[w].torque; }
-Vec3 Simulation::wall_displacement(WallId w) const { RICECAL_WALL(w); return s_->walls[w].displacement; }
+Vec3 Simulation::wall_force(WallId w) const { check(w >= 0 && w < wall_count(), "wall", w, wall_count()); return s_->walls[w].force; }
+Vec3 Simulation::wall_torque(WallId w) const { check(w >= 0 && w < wall_count(), "wall", w, wall_count()); return s_->walls[w].torque; }
+Vec3 Simulation::wall_displacement(WallId w) const { check(w >= 0 && w < wall_count(), "wall", w, wall_count()); return s_->walls[w].displacement; }
 WallShape Simulation::wall_shape(WallId w) const {
-  RICECAL_WALL(w);
+  check(w >= 0 && w < wall_count(), "wall", w, wall_count());
   const auto& wall = s_->walls[w];
   auto place = [&](const Vec3& x0) -> Vec3 { return wall.rot * (x0 - wall.pivot) + wall.pivot + wall.displacement; };
   WallShape shape = wall.shape;
@@ -111,7 +106,7 @@ WallShape Simulation::wall_shape(WallId w) const {
   return shape;
 }
 void Simulation::set_wall_velocity(WallId w, const Vec3& velocity) {
-  RICECAL_WALL(w);
+  check(w >= 0 && w < wall_count(), "wall", w, wall_count());
   auto& wall = s_->walls[w];
   if (wall.owner >= 0) throw CoreError("core.read.151", "wall " + std::to_string(w) + " belongs to a hinged body; its motion is dynamic");
   wall.overridden = true;
@@ -120,14 +115,11 @@ void Simulation::set_wall_velocity(WallId w, const Vec3& velocity) {
   wall.override_v = velocity;
   wall.velocity = velocity;
 }
-#undef RICECAL_WALL
 
 int Simulation::hinged_body_count() const { return static_cast<int>(s_->hinged.size()); }
-#define RICECAL_HINGED(h) check((h) >= 0 && (h) < hinged_body_count(), "hinged body", h, hinged_body_count())
-double Simulation::hinged_angle(HingedBodyId h) const { RICECAL_HINGED(h); return s_->hinged[h].theta; }
-double Simulation::hinged_angular_velocity(HingedBodyId h) const { RICECAL_HINGED(h); return s_->hinged[h].theta_dot; }
-double Simulation::hinged_contact_torque(HingedBodyId h) const { RICECAL_HINGED(h); return s_->hinged[h].contact_torque; }
-#undef RICECAL_HINGED
+double Simulation::hinged_angle(HingedBodyId h) const { check(h >= 0 && h < hinged_body_count(), "hinged body", h, hinged_body_count()); return s_->hinged[h].theta; }
+double Simulation::hinged_angular_velocity(HingedBodyId h) const { check(h >= 0 && h < hinged_body_count(), "hinged body", h, hinged_body_count()); return s_->hinged[h].theta_dot; }
+double Simulation::hinged_contact_torque(HingedBodyId h) const { check(h >= 0 && h < hinged_body_count(), "hinged body", h, hinged_body_count()); return s_->hinged[h].contact_torque; }
 
 Energies Simulation::energies() const {
   const auto& s = *s_;

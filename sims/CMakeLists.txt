@@ -12,6 +12,7 @@ add_library(ricecal_sims
   bending_test.cpp
   bond_classes.cpp
   bond_derivation.cpp
+  coarse_stalk.cpp
   plant_geometry.cpp
   plant_options.cpp
   plant_scene.cpp
@@ -20,6 +21,7 @@ add_library(ricecal_sims
   virtual_tests.cpp
   geometry_vtk.cpp
   material_set.cpp
+  particle_factory.cpp
   test_options.cpp
   threshing_test.cpp
   sims_error.cpp
@@ -33,6 +35,8 @@ ricecal_add_test(NAME sims_tests
   SOURCES
     bending_test_test.cpp
     bond_derivation_test.cpp
+    coarse_stalk_test.cpp
+    particle_factory_test.cpp
     plant_geometry_test.cpp
     plant_scene_test.cpp
     sample_test_test.cpp

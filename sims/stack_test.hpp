@@ -1,11 +1,18 @@
 #pragma once
-// Stack (repose) angle tests (Section 2.7). Implemented: grain-grain, the
-// 30 mm acrylic tube on a flat floor, filled (packed fill: a jittered
-// lattice settled under gravity), then lifted at the lift speed; the grains
-// run out and form a heap. The angle is the slope of a least-squares line
-// through the heap's surface profile (the highest sphere top in radial bins),
-// like the article's contour fit of the binarised image (Figure 9).
-// Not implemented: the box tests (stalk-stalk, grain-stalk) and the factory fill.
+// Stack (repose) angle tests (Section 2.7).
+//  - grain-grain: the 30 mm acrylic tube on a flat floor, filled, then lifted
+//    at the lift speed; the grains run out and form a conical heap.
+//  - stalk-stalk, grain-stalk: the 80 x 30 x 60 mm acrylic box (length x
+//    width x height); its end wall at x = +length/2 is lifted and the pieces
+//    run out along +x. Stalk pieces are the model's stalk (rings of spheres,
+//    plant.<stalk>) cut to segment_length_m, each one rigid body; grains are
+//    the plant's 5-sphere clumps (or single spheres with particle = "sphere").
+// Fill: "packed" (a lattice, settled under gravity before the lift) or
+// "factory" (seeded random non-overlapping insertion above factory_height_m,
+// falling in; particle_factory.hpp). The angle is the slope of a
+// least-squares line through the heap's surface profile (the highest sphere
+// top per bin, over the distance from the tube axis or from the box's back
+// wall), like the article's contour fit of the binarised side view (Figure 9).
 #include "material_set.hpp"
 #include "plant_options.hpp"
 #include "test_options.hpp"
@@ -18,7 +25,7 @@
 namespace ricecal::sims {
 
 struct SurfacePoint {
-  double r_m = 0;  // distance from the tube axis
+  double r_m = 0;  // distance from the tube axis (tube) or the back wall (box)
   double z_m = 0;  // highest particle surface in the bin
 };
 

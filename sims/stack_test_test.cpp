@@ -46,3 +46,95 @@ TEST_CASE("Frictionless spheres leave the tube flat; the repose angle rises with
   CHECK(a1 > a0 + 3.0);
   CHECK(a2 > a1);
 }
+
+namespace {
+// The box of the stalk tests, scaled down: 40 x 20 x 40 mm, 300 single 4 mm
+// spheres (E lowered to 28.7 MPa for a larger step), end wall lifted at 0.1 m/s.
+StackResult box_of_spheres(double mu, double mu_roll) {
+  StackOptions o = StackOptions::article("grain-stalk");
+  o.segments = 0;
+  o.grains = 300;
+  o.particle = "sphere";
+  o.sphere_diameter_m = 0.004;
+  o.box_length_m = 0.04;
+  o.box_width_m = 0.02;
+  o.box_height_m = 0.04;
+  o.lift_start_s = 0.15;
+  o.duration_s = 1.0;
+  MaterialSet m = MaterialSet::article();
+  m.materials["grain"].youngs_modulus_Pa = 2.87e7;
+  for (const char* pair : {"grain-grain", "acrylic-grain"}) {
+    m.contacts[pair].static_friction = mu;
+    m.contacts[pair].rolling_friction = mu_roll;
+  }
+  RunOptions run;
+  run.rolling_model = "epsd";
+  return run_stack(o, PlantOptions::article(), m, run);
+}
+}  // namespace
+
+TEST_CASE("In the box with a lifted end wall, frictionless spheres spread flat and the angle rises with friction", "[sims]") {
+  const StackResult r0 = box_of_spheres(0.0, 0.0), r1 = box_of_spheres(0.3, 0.15), r2 = box_of_spheres(0.6, 0.3);
+  const double a0 = r0.repose_angle_deg, a1 = r1.repose_angle_deg, a2 = r2.repose_angle_deg;
+  INFO("angles " << a0 << " " << a1 << " " << a2);
+  CHECK(r0.particles == 300);
+  CHECK(a0 < 2.0);
+  CHECK(a1 > a0 + 10.0);
+  CHECK(a2 > a1);
+  // The material ran out through the opened end (profile beyond x = box length).
+  CHECK(r1.profile.back().r_m > 0.04);
+}
+
+TEST_CASE("The grain-stalk box test runs with rigid stalk pieces and 5-sphere grains from the factory and gives a finite angle", "[sims]") {
+  // A coarse secondary stalk (rings of 6 spheres of 1 mm on a 2 mm circle)
+  // cut into 6 mm pieces, 12 pieces and 60 grains in a 24 x 16 x 30 mm box.
+  PlantOptions plant = PlantOptions::article();
+  StalkOptions& st = plant.secondary_stalk;
+  st.spheres_per_ring = 6;
+  st.sphere_diameter_m = 0.001;
+  st.ring_circle_diameter_m = 0.002;
+  st.rings = 251;
+  st.length_m = 0.251;
+  StackOptions o = StackOptions::article("grain-stalk");
+  o.segments = 12;
+  o.grains = 60;
+  o.segment_length_m = 0.006;
+  o.box_length_m = 0.024;
+  o.box_width_m = 0.016;
+  o.box_height_m = 0.03;
+  o.lift_start_s = 0.15;
+  o.duration_s = 0.5;
+  o.fill = "factory";
+  o.factory_height_m = 0.005;
+  MaterialSet m = MaterialSet::article();
+  m.materials["grain"].youngs_modulus_Pa = 2.87e7;
+  RunOptions run;
+  run.rolling_model = "epsd";
+  const StackResult r = run_stack(o, plant, m, run);
+  INFO("angle " << r.repose_angle_deg);
+  CHECK(r.particles == 72);
+  CHECK(std::isfinite(r.repose_angle_deg));
+  CHECK(r.repose_angle_deg > 5.0);
+  CHECK(r.repose_angle_deg < 60.0);
+}
+
+namespace {
+std::string stack_error(const nlohmann::json& j, const std::string& kind = "stalk-stalk") {
+  try {
+    const StackOptions o = stack_options_from_json(j, "/stack", StackOptions::article(kind));
+    run_stack(o, PlantOptions::article(), MaterialSet::article(), RunOptions{});
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST_CASE("Bad stack settings are errors naming the JSON path", "[sims]") {
+  CHECK_THAT(stack_error({{"kind", "pile"}}), Catch::Contains("/stack/kind") && Catch::Contains("not a stack test"));
+  CHECK_THAT(stack_error({{"lift_speed_m_s", -0.1}}), Catch::Contains("/stack/lift_speed_m_s"));
+  CHECK_THAT(stack_error({{"box_width_m", 0.01}}), Catch::Contains("/stack/box_width_m") && Catch::Contains("smaller than a particle"));
+  CHECK_THAT(stack_error({{"tube_diameter_m", 0.005}}, "grain-grain"), Catch::Contains("/stack/tube_diameter_m") && Catch::Contains("narrower than a particle"));
+  CHECK_THAT(stack_error({{"fill", "poured"}}), Catch::Contains("/stack/fill"));
+  CHECK_THAT(stack_error({{"grains", 0}, {"segments", 0}}, "grain-stalk"), Catch::Contains("/stack/grains") && Catch::Contains("no particles"));
+}

@@ -5,6 +5,7 @@
 #include "detail/checks.hpp"
 #include "detail/json_fields.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -43,7 +44,7 @@ const std::array<Field<BendingOptions>, 14> kBendingFields{{
     {"record_interval_m", &BendingOptions::record_interval_m, "probe travel between curve points (m); 0 = descent/200"},
     {"article_time_step_s", &BendingOptions::article_time_step_s, "the article's time step, checked and reported (s)"},
 }};
-const std::array<Field<ThreshingOptions>, 10> kThreshingFields{{
+const std::array<Field<ThreshingOptions>, 13> kThreshingFields{{
     {"pendulum_mass_kg", &ThreshingOptions::pendulum_mass_kg, "pendulum mass (kg)"},
     {"arm_length_m", &ThreshingOptions::arm_length_m, "hinge to head centre (m)"},
     {"release_angle_deg", &ThreshingOptions::release_angle_deg, "release angle from the vertical (deg), (0, 90]"},
@@ -54,6 +55,9 @@ const std::array<Field<ThreshingOptions>, 10> kThreshingFields{{
     {"duration_s", &ThreshingOptions::duration_s, "simulated time after release (s)"},
     {"placement_jitter_m", &ThreshingOptions::placement_jitter_m, "seed-driven random shift of each plant (m)"},
     {"article_time_step_s", &ThreshingOptions::article_time_step_s, "the article's time step (s)"},
+    {"rings_per_body", &ThreshingOptions::rings_per_body, "coarse stalk: rings per rigid body (1 = ring-resolved)"},
+    {"stalk_contact_bonded_rings_only", &ThreshingOptions::stalk_contact_bonded_rings_only, "coarse stalk: only the bonded boundary rings touch"},
+    {"grain_stalk_density_scale", &ThreshingOptions::grain_stalk_density_scale, "grain-stalk density x this (acceleration; check at two values)"},
 }};
 const std::array<Field<StackOptions>, 19> kStackFields{{
     {"kind", &StackOptions::kind, "grain-grain | stalk-stalk | grain-stalk"},
@@ -63,15 +67,15 @@ const std::array<Field<StackOptions>, 19> kStackFields{{
     {"box_width_m", &StackOptions::box_width_m, "box: inner width (m)"},
     {"box_height_m", &StackOptions::box_height_m, "box: inner height (m)"},
     {"grains", &StackOptions::grains, "grains to fill in"},
-    {"particle", &StackOptions::particle, "grain-grain: grain | sphere"},
+    {"particle", &StackOptions::particle, "grains are: grain (5-sphere clump) | sphere"},
     {"sphere_diameter_m", &StackOptions::sphere_diameter_m, "particle sphere: diameter (m)"},
     {"segments", &StackOptions::segments, "stalk segments to fill in"},
     {"segment_length_m", &StackOptions::segment_length_m, "stalk segment length (m)"},
     {"stalk", &StackOptions::stalk, "stalk of the segments"},
     {"lift_speed_m_s", &StackOptions::lift_speed_m_s, "lifting speed (m/s)"},
-    {"fill", &StackOptions::fill, "packed | factory"},
+    {"fill", &StackOptions::fill, "packed (lattice) | factory (seeded random insertion above factory_height_m, all at t = 0)"},
     {"factory_height_m", &StackOptions::factory_height_m, "factory release height (m)"},
-    {"factory_rate_per_s", &StackOptions::factory_rate_per_s, "factory rate (particles/s)"},
+    {"factory_rate_per_s", &StackOptions::factory_rate_per_s, "the article's factory rate (particles/s); recorded, not reproduced"},
     {"lift_start_s", &StackOptions::lift_start_s, "lifting starts at (s)"},
     {"duration_s", &StackOptions::duration_s, "total simulated time (s)"},
     {"article_time_step_s", &StackOptions::article_time_step_s, "the article's time step (s)"},
@@ -172,6 +176,9 @@ std::vector<Problem> ThreshingOptions::validate(const std::string& path) const {
   detail::require_positive(out, path + "/duration_s", duration_s);
   detail::require_non_negative(out, path + "/placement_jitter_m", placement_jitter_m);
   check_article_step(out, path + "/article_time_step_s", article_time_step_s);
+  if (rings_per_body < 1) out.push_back({"sims.settings.222", path + "/rings_per_body", std::to_string(rings_per_body) + " must be at least 1 (1 = ring-resolved)"});
+  if (!(grain_stalk_density_scale >= 1) || !std::isfinite(grain_stalk_density_scale))
+    out.push_back({"sims.settings.223", path + "/grain_stalk_density_scale", num(grain_stalk_density_scale) + " must be a finite number >= 1 (1 = physical density)"});
   return out;
 }
 
@@ -196,13 +203,29 @@ std::vector<Problem> StackOptions::validate(const PlantOptions& plant, const std
     detail::require_count(out, path + "/grains", grains, 1, "grain count");
     if (particle != "grain" && particle != "sphere") out.push_back({"sims.settings.235", path + "/particle", "'" + particle + "': use \"grain\" or \"sphere\""});
     detail::require_positive(out, path + "/sphere_diameter_m", sphere_diameter_m);
+    const double size = particle == "sphere" ? sphere_diameter_m : plant.grain.length_m;
+    if (tube_diameter_m > 0 && std::isfinite(size) && size > tube_diameter_m)
+      out.push_back({"sims.settings.236", path + "/tube_diameter_m",
+                     num(tube_diameter_m) + " m is narrower than a particle (" + num(size) + " m); make the tube wider than the particles"});
   } else {
     detail::require_positive(out, path + "/box_length_m", box_length_m);
     detail::require_positive(out, path + "/box_width_m", box_width_m);
     detail::require_positive(out, path + "/box_height_m", box_height_m);
-    detail::require_count(out, path + "/segments", segments, 1, "segment count");
-    detail::require_count(out, path + "/grains", grains, kind == "grain-stalk" ? 1 : 0, "grain count");
+    detail::require_count(out, path + "/segments", segments, kind == "stalk-stalk" ? 1 : 0, "segment count");
+    detail::require_count(out, path + "/grains", grains, 0, "grain count");
+    if (kind == "grain-stalk" && segments == 0 && grains == 0)
+      out.push_back({"sims.settings.237", path + "/grains", "the box holds no particles; set grains or segments above 0"});
+    if (particle != "grain" && particle != "sphere") out.push_back({"sims.settings.235", path + "/particle", "'" + particle + "': use \"grain\" or \"sphere\""});
+    detail::require_positive(out, path + "/sphere_diameter_m", sphere_diameter_m);
     detail::require_positive(out, path + "/segment_length_m", segment_length_m);
+    // The box must hold a particle: its longest extent below the box's smallest dimension.
+    const double smallest = std::min({box_length_m, box_width_m, box_height_m});
+    const char* which = smallest == box_length_m ? "/box_length_m" : smallest == box_width_m ? "/box_width_m" : "/box_height_m";
+    const double grain_size = particle == "sphere" ? sphere_diameter_m : plant.grain.length_m;
+    const double largest = std::max(segments > 0 ? segment_length_m : 0.0, grains > 0 ? grain_size : 0.0);
+    if (smallest > 0 && std::isfinite(largest) && largest > smallest)
+      out.push_back({"sims.settings.238", path + which,
+                     num(smallest) + " m is smaller than a particle (" + num(largest) + " m long); make the box larger than the particles"});
     if (!is_stalk(stalk))
       out.push_back({"sims.settings.231", path + "/stalk", "'" + stalk + "' is not a stalk; use primary_stalk, secondary_stalk or tertiary_stalk"});
     else if (std::isfinite(segment_length_m) && segment_length_m > 0) {

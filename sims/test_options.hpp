@@ -63,6 +63,9 @@ struct ThreshingOptions {
   double duration_s = 0;           // simulated time after release
   double placement_jitter_m = 1e-4;  // seed-driven random shift of each plant (varies the run)
   double article_time_step_s = 0;  // the article's step, checked and reported
+  int rings_per_body = 1;          // coarse stalk: rings per rigid body (1 = ring-resolved; see coarse_stalk.hpp)
+  bool stalk_contact_bonded_rings_only = false;  // coarse stalk: only bonded boundary rings touch (mass of all rings kept)
+  double grain_stalk_density_scale = 1;  // grain-stalk spheres' density x this (checked acceleration; report it beside a run at another scale)
   static ThreshingOptions article();
   std::vector<Problem> validate(const std::string& path = "/threshing") const;
 };
@@ -75,15 +78,15 @@ struct StackOptions {
   double box_width_m = 0;          // box tests: inner width
   double box_height_m = 0;         // box tests: inner height
   int grains = 0;                  // grains to fill in
-  std::string particle = "grain";  // grain-grain: "grain" (5-sphere clumps) or "sphere" (single spheres, for checks)
+  std::string particle = "grain";  // the grains: "grain" (5-sphere clumps) or "sphere" (single spheres, for checks)
   double sphere_diameter_m = 0.004;  // particle = "sphere": diameter
   int segments = 0;                // stalk segments to fill in (box tests)
   double segment_length_m = 0;     // stalk segment length
   std::string stalk;               // stalk of the segments
   double lift_speed_m_s = 0;       // tube or wall lifting speed
-  std::string fill = "packed";     // "packed" (lattice start, settled) or "factory" (poured at a rate)
+  std::string fill = "packed";     // "packed" (lattice start, settled) or "factory" (random insertion above factory_height_m at t = 0)
   double factory_height_m = 0;     // factory fill: release height
-  double factory_rate_per_s = 0;   // factory fill: particles per second
+  double factory_rate_per_s = 0;   // the article's factory rate: recorded, not reproduced (core adds no particles mid-run)
   double lift_start_s = 0;         // the tube or wall starts to lift at this time (fill settles before)
   double duration_s = 0;           // total simulated time
   double article_time_step_s = 0;  // the article's step, checked and reported

@@ -1,5 +1,6 @@
 #include "threshing_test.hpp"
 
+#include "coarse_stalk.hpp"
 #include "detail/run_setup.hpp"
 #include "plant_geometry.hpp"
 #include "plant_scene.hpp"
@@ -7,6 +8,7 @@
 #include <core/hinged_body.hpp>
 #include <core/output.hpp>
 #include <core/simulation.hpp>
+#include <core/time_step.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -38,7 +40,9 @@ int detached_grains(int bodies, const std::vector<int>& grains, const std::vecto
 nlohmann::json ThreshingResult::responses() const {
   return {{"threshing_rate_pct", threshing_rate_pct}, {"threshed", threshed}, {"grains", grains}, {"impact_speed_m_s", impact_speed_m_s},
           {"pendulum_angle_start_deg", pendulum_angle_start_deg}, {"pendulum_angle_end_deg", pendulum_angle_end_deg}, {"bonds_broken", bonds_broken}, {"steps", steps}, {"time_step_s", time_step_s},
-          {"physical_stable_step_s", physical_stable_step_s}};
+          {"physical_stable_step_s", physical_stable_step_s}, {"step_limited_by", step_limited_by}, {"rings_per_body", rings_per_body},
+          {"grain_stalk_density_scale", grain_stalk_density_scale}, {"pendulum_energy_transfer_pct", pendulum_energy_transfer_pct},
+          {"bodies", bodies}, {"spheres_in_scene", spheres_in_scene}, {"bonds", bond_count}};
 }
 
 ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& plant, const BondTable& bonds, const MaterialSet& materials,
@@ -54,22 +58,28 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   // Plants side by side along the hinge axis (x), each shifted by a seeded jitter.
   std::mt19937_64 rng(static_cast<std::uint64_t>(run.seed));
   std::uniform_real_distribution<double> jitter(-o.placement_jitter_m, o.placement_jitter_m);
-  PlantGeometry g;
-  std::vector<int> roots, first_body;
+  PlantGeometry fine;
   for (int k = 0; k < o.plants; ++k) {
     const double x = (k - 0.5 * (o.plants - 1)) * o.plant_spacing_m;
-    first_body.push_back(static_cast<int>(g.bodies.size()));
-    g.append(one, Eigen::Vector3d(x + jitter(rng), jitter(rng), 0));
+    fine.append(one, Eigen::Vector3d(x + jitter(rng), jitter(rng), 0));
   }
-  // Held: the lowest `held_rings` rings of each plant's tertiary stalk.
+  // Coarse stalk (identity for rings_per_body = 1 and all spheres touching):
+  // the held rings form one body of their own, the clamp.
+  CoarseStalkOptions co;
+  co.rings_per_body = o.rings_per_body;
+  co.base_rings = o.rings_per_body > 1 ? held_rings : 0;
+  co.bonded_rings_only = o.stalk_contact_bonded_rings_only;
+  const CoarsePlant coarse = coarsen_stalks(fine, co);
+  const PlantGeometry& g = coarse.geometry;
+  // Held: the bodies holding the lowest `held_rings` rings of each plant's tertiary stalk.
+  std::vector<int> roots;
   std::vector<char> held(g.bodies.size(), 0);
-  for (int k = 0; k < o.plants; ++k)
-    for (int b = first_body[k]; b < static_cast<int>(g.bodies.size()) && (k + 1 == o.plants || b < first_body[k + 1]); ++b)
-      if (g.bodies[b].part == Part::tertiary_stalk && g.bodies[b].index_in_part < held_rings) held[b] = 1, roots.push_back(b);
+  for (int b = 0; b < static_cast<int>(g.bodies.size()); ++b)
+    if (g.bodies[b].part == Part::tertiary_stalk && g.bodies[b].index_in_part < held_rings) held[b] = 1, roots.push_back(b);
 
   core::Scene scene;
-  const SceneMaterials mats = add_materials(scene, materials, 1.0);
-  const PlacedGeometry placed = add_geometry(scene, g, bonds, mats, [&](int b) -> std::optional<Eigen::Vector3d> {
+  const SceneMaterials mats = add_materials(scene, materials, 1.0, o.grain_stalk_density_scale);
+  const PlacedGeometry placed = add_geometry(scene, coarse, bonds, mats, [&](int b) -> std::optional<Eigen::Vector3d> {
     if (held[b]) return Eigen::Vector3d::Zero();
     return std::nullopt;
   });
@@ -110,9 +120,29 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   r.impact_speed_m_s = omega * L;
   r.pendulum_angle_start_deg = theta_c * 180 / kPi;
 
+  r.rings_per_body = o.rings_per_body;
+  r.grain_stalk_density_scale = o.grain_stalk_density_scale;
+  r.bodies = static_cast<int>(g.bodies.size());
+  r.spheres_in_scene = scene.sphere_count();
+  r.bond_count = scene.bond_count();
   core::Simulation sim(std::move(scene), detail::core_options(run));
   r.time_step_s = sim.time_step();
+  r.step_limited_by = sim.time_step_estimate().limited_by;
   r.physical_stable_step_s = detail::physical_stable_step(sim, 1.0);
+  if (o.grain_stalk_density_scale != 1) {
+    // The stable step of the unscaled model: the same scene at the physical grain-stalk density.
+    core::Scene physical;
+    const SceneMaterials pm = add_materials(physical, materials, 1.0, 1.0);
+    add_geometry(physical, coarse, bonds, pm, [&](int b) -> std::optional<Eigen::Vector3d> {
+      if (held[b]) return Eigen::Vector3d::Zero();
+      return std::nullopt;
+    });
+    r.physical_stable_step_s = core::estimate_time_step(physical, detail::core_options(run).max_rayleigh_fraction).stable_s;
+  }
+  if (o.grain_stalk_density_scale != 1)
+    r.warnings.push_back("grain-stalk density x " + std::to_string(o.grain_stalk_density_scale) +
+                         ": an acceleration; compare threshing_rate_pct and pendulum_angular_momentum_loss_pct with a run at another scale");
+
   detail::check_article_step(r.warnings, o.article_time_step_s, sim, 1.0);
   const long total = static_cast<long>(std::ceil(o.duration_s / sim.time_step()));
   detail::check_budget(sim, total, run, "shorten threshing.duration_s (the strike itself lasts milliseconds), use 1 plant, or shorten the stalks (plant.*_stalk.rings and length_m)");
@@ -131,6 +161,10 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   r.threshed = detached_grains(static_cast<int>(g.bodies.size()), grains, roots, links);
   r.threshing_rate_pct = r.grains > 0 ? 100.0 * r.threshed / r.grains : 0;
   r.pendulum_angle_end_deg = sim.hinged_angle(0) * 180 / kPi;
+  // Mechanical energy of the point-mass pendulum, 1/2 m L^2 w^2 + m g L (1 - cos theta): the share it gave to the plant.
+  auto energy = [&](double w, double th) { return 0.5 * o.pendulum_mass_kg * L * L * w * w + o.pendulum_mass_kg * kG * L * (1 - std::cos(th)); };
+  const double e0 = energy(omega, theta_c);
+  r.pendulum_energy_transfer_pct = e0 > 0 ? 100.0 * (e0 - energy(sim.hinged_angular_velocity(0), sim.hinged_angle(0))) / e0 : 0.0;
   r.bonds_broken = sim.bond_count() - sim.intact_bond_count();
   r.steps = sim.step_count();
   return r;

@@ -32,7 +32,15 @@ struct ThreshingResult {
   int bonds_broken = 0;
   long steps = 0;
   double time_step_s = 0;
-  double physical_stable_step_s = 0;
+  double physical_stable_step_s = 0;   // of the model at physical densities
+  std::string step_limited_by;          // what limits the stable step (core's estimate)
+  int rings_per_body = 1;               // coarse stalk setting used
+  double grain_stalk_density_scale = 1;  // acceleration used (1 = none)
+  // Share of the pendulum's mechanical energy (kinetic + potential, point
+  // mass) given to the plant over the run: with threshing_rate_pct the check
+  // of an acceleration (compare runs at two settings).
+  double pendulum_energy_transfer_pct = 0;
+  int bodies = 0, spheres_in_scene = 0, bond_count = 0;
   std::vector<std::string> warnings;
   nlohmann::json responses() const;
 };

@@ -58,3 +58,50 @@ TEST_CASE("Threshing refuses density scaling and local damping", "[sims]") {
   CHECK_THROWS_WITH(run_threshing(ThreshingOptions::article(), short_plant(), BondTable::article(), MaterialSet::article(), run),
                     Catch::Contains("/run/density_scale"));
 }
+
+namespace {
+// The same strike on the coarse stalk: 5 held rings as one body, then bodies of 4 rings.
+ThreshingResult coarse_strike(double grain_strength_Pa, bool bonded_rings_only) {
+  ThreshingOptions o = ThreshingOptions::article();
+  o.plants = 1;
+  o.duration_s = 5e-4;
+  o.rings_per_body = 4;
+  o.stalk_contact_bonded_rings_only = bonded_rings_only;
+  BondTable b = BondTable::article();
+  b[BondClass::grain_stalk].sigma_c_Pa = grain_strength_Pa;
+  b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
+  return run_threshing(o, short_plant(), b, MaterialSet::article(), RunOptions{});
+}
+}  // namespace
+
+TEST_CASE("Threshing on the coarse stalk: 0 % with unbreakable and 100 % with zero-strength grain bonds", "[sims]") {
+  const ThreshingResult keep = coarse_strike(1e300, true);
+  CHECK(keep.grains == 68);
+  CHECK(keep.threshed == 0);
+  CHECK(keep.rings_per_body == 4);
+  CHECK(keep.pendulum_angle_end_deg > keep.pendulum_angle_start_deg);
+  const ThreshingResult loose = coarse_strike(0.0, false);
+  CHECK(loose.threshed == loose.grains);
+  CHECK(loose.threshing_rate_pct == Approx(100.0));
+  // Fewer bodies and bonds than the ring-resolved short plant (8 rings per stalk -> 2 + 2 + 2 bodies).
+  CHECK(keep.bodies < strike(1e300).bodies);
+}
+
+TEST_CASE("Grain-stalk density scaling lifts the step, is reported, and must be at least 1", "[sims]") {
+  ThreshingOptions o = ThreshingOptions::article();
+  o.plants = 1;
+  o.duration_s = 1e-6;
+  const ThreshingResult plain = run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{});
+  o.grain_stalk_density_scale = 25;
+  const ThreshingResult scaled = run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{});
+  // The grain stalk's rotation limits the physical step (I ~ rho): x25 lifts it up to ~5x.
+  CHECK(scaled.time_step_s > 2 * plain.time_step_s);
+  CHECK(scaled.physical_stable_step_s == Approx(plain.physical_stable_step_s).epsilon(1e-9));
+  CHECK(scaled.grain_stalk_density_scale == 25);
+  bool warned = false;
+  for (const auto& w : scaled.warnings) warned = warned || w.find("grain-stalk density") != std::string::npos;
+  CHECK(warned);
+  o.grain_stalk_density_scale = 0.5;
+  CHECK_THROWS_WITH(run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{}),
+                    Catch::Contains("/threshing/grain_stalk_density_scale"));
+}

@@ -1,8 +1,8 @@
 // Worked example: build a small DEM scene in C++ and look at it in ParaView.
 //
 // A bonded beam of 21 spheres rests on two cylinder supports in a box; 300
-// spheres and 40 three-sphere clumps rain onto it; a probe then descends on
-// the beam's middle. Writes VTK frames (spheres, bonds, walls) and a CSV time
+// spheres and 40 three-sphere clumps rain onto it; a probe then descends into the
+// pile on the beam's middle and retracts. Writes VTK frames (spheres, bonds, walls) and a CSV time
 // series into the folder given as argument (default: pour_on_beam_out/).
 //
 //   cmake --build build/core --target core_example_pour_on_beam
@@ -11,6 +11,7 @@
 #include <core/output.hpp>
 #include <core/simulation.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -56,22 +57,29 @@ int main(int argc, char** argv) {
                     .material = steel});
   const WallId probe = scene.add_wall(
       {.name = "probe",
-       .shape = Cylinder{.base = {0, -0.012, 0.05}, .axis = {0, 1, 0}, .length_m = 0.024, .radius_m = 2e-3},
+       .shape = Cylinder{.base = {0, -0.012, 0.062}, .axis = {0, 1, 0}, .length_m = 0.024, .radius_m = 2e-3},
        .material = steel,
-       .motion = {{{0.15, {0, 0, -0.2}}, {0.3, {0, 0, 0.2}}, {0.35, {0, 0, 0}}}}});
+       .motion = {{{0.15, {0, 0, -0.15}}, {0.485, {0, 0, 0.15}}, {0.535, {0, 0, 0}}}}});
 
   // 5. run, writing a frame every 10 ms
   Simulation sim(std::move(scene), {.rolling_model = "cdt"});
   std::printf("%s\ntime step %.3g s\n", sim.time_step_estimate().brief_report().c_str(), sim.time_step());
   TimeSeriesCsv csv(folder + "/pob_series.csv", sim);
-  for (int frame = 0; frame <= 40; ++frame) {
+  double peak = 0.0;  // largest probe force since the last frame
+  for (int frame = 0; frame <= 55; ++frame) {
     write_vtk(sim, folder + "/pob", frame);
     csv.record(sim);
-    std::printf("t = %.3f s  contacts %d  intact bonds %d  probe force %.3g N\n", sim.time(), sim.contact_count(),
-                sim.intact_bond_count(), sim.wall_force(probe).z());
-    sim.run_for(0.01);
+    std::printf("t = %.3f s  contacts %d  intact bonds %d  probe at z %.4f m, peak force %.3g N, beam middle z %.4f m\n",
+                sim.time(), sim.contact_count(), sim.intact_bond_count(),
+                std::get<Cylinder>(sim.wall_shape(probe)).base.z(), peak, sim.position(beam[10]).z());
+    peak = 0.0;
+    const double until = sim.time() + 0.01;
+    while (sim.time() < until) {
+      sim.step();
+      peak = std::max(peak, sim.wall_force(probe).norm());
+    }
   }
-  std::printf("%s\nwrote %s/pob_{spheres,bonds,walls}_0000..0040.vtk and pob_series.csv\n",
+  std::printf("%s\nwrote %s/pob_{spheres,bonds,walls}_0000..0055.vtk and pob_series.csv\n",
               sim.summary().brief_report().c_str(), folder.c_str());
   return 0;
 }
