@@ -31,6 +31,8 @@ add_library(ricecal_core STATIC
 # Include as <core/scene.hpp>, <core/simulation.hpp>, ...
 target_include_directories(ricecal_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ricecal_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ricecal_options)
+# sqrt without the errno branch (IEEE results unchanged; no -ffast-math: sums stay in source order)
+target_compile_options(ricecal_core PRIVATE -fno-math-errno)
 
 # Benchmarks (measure, never assert; in the library so `ricecal bench` can run them): core/bench/README.md
 add_executable(core_bench bench/core_bench.cpp)

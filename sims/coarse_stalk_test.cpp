@@ -36,9 +36,12 @@ TEST_CASE("The coarse-stalk plant keeps every sphere and the bond topology of gr
   CHECK(g.body_count(Part::primary_branch) == fine.body_count(Part::primary_branch));
   CHECK(g.body_count(Part::rachis) == fine.body_count(Part::rachis));
   // Stalk bodies: the 5 held rings, then 32 rings each (the last of each stalk holds the rest).
-  CHECK(g.body_count(Part::tertiary_stalk) == 1 + 19);  // 5 + 18 x 32 + 26
+  CHECK(fine.body_count(Part::tertiary_stalk) == 384);
+  CHECK(fine.body_count(Part::secondary_stalk) == 502);
+  CHECK(fine.body_count(Part::primary_stalk) == 607);
+  CHECK(g.body_count(Part::tertiary_stalk) == 1 + 12);  // 5 + 11 x 32 + 27
   CHECK(g.body_count(Part::secondary_stalk) == 16);     // 15 x 32 + 22
-  CHECK(g.body_count(Part::primary_stalk) == 12);       // 384 = 12 x 32
+  CHECK(g.body_count(Part::primary_stalk) == 19);       // 18 x 32 + 31
   // Every bond outside the stalks' ring-to-ring classes is kept with its class, spheres and full stiffness.
   std::map<std::pair<int, int>, std::pair<BondClass, double>> coarse_bonds;
   for (std::size_t k = 0; k < g.bonds.size(); ++k) coarse_bonds[{g.bonds[k].i, g.bonds[k].j}] = {g.bonds[k].bond_class, c.bond_stiffness_divisor[k]};
@@ -52,16 +55,20 @@ TEST_CASE("The coarse-stalk plant keeps every sphere and the bond topology of gr
     CHECK(it->second.second == 1.0);
     ++kept;
   }
-  CHECK(kept == 68 * 2 + 10 * 63 + 10 + 41 + 18 + 16 + 13);  // grain stalks, branches, branch-rachis, rachis, rachis-stalk, two nodes
+  int expected = 0;
+  for (BondClass k : all_bond_classes())
+    if (!stalk_inner(k)) expected += fine.bond_count(k);
+  CHECK(kept == expected);
+  CHECK(kept > 68 * 2 + 10 * 63 + 41);  // at least the grain stalks, branches and rachis
   // Ring bonds are kept only across bodies; their divisors add up to the ring
   // layers between the end bodies' centres: n - (m_first + m_last) / 2 per stalk.
   std::map<BondClass, double> layers;
   for (std::size_t k = 0; k < g.bonds.size(); ++k)
     if (stalk_inner(g.bonds[k].bond_class)) layers[g.bonds[k].bond_class] += c.bond_stiffness_divisor[k];
   const PlantOptions p = PlantOptions::article();
-  CHECK(layers[BondClass::primary_stalks] / p.primary_stalk.spheres_per_ring == Approx(384 - 32));
+  CHECK(layers[BondClass::primary_stalks] / p.primary_stalk.spheres_per_ring == Approx(607 - 0.5 * (32 + 31)));
   CHECK(layers[BondClass::secondary_stalks] / p.secondary_stalk.spheres_per_ring == Approx(502 - 0.5 * (32 + 22)));
-  CHECK(layers[BondClass::tertiary_stalks] / p.tertiary_stalk.spheres_per_ring == Approx(607 - 0.5 * (5 + 26)));
+  CHECK(layers[BondClass::tertiary_stalks] / p.tertiary_stalk.spheres_per_ring == Approx(384 - 0.5 * (5 + 27)));
 }
 
 TEST_CASE("A coarse stalk of one ring per body is the ring-resolved plant", "[sims]") {

@@ -176,7 +176,9 @@ std::vector<Placement> packed_fill(const std::vector<ParticleShape>& shapes, con
     const Eigen::Vector3d hi = region.cylinder_radius_m > 0 ? Eigen::Vector3d(region.cylinder_radius_m, region.cylinder_radius_m, 0) : region.hi;
     for (double x = lo.x() + 0.5 * c.size.x(); x + 0.5 * c.size.x() <= hi.x() * (1 + 1e-12) + 1e-15; x += c.size.x())
       for (double y = lo.y() + 0.5 * c.size.y(); y + 0.5 * c.size.y() <= hi.y() * (1 + 1e-12) + 1e-15; y += c.size.y())
-        if (region.cylinder_radius_m <= 0 || std::hypot(std::abs(x) + 0.5 * c.size.x(), std::abs(y) + 0.5 * c.size.y()) <= region.cylinder_radius_m)
+        if (region.cylinder_radius_m <= 0 ||
+            (random_orient ? std::hypot(x, y) + s.bounding_radius_m() : std::hypot(std::abs(x) + 0.5 * c.size.x(), std::abs(y) + 0.5 * c.size.y())) <=
+                region.cylinder_radius_m)
           c.sites.emplace_back(x, y);
     if (c.sites.empty() && counts[k] > 0)
       throw SimsError("sims.run.393", path, "not one particle of kind " + std::to_string(k) + " fits the container's floor; make the container larger than a particle");
@@ -196,7 +198,8 @@ std::vector<Placement> packed_fill(const std::vector<ParticleShape>& shapes, con
       Placement p;
       p.shape = k;
       p.orientation = random_orient ? Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()) : c.q;
-      const Eigen::Vector3d jitter = 0.5 * (spacing - 1) / spacing * c.size.cwiseProduct(Eigen::Vector3d(u(rng), u(rng), 0)) * 0.8;
+      // Shift within the spare room of the cell (80 % of it, so neighbours never touch).
+      const Eigen::Vector3d jitter = 0.4 * (spacing - 1) / spacing * c.size.cwiseProduct(Eigen::Vector3d(u(rng), u(rng), 0));
       p.position = Eigen::Vector3d(s.x(), s.y(), z + 0.5 * c.size.z()) + c.offset + jitter;
       out.push_back(p);
       --left[static_cast<std::size_t>(k)];

@@ -10,6 +10,7 @@
 #include <core/simulation.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -35,7 +36,12 @@ double repose_angle_deg(const std::vector<SurfacePoint>& profile, double layer) 
 nlohmann::json StackResult::responses() const {
   nlohmann::json prof = nlohmann::json::array();
   for (const auto& p : profile) prof.push_back({p.r_m, p.z_m});
-  return {{"repose_angle_deg", repose_angle_deg}, {"particles", particles}, {"steps", steps}, {"time_step_s", time_step_s}, {"surface_profile_r_z_m", prof}};
+  const double ps = wall_time_s > 0 ? static_cast<double>(particles) * static_cast<double>(steps) / wall_time_s : 0.0;
+  const double ss = wall_time_s > 0 ? static_cast<double>(spheres) * static_cast<double>(steps) / wall_time_s : 0.0;
+  return {{"repose_angle_deg", repose_angle_deg}, {"particles", particles}, {"spheres", spheres}, {"steps", steps}, {"time_step_s", time_step_s},
+          {"fill_top_m", fill_top_m}, {"surface_profile_r_z_m", prof},
+          // The only fields that vary between identical runs: measured, not computed.
+          {"timing", {{"wall_time_s", wall_time_s}, {"particle_steps_per_s", ps}, {"sphere_steps_per_s", ss}}}};
 }
 
 namespace {
@@ -111,7 +117,7 @@ core::Wall block(const std::string& name, const Eigen::Vector3d& centre, const E
   return w;
 }
 
-constexpr double kFactoryFraction = 0.15;  // solid fraction of the factory region (random insertion of rods jams above ~0.3)
+constexpr double kFactoryFraction = 0.25;  // first guess of the factory column's solid fraction; the column grows where it jams (rods)
 constexpr double kWallThickness = 0.003;   // acrylic wall (the article's tube: 3 mm)
 
 }  // namespace
@@ -152,7 +158,7 @@ StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const Ma
     fo.path = "/stack/fill";
     fo.attempts_per_particle = 500;
     fo.grow_m = 2 * rmax;
-    placed = factory_fill(shapes, counts, region, fo);
+    placed = factory_fill(shapes, counts, region, fo, &region);
   } else {
     placed = packed_fill(shapes, counts, region, seed, tube, tube ? "/stack/tube_diameter_m" : "/stack/box_length_m");
   }
@@ -167,6 +173,7 @@ StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const Ma
   }
   StackResult r;
   r.particles = static_cast<int>(placed.size());
+  r.fill_top_m = o.fill == "factory" ? region.hi.z() : top;
   const double container_h = tube ? o.tube_height_m : o.box_height_m;
   if (o.fill == "packed" && top > container_h)
     r.warnings.push_back("the packed fill reaches " + std::to_string(top) + " m, above the container (" + std::to_string(container_h) +
@@ -206,10 +213,13 @@ StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const Ma
   detail::check_budget(sim, total, run, "use fewer particles or a shorter duration");
   const int frames = run.vtk_frames;
   int frame = 0;
+  const auto t0 = std::chrono::steady_clock::now();
   while (sim.step_count() < total) {
     sim.run_steps(frames > 0 ? std::min(std::max(1L, total / frames), total - sim.step_count()) : total);
     if (frames > 0 && !run.vtk_prefix.empty()) core::write_vtk(sim, run.vtk_prefix, frame++);
   }
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.spheres = sim.sphere_count();
   // Surface profile, as the side-view image: the highest sphere top per bin
   // of one layer's width, over the distance from the tube axis (tube) or from
   // the box's back wall along the run-out direction +x (box).

@@ -38,8 +38,11 @@ double repose_angle_deg(const std::vector<SurfacePoint>& profile, double layer_m
 struct StackResult {
   double repose_angle_deg = 0;
   std::vector<SurfacePoint> profile;
-  int particles = 0;
+  int particles = 0;  // grains + stalk pieces (or spheres)
+  int spheres = 0;    // spheres of all particles
   long steps = 0;
+  double fill_top_m = 0;   // top of the factory column (factory) or of the packed fill
+  double wall_time_s = 0;  // of the time loop (measured; responses()["timing"])
   double time_step_s = 0;
   std::vector<std::string> warnings;
   nlohmann::json responses() const;

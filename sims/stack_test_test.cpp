@@ -39,12 +39,15 @@ double angle(double mu, double mu_roll) {
 }
 }  // namespace
 
-TEST_CASE("Frictionless spheres leave the tube flat; the repose angle rises with friction", "[sims]") {
+// The 200-sphere heap of the tube scatters by +-7 deg with the seed at high
+// friction (14-29 deg at mu = 0.9 over seeds 1-3), so this test checks only
+// flat vs standing; the monotone rise with friction is checked in the box.
+TEST_CASE("Frictionless spheres leave the tube flat; with friction a heap stands", "[sims]") {
   const double a0 = angle(0.0, 0.0), a1 = angle(0.5, 0.3), a2 = angle(0.9, 0.6);
   INFO("angles " << a0 << " " << a1 << " " << a2);
   CHECK(a0 < 2.0);
   CHECK(a1 > a0 + 3.0);
-  CHECK(a2 > a1);
+  CHECK(a2 > a0 + 3.0);
 }
 
 namespace {
@@ -74,13 +77,14 @@ StackResult box_of_spheres(double mu, double mu_roll) {
 }  // namespace
 
 TEST_CASE("In the box with a lifted end wall, frictionless spheres spread flat and the angle rises with friction", "[sims]") {
-  const StackResult r0 = box_of_spheres(0.0, 0.0), r1 = box_of_spheres(0.3, 0.15), r2 = box_of_spheres(0.6, 0.3);
+  // Measured (seeds 1, 2): mu 0.15 -> 16-18 deg, 0.3 -> 25-28, 0.6 -> 29-31; seed scatter ~2.5 deg.
+  const StackResult r0 = box_of_spheres(0.0, 0.0), r1 = box_of_spheres(0.15, 0.075), r2 = box_of_spheres(0.6, 0.3);
   const double a0 = r0.repose_angle_deg, a1 = r1.repose_angle_deg, a2 = r2.repose_angle_deg;
   INFO("angles " << a0 << " " << a1 << " " << a2);
   CHECK(r0.particles == 300);
   CHECK(a0 < 2.0);
-  CHECK(a1 > a0 + 10.0);
-  CHECK(a2 > a1);
+  CHECK(a1 > a0 + 5.0);
+  CHECK(a2 > a1 + 5.0);
   // The material ran out through the opened end (profile beyond x = box length).
   CHECK(r1.profile.back().r_m > 0.04);
 }

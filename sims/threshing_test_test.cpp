@@ -67,6 +67,7 @@ ThreshingResult coarse_strike(double grain_strength_Pa, bool bonded_rings_only) 
   o.duration_s = 5e-4;
   o.rings_per_body = 4;
   o.stalk_contact_bonded_rings_only = bonded_rings_only;
+  o.grain_stalk_density_scale = 25;  // the configuration of the article-scale run (5x fewer steps)
   BondTable b = BondTable::article();
   b[BondClass::grain_stalk].sigma_c_Pa = grain_strength_Pa;
   b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
@@ -83,14 +84,15 @@ TEST_CASE("Threshing on the coarse stalk: 0 % with unbreakable and 100 % with ze
   const ThreshingResult loose = coarse_strike(0.0, false);
   CHECK(loose.threshed == loose.grains);
   CHECK(loose.threshing_rate_pct == Approx(100.0));
-  // Fewer bodies and bonds than the ring-resolved short plant (8 rings per stalk -> 2 + 2 + 2 bodies).
-  CHECK(keep.bodies < strike(1e300).bodies);
+  // 8 rings per stalk -> 2 + 2 + 2 bodies; 42 rachis, 640 branch, 68 grain-stalk spheres and 68 grains unchanged.
+  CHECK(keep.bodies == 6 + 42 + 640 + 68 + 68);
 }
 
 TEST_CASE("Grain-stalk density scaling lifts the step, is reported, and must be at least 1", "[sims]") {
   ThreshingOptions o = ThreshingOptions::article();
   o.plants = 1;
   o.duration_s = 1e-6;
+  o.rings_per_body = 4;  // so that the stalk rings do not limit the step
   const ThreshingResult plain = run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{});
   o.grain_stalk_density_scale = 25;
   const ThreshingResult scaled = run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{});

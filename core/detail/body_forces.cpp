@@ -1,5 +1,6 @@
 // Body forces: the stored per-pair and per-bond results summed per sphere in
-// a fixed order (own pairs, then pairs naming it, then walls, then bonds),
+// a fixed order (user load, own pairs and walls -- summed by the contact pass
+// -- then pairs naming it, then bonds),
 // per clump in sphere order and per wall in entry order -- so the sums are
 // the same for any thread count. Then gravity, loads and damping.
 #include <cmath>
@@ -37,23 +38,14 @@ void apply_body_forces(State& s) {
   const Vec3 g = s.opt.gravity;
   const bool has_bonds = !b.sphere_offsets.empty();
 
+  // continues the sums of the contact pass (user load, own pairs, walls): pairs naming i, then bonds
   for_each_index(s.threads, n, [&](int i) {
-    Vec3 f = sp.f_ext[i], t = Vec3::Zero();
-    double power = 0.0;
-    for (int k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
-      f += p.force[k];
-      t += p.torque_i[k];
-      power += p.power[k];
-    }
+    Vec3 f = sp.f[i], t = sp.t[i];
+    double power = sp.power[i];
     for (int e = p.rev_offsets[i]; e < p.rev_offsets[i + 1]; ++e) {
       const int k = p.rev_entry[e];
       f -= p.force[k];
       t += p.torque_j[k];
-    }
-    for (int k = w.offsets[i]; k < w.offsets[i + 1]; ++k) {
-      f += w.force[k];
-      t += w.torque[k];
-      power += w.power[k];
     }
     if (has_bonds)
       for (int e = b.sphere_offsets[i]; e < b.sphere_offsets[i + 1]; ++e) {

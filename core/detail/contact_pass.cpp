@@ -1,7 +1,8 @@
 // Contacts: geometry -> pair constants -> force law -> stored result, for
-// every candidate sphere pair and sphere-wall pair. Each entry is written by
-// exactly one thread; the sums per sphere happen later in a fixed order
-// (body_forces.cpp). The rolling model is a template parameter, so the pair
+// every candidate sphere pair and sphere-wall pair, in one pass over the
+// spheres. Sphere i's own pairs (i < j) and walls are summed into i at once,
+// in list order; the j side is stored per pair and summed by j later in a
+// fixed order (body_forces.cpp), so no entry is written by two threads. The rolling model is a template parameter, so the pair
 // loop has no virtual calls or per-pair branching on the model.
 #include <cmath>
 
@@ -16,12 +17,6 @@ namespace ricecal::core::detail {
 namespace {
 
 using models::RollingKind;
-
-inline double reduced(double a, double b) {  // a b / (a + b), with 0 meaning infinite
-  if (a <= 0.0) return b;
-  if (b <= 0.0) return a;
-  return a * b / (a + b);
-}
 
 template <RollingKind Rolling>
 inline void rolling_torque(const State& s, double mu_r, double r_star, const models::HertzMindlinForce& hm,
@@ -42,124 +37,134 @@ inline void rolling_torque(const State& s, double mu_r, double r_star, const mod
   }
 }
 
+// The sphere-sphere pairs sphere i owns (i < j, ascending j): force law,
+// sums into (f, t, power) in list order, the j side stored for the reduction.
 template <RollingKind Rolling>
-void sphere_pairs(State& s) {
+inline void own_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
   auto& sp = s.sp;
   auto& p = s.pairs;
-  const int n_spheres = sp.size();
   const int nm = s.materials;
   const double dt = s.dt;
-  for_each_index(s.threads, n_spheres, [&](int i) {
-    const Vec3 xi = sp.x[i];
-    const double ri = sp.r[i];
-    for (int k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
-      const int j = p.partner[k];
-      const Vec3 d = xi - sp.x[j];
-      const double sum = ri + sp.r[j];
-      const double dist2 = d.squaredNorm();
-      if (dist2 >= sum * sum) {
-        if (p.touching[k]) {
-          p.touching[k] = 0;
-          p.shear[k].setZero();
-          if constexpr (Rolling == RollingKind::epsd) p.rolling[k].setZero();
-          p.force[k].setZero();
-          p.torque_i[k].setZero();
-          p.torque_j[k].setZero();
-          p.power[k] = 0.0;
-        }
-        continue;
+  const Vec3 xi = sp.x[i];
+  const double ri = sp.r[i];
+  const int mi = sp.material[i] * nm;
+  for (int k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
+    const int j = p.partner[k];
+    const Vec3 d = xi - sp.x[j];
+    const double rj = sp.r[j];
+    const double sum = ri + rj;
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= sum * sum) {  // beyond contact: squared distances only
+      if (p.touching[k]) {
+        p.touching[k] = 0;
+        p.shear[k].setZero();
+        if constexpr (Rolling == RollingKind::epsd) p.rolling[k].setZero();
+        p.force[k].setZero();
+        p.torque_j[k].setZero();
       }
-      p.touching[k] = 1;
-      const double dist = std::sqrt(dist2);
-      const Vec3 n = d / dist;
-      const double delta = sum - dist;
-      const double rj = sp.r[j];
-      const double cri = ri - 0.5 * delta, crj = rj - 0.5 * delta;
-      const Vec3 v_rel = (sp.v[i] - cri * sp.w[i].cross(n)) - (sp.v[j] + crj * sp.w[j].cross(n));
-      const Vec3 v_end = (sp.v_end[i] - cri * sp.w_end[i].cross(n)) - (sp.v_end[j] + crj * sp.w_end[j].cross(n));
-      models::HertzMindlinPair hm = s.hm_pair[sp.material[i] * nm + sp.material[j]];
-      hm.r_star = ri * rj / sum;
-      hm.m_star = reduced(sp.contact_mass[i], sp.contact_mass[j]);
-      const auto f = models::hertz_mindlin(hm, delta, n, v_rel, v_end, dt, p.shear[k]);
-      const Vec3 n_x_ft = n.cross(f.tangential_force);
-      p.force[k] = f.normal_force + f.tangential_force;
-      double power = f.dissipated_power;
-      Vec3 roll = Vec3::Zero();
-      if constexpr (Rolling != RollingKind::none) {
-        const double mu_r = s.pair_table[sp.material[i] * nm + sp.material[j]].rolling_friction;
-        const double inertia_r = reduced(1.4 * sp.contact_mass[i] * ri * ri, 1.4 * sp.contact_mass[j] * rj * rj);
-        Vec3 dummy;
-        rolling_torque<Rolling>(s, mu_r, hm.r_star, f, n, sp.w[i] - sp.w[j], inertia_r,
-                                Rolling == RollingKind::epsd ? p.rolling[k] : dummy, roll, power);
-      }
-      p.torque_i[k] = -cri * n_x_ft + roll;
-      p.torque_j[k] = -crj * n_x_ft - roll;
-      p.power[k] = power;
+      continue;
     }
-  });
+    p.touching[k] = 1;
+    const double dist = std::sqrt(dist2);
+    const Vec3 n = d * (1.0 / dist);  // one division, not three
+    const double delta = sum - dist;
+    const double cri = ri - 0.5 * delta, crj = rj - 0.5 * delta;
+    const Vec3 v_rel = (sp.v[i] - cri * sp.w[i].cross(n)) - (sp.v[j] + crj * sp.w[j].cross(n));
+    const Vec3 v_end = (sp.v_end[i] - cri * sp.w_end[i].cross(n)) - (sp.v_end[j] + crj * sp.w_end[j].cross(n));
+    models::HertzMindlinPair hm = s.hm_pair[mi + sp.material[j]];
+    hm.r_star = p.r_star[k];
+    hm.m_star = p.m_star[k];
+    const auto c = models::hertz_mindlin(hm, delta, n, v_rel, v_end, dt, p.shear[k]);
+    const Vec3 n_x_ft = n.cross(c.tangential_force);
+    const Vec3 force = c.normal_force + c.tangential_force;
+    double power = c.dissipated_power;
+    Vec3 roll = Vec3::Zero();
+    if constexpr (Rolling != RollingKind::none) {
+      const double mu_r = s.pair_table[mi + sp.material[j]].rolling_friction;
+      const double inertia_r = Rolling == RollingKind::epsd
+                                   ? reduced(1.4 * sp.contact_mass[i] * ri * ri, 1.4 * sp.contact_mass[j] * rj * rj)
+                                   : 0.0;
+      Vec3 dummy;
+      rolling_torque<Rolling>(s, mu_r, hm.r_star, c, n, sp.w[i] - sp.w[j], inertia_r,
+                              Rolling == RollingKind::epsd ? p.rolling[k] : dummy, roll, power);
+    }
+    f_sum += force;
+    t_sum += -cri * n_x_ft + roll;
+    power_sum += power;
+    p.force[k] = force;
+    p.torque_j[k] = -crj * n_x_ft - roll;
+  }
 }
 
+// The wall candidates of sphere i, in entry order; the wall side stored for the wall totals.
 template <RollingKind Rolling>
-void wall_pairs(State& s) {
+inline void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
   auto& sp = s.sp;
   auto& w = s.wc;
-  const int n_spheres = sp.size();
   const int nm = s.materials;
   const double dt = s.dt;
-  for_each_index(s.threads, n_spheres, [&](int i) {
-    for (int k = w.offsets[i]; k < w.offsets[i + 1]; ++k) {
-      const WallState& wall = s.walls[w.wall_part[k] / 8];
-      const int part = w.wall_part[k] % 8;
-      const Vec3 origin = wall.pivot + wall.displacement;
-      const Vec3 x0 = wall.rot.transpose() * (sp.x[i] - origin) + wall.pivot;
-      WallTouch touch;
-      if (!wall_touch(wall.shape, part, x0, sp.r[i], touch)) {
-        if (w.touching[k]) {
-          w.touching[k] = 0;
-          w.shear[k].setZero();
-          if constexpr (Rolling == RollingKind::epsd) w.rolling[k].setZero();
-          w.force[k].setZero();
-          w.torque[k].setZero();
-          w.wall_torque[k].setZero();
-          w.power[k] = 0.0;
-        }
-        continue;
+  for (int k = w.offsets[i]; k < w.offsets[i + 1]; ++k) {
+    const WallState& wall = s.walls[w.wall_part[k] / 8];
+    const int part = w.wall_part[k] % 8;
+    const Vec3 origin = wall.pivot + wall.displacement;
+    const Vec3 x0 = wall.rot.transpose() * (sp.x[i] - origin) + wall.pivot;
+    WallTouch touch;
+    if (!wall_touch(wall.shape, part, x0, sp.r[i], touch)) {
+      if (w.touching[k]) {
+        w.touching[k] = 0;
+        w.shear[k].setZero();
+        if constexpr (Rolling == RollingKind::epsd) w.rolling[k].setZero();
+        w.force[k].setZero();
+        w.wall_torque[k].setZero();
       }
-      w.touching[k] = 1;
-      const double delta = sp.r[i] - touch.distance;
-      const double cr = touch.distance;
-      const Vec3 n = wall.rot * touch.normal;
-      const Vec3 cp = wall.rot * (touch.point - wall.pivot) + origin;
-      const Vec3 v_wall = wall.velocity + wall.omega.cross(cp - origin);
-      const Vec3 v_rel = sp.v[i] - cr * sp.w[i].cross(n) - v_wall;
-      const Vec3 v_end = sp.v_end[i] - cr * sp.w_end[i].cross(n) - v_wall;
-      models::HertzMindlinPair hm = s.hm_pair[sp.material[i] * nm + wall.material];
-      hm.r_star = sp.r[i];
-      hm.m_star = sp.contact_mass[i];
-      const auto f = models::hertz_mindlin(hm, delta, n, v_rel, v_end, dt, w.shear[k]);
-      const Vec3 force = f.normal_force + f.tangential_force;
-      double power = f.dissipated_power;
-      Vec3 roll = Vec3::Zero();
-      if constexpr (Rolling != RollingKind::none) {
-        const double mu_r = s.pair_table[sp.material[i] * nm + wall.material].rolling_friction;
-        Vec3 dummy;
-        rolling_torque<Rolling>(s, mu_r, hm.r_star, f, n, sp.w[i] - wall.omega,
-                                1.4 * sp.contact_mass[i] * sp.r[i] * sp.r[i],
-                                Rolling == RollingKind::epsd ? w.rolling[k] : dummy, roll, power);
-      }
-      const Vec3 ref = wall.rot * (wall.reference - wall.pivot) + origin;
-      w.force[k] = force;
-      w.torque[k] = -cr * n.cross(f.tangential_force) + roll;
-      w.wall_torque[k] = (cp - ref).cross(-force) - roll;
-      w.power[k] = power;
+      continue;
     }
-  });
+    w.touching[k] = 1;
+    const double delta = sp.r[i] - touch.distance;
+    const double cr = touch.distance;
+    const Vec3 n = wall.rot * touch.normal;
+    const Vec3 cp = wall.rot * (touch.point - wall.pivot) + origin;
+    const Vec3 v_wall = wall.velocity + wall.omega.cross(cp - origin);
+    const Vec3 v_rel = sp.v[i] - cr * sp.w[i].cross(n) - v_wall;
+    const Vec3 v_end = sp.v_end[i] - cr * sp.w_end[i].cross(n) - v_wall;
+    models::HertzMindlinPair hm = s.hm_pair[sp.material[i] * nm + wall.material];
+    hm.r_star = sp.r[i];
+    hm.m_star = sp.contact_mass[i];
+    const auto f = models::hertz_mindlin(hm, delta, n, v_rel, v_end, dt, w.shear[k]);
+    const Vec3 force = f.normal_force + f.tangential_force;
+    double power = f.dissipated_power;
+    Vec3 roll = Vec3::Zero();
+    if constexpr (Rolling != RollingKind::none) {
+      const double mu_r = s.pair_table[sp.material[i] * nm + wall.material].rolling_friction;
+      Vec3 dummy;
+      rolling_torque<Rolling>(s, mu_r, hm.r_star, f, n, sp.w[i] - wall.omega,
+                              1.4 * sp.contact_mass[i] * sp.r[i] * sp.r[i],
+                              Rolling == RollingKind::epsd ? w.rolling[k] : dummy, roll, power);
+    }
+    const Vec3 ref = wall.rot * (wall.reference - wall.pivot) + origin;
+    f_sum += force;
+    t_sum += -cr * n.cross(f.tangential_force) + roll;
+    power_sum += power;
+    w.force[k] = force;
+    w.wall_torque[k] = (cp - ref).cross(-force) - roll;
+  }
 }
 
+// One pass over the spheres: each sphere's own pairs, then its walls. The
+// per-sphere sums start from the user load and continue in apply_body_forces
+// (pairs naming the sphere, then bonds), always in that order.
 template <RollingKind Rolling>
 void all_contacts(State& s) {
-  sphere_pairs<Rolling>(s);
-  wall_pairs<Rolling>(s);
+  auto& sp = s.sp;
+  for_each_index(s.threads, sp.size(), [&](int i) {
+    Vec3 f = sp.f_ext[i], t = Vec3::Zero();
+    double power = 0.0;
+    own_pairs<Rolling>(s, i, f, t, power);
+    wall_pairs<Rolling>(s, i, f, t, power);
+    sp.f[i] = f;
+    sp.t[i] = t;
+    sp.power[i] = power;
+  });
 }
 
 }  // namespace

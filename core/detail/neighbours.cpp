@@ -115,10 +115,18 @@ void rebuild(State& s) {
   p.rolling = std::move(rolling);
   const std::size_t m = p.partner.size();
   p.force.assign(m, Vec3::Zero());
-  p.torque_i.assign(m, Vec3::Zero());
   p.torque_j.assign(m, Vec3::Zero());
-  p.power.assign(m, 0.0);
   p.touching.assign(m, 0);
+  // radius and mass parts of the pair constants: fixed while the list lives
+  p.r_star.resize(m);
+  p.m_star.resize(m);
+  for_each_index(s.threads, n, [&](int i) {
+    for (int k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
+      const int j = p.partner[k];
+      p.r_star[k] = sp.r[i] * sp.r[j] / (sp.r[i] + sp.r[j]);
+      p.m_star[k] = reduced(sp.contact_mass[i], sp.contact_mass[j]);
+    }
+  });
   // reverse list: for each j the entries naming it, ascending
   p.rev_offsets.assign(n + 1, 0);
   for (int j : p.partner) ++p.rev_offsets[j + 1];
@@ -140,9 +148,7 @@ void rebuild(State& s) {
   w.rolling = std::move(wrolling);
   const std::size_t mw = w.wall_part.size();
   w.force.assign(mw, Vec3::Zero());
-  w.torque.assign(mw, Vec3::Zero());
   w.wall_torque.assign(mw, Vec3::Zero());
-  w.power.assign(mw, 0.0);
   w.touching.assign(mw, 0);
 
   sp.x_at_build = sp.x;

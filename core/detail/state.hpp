@@ -44,9 +44,9 @@ struct PairStore {
   std::vector<int> offsets;                 // per i: [offsets[i], offsets[i+1])
   std::vector<int> partner;                 // j, ascending within each i
   std::vector<int> rev_offsets, rev_entry;  // per j: entries k with partner[k] == j, ascending
+  std::vector<double> r_star, m_star;       // R* and m* of the pair (mixed once per rebuild, not per step)
   std::vector<Vec3> shear, rolling;         // history: tangential spring, rolling spring (epsd only)
-  std::vector<Vec3> force, torque_i, torque_j;  // results: force on i (j: -force), torques about centres
-  std::vector<double> power;                // dissipated power
+  std::vector<Vec3> force, torque_j;        // the j side for the reduction: force on i (j gets -force), torque on j
   std::vector<unsigned char> touching;
   int size() const { return static_cast<int>(partner.size()); }
 };
@@ -56,8 +56,7 @@ struct WallContactStore {
   std::vector<int> offsets;                 // per sphere
   std::vector<int> wall_part;               // wall * 8 + part
   std::vector<Vec3> shear, rolling;
-  std::vector<Vec3> force, torque, wall_torque;  // on the sphere; torque on the wall about its reference point
-  std::vector<double> power;
+  std::vector<Vec3> force, wall_torque;     // on the sphere; torque on the wall about its reference point
   std::vector<unsigned char> touching;
   int size() const { return static_cast<int>(wall_part.size()); }
 };
@@ -99,6 +98,13 @@ struct HingedState {
   double inertia = 0.0, contact_torque = 0.0;
   bool released = false;
 };
+
+// a b / (a + b), with 0 meaning infinite (reduced mass with fixed spheres).
+inline double reduced(double a, double b) {
+  if (a <= 0.0) return b;
+  if (b <= 0.0) return a;
+  return a * b / (a + b);
+}
 
 // Pair-table constants that depend only on the two materials.
 struct MaterialPairConstants {

@@ -70,10 +70,11 @@ struct HertzMindlinForce {
   shear += v_t * dt;
   shear -= shear.dot(n) * n;                 // keep the spring in the tangent plane (LIGGGHTS)
   Vec3 f_t = -s_t * shear;
-  const double f_t_spring = f_t.norm();
+  const double f_t_spring2 = f_t.squaredNorm();
   const double f_t_max = p.friction * std::abs(f_n);
   double power = gamma_n * v_n * v_n;
-  if (f_t_spring > f_t_max) {                // Coulomb limit: slide, spring shortened to the limit
+  if (f_t_spring2 > f_t_max * f_t_max) {     // Coulomb limit (squared: no sqrt while sticking): slide, spring shortened to the limit
+    const double f_t_spring = std::sqrt(f_t_spring2);
     f_t = f_t_spring > 0.0 ? Vec3(f_t * (f_t_max / f_t_spring)) : Vec3::Zero();
     shear = s_t > 0.0 ? Vec3(-f_t / s_t) : Vec3::Zero();
     power += -f_t.dot(v_t);
