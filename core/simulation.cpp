@@ -202,7 +202,7 @@ Simulation::Simulation(Scene scene, const SimulationOptions& options) : s_(std::
   detail::update_neighbours(s, true);
   detail::compute_contacts(s);
   detail::compute_bonds(s);
-  detail::apply_body_forces(s);
+  detail::apply_body_forces(s, false);
   s.dt = dt;
 }
 
@@ -217,8 +217,8 @@ void Simulation::step() {
   detail::update_neighbours(s, false);    // rebuild the Verlet lists only if something moved far enough
   detail::compute_contacts(s);            // sphere-sphere and sphere-wall laws, stored per pair
   detail::compute_bonds(s);               // parallel bonds, stored per bond; failures
-  detail::apply_body_forces(s);           // fixed-order sums, gravity, loads, damping, walls, hinges
-  detail::integrate_second_half(s);       // kick with the new forces
+  detail::apply_body_forces(s, true);     // fixed-order sums, gravity, loads, damping, walls, hinges; kick free spheres
+  detail::integrate_second_half(s, true); // kick clumps and hinged bodies with the new forces
 }
 
 void Simulation::run_steps(long n) {

@@ -1,5 +1,7 @@
 #include "bending_test.hpp"
 
+#include "coarse_stalk.hpp"
+
 #include "detail/run_setup.hpp"
 #include "detail/stalk_names.hpp"
 #include "plant_geometry.hpp"
@@ -58,15 +60,17 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   const double x0 = -0.5 * (rings - 1) * pitch;
   // Sample along x, one sphere of each ring on top (reference +z).
   const int m = o.rings_per_body;
-  const PlantGeometry g =
-      m == 1 ? build_stalk_segment(stalk, rings, cls, detail::stalk_part(o.stalk), Eigen::Vector3d(x0, 0, 0), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ())
-             : build_coarse_stalk_segment(stalk, rings, m, cls, detail::stalk_part(o.stalk), Eigen::Vector3d(x0, 0, 0), Eigen::Vector3d::UnitX(),
-                                          Eigen::Vector3d::UnitZ());
-  BondTable used = bonds;
-  used[cls] = coarse_bond(bonds[cls], m);
+  // The coarse stalk (m > 1) is made by coarsen_stalks: spheres keep their
+  // order (ring k is body k / m), ring bonds across bodies get S / m, and a
+  // body's mass properties are the sum of its rings' (no grid integration of
+  // the long union, which took seconds per run).
+  const CoarsePlant coarse = coarsen_stalks(
+      build_stalk_segment(stalk, rings, cls, detail::stalk_part(o.stalk), Eigen::Vector3d(x0, 0, 0), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()),
+      CoarseStalkOptions{m, 0, false});
+  const PlantGeometry& g = coarse.geometry;
   core::Scene scene;
   const SceneMaterials mats = add_materials(scene, materials, run.density_scale);
-  const PlacedGeometry placed = add_geometry(scene, g, used, mats);
+  const PlacedGeometry placed = add_geometry(scene, coarse, bonds, mats);
 
   // Supports touch the lowest sphere surfaces, the probe starts the gap above the highest
   // (rings of an odd sphere count are not symmetric top to bottom).

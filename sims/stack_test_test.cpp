@@ -42,7 +42,7 @@ double angle(double mu, double mu_roll) {
 // The 200-sphere heap of the tube scatters by +-7 deg with the seed at high
 // friction (14-29 deg at mu = 0.9 over seeds 1-3), so this test checks only
 // flat vs standing; the monotone rise with friction is checked in the box.
-TEST_CASE("Frictionless spheres leave the tube flat; with friction a heap stands", "[sims]") {
+TEST_CASE("Frictionless spheres leave the tube flat and with friction a heap stands", "[sims]") {
   const double a0 = angle(0.0, 0.0), a1 = angle(0.5, 0.3), a2 = angle(0.9, 0.6);
   INFO("angles " << a0 << " " << a1 << " " << a2);
   CHECK(a0 < 2.0);

@@ -27,7 +27,8 @@ double damp(Vec3& f, const Vec3& v, double alpha) {
 
 }  // namespace
 
-void apply_body_forces(State& s) {
+void apply_body_forces(State& s, bool kick_free_spheres) {
+  const double half = 0.5 * s.dt;
   auto& sp = s.sp;
   const auto& p = s.pairs;
   const auto& w = s.wc;
@@ -65,6 +66,10 @@ void apply_body_forces(State& s) {
     sp.f[i] = f;
     sp.t[i] = t;
     sp.power[i] = power;
+    if (kick_free_spheres && sp.clump[i] < 0 && !sp.fixed[i]) {  // as integrate_second_half would
+      sp.v[i] += (half / sp.mass[i]) * f;
+      sp.w[i] += (half * sp.inv_inertia[i]) * t;
+    }
   });
 
   auto& cl = s.cl;

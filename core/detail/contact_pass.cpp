@@ -41,58 +41,77 @@ inline void rolling_torque(const State& s, double mu_r, double r_star, const mod
 // sums into (f, t, power) in list order, the j side stored for the reduction.
 template <RollingKind Rolling>
 inline void own_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
-  auto& sp = s.sp;
-  auto& p = s.pairs;
-  const int nm = s.materials;
+  // Raw pointers held in locals: the byte store to `touching` may alias anything,
+  // so through the vectors every field pointer would be reloaded after it.
+  const SphereStore& sp = s.sp;
+  PairStore& p = s.pairs;
+  const Vec3* __restrict x = sp.x.data();
+  const Vec3* __restrict v = sp.v.data();
+  const Vec3* __restrict w = sp.w.data();
+  const Vec3* __restrict v_end = sp.v_end.data();
+  const Vec3* __restrict w_end = sp.w_end.data();
+  const double* __restrict radius = sp.r.data();
+  const int* __restrict material = sp.material.data();
+  const int* __restrict partner = p.partner.data();
+  const double* __restrict r_star = p.r_star.data();
+  const double* __restrict m_star = p.m_star.data();
+  Vec3* __restrict shear = p.shear.data();
+  Vec3* __restrict force_j = p.force.data();
+  Vec3* __restrict torque_j = p.torque_j.data();
+  unsigned char* __restrict touching = p.touching.data();
+  const models::HertzMindlinPair* hm_row = s.hm_pair.data() + material[i] * s.materials;
+  const MaterialPairConstants* table_row = s.pair_table.data() + material[i] * s.materials;
   const double dt = s.dt;
-  const Vec3 xi = sp.x[i];
-  const double ri = sp.r[i];
-  const int mi = sp.material[i] * nm;
-  for (int k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
-    const int j = p.partner[k];
-    const Vec3 d = xi - sp.x[j];
-    const double rj = sp.r[j];
+  const Vec3 xi = x[i], vi = v[i], wi = w[i], vi_end = v_end[i], wi_end = w_end[i];
+  const double ri = radius[i];
+  const int k_end = p.offsets[i + 1];
+  for (int k = p.offsets[i]; k < k_end; ++k) {
+    const int j = partner[k];
+    const Vec3 d = xi - x[j];
+    const double rj = radius[j];
     const double sum = ri + rj;
     const double dist2 = d.squaredNorm();
     if (dist2 >= sum * sum) {  // beyond contact: squared distances only
-      if (p.touching[k]) {
-        p.touching[k] = 0;
-        p.shear[k].setZero();
+      if (touching[k]) {
+        touching[k] = 0;
+        shear[k].setZero();
         if constexpr (Rolling == RollingKind::epsd) p.rolling[k].setZero();
-        p.force[k].setZero();
-        p.torque_j[k].setZero();
+        force_j[k].setZero();
+        torque_j[k].setZero();
       }
       continue;
     }
-    p.touching[k] = 1;
     const double dist = std::sqrt(dist2);
     const Vec3 n = d * (1.0 / dist);  // one division, not three
     const double delta = sum - dist;
     const double cri = ri - 0.5 * delta, crj = rj - 0.5 * delta;
-    const Vec3 v_rel = (sp.v[i] - cri * sp.w[i].cross(n)) - (sp.v[j] + crj * sp.w[j].cross(n));
-    const Vec3 v_end = (sp.v_end[i] - cri * sp.w_end[i].cross(n)) - (sp.v_end[j] + crj * sp.w_end[j].cross(n));
-    models::HertzMindlinPair hm = s.hm_pair[mi + sp.material[j]];
-    hm.r_star = p.r_star[k];
-    hm.m_star = p.m_star[k];
-    const auto c = models::hertz_mindlin(hm, delta, n, v_rel, v_end, dt, p.shear[k]);
+    const Vec3 v_rel = (vi - cri * wi.cross(n)) - (v[j] + crj * w[j].cross(n));
+    const Vec3 v_damp = (vi_end - cri * wi_end.cross(n)) - (v_end[j] + crj * w_end[j].cross(n));
+    models::HertzMindlinPair hm = hm_row[material[j]];
+    hm.r_star = r_star[k];
+    hm.m_star = m_star[k];
+    Vec3 spring = shear[k];
+    const auto c = models::hertz_mindlin(hm, delta, n, v_rel, v_damp, dt, spring);
     const Vec3 n_x_ft = n.cross(c.tangential_force);
     const Vec3 force = c.normal_force + c.tangential_force;
     double power = c.dissipated_power;
     Vec3 roll = Vec3::Zero();
     if constexpr (Rolling != RollingKind::none) {
-      const double mu_r = s.pair_table[mi + sp.material[j]].rolling_friction;
+      const double mu_r = table_row[material[j]].rolling_friction;
       const double inertia_r = Rolling == RollingKind::epsd
                                    ? reduced(1.4 * sp.contact_mass[i] * ri * ri, 1.4 * sp.contact_mass[j] * rj * rj)
                                    : 0.0;
       Vec3 dummy;
-      rolling_torque<Rolling>(s, mu_r, hm.r_star, c, n, sp.w[i] - sp.w[j], inertia_r,
+      rolling_torque<Rolling>(s, mu_r, hm.r_star, c, n, wi - w[j], inertia_r,
                               Rolling == RollingKind::epsd ? p.rolling[k] : dummy, roll, power);
     }
     f_sum += force;
     t_sum += -cri * n_x_ft + roll;
     power_sum += power;
-    p.force[k] = force;
-    p.torque_j[k] = -crj * n_x_ft - roll;
+    shear[k] = spring;
+    force_j[k] = force;
+    torque_j[k] = -crj * n_x_ft - roll;
+    touching[k] = 1;
   }
 }
 
@@ -156,7 +175,8 @@ inline void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_
 template <RollingKind Rolling>
 void all_contacts(State& s) {
   auto& sp = s.sp;
-  for_each_index(s.threads, sp.size(), [&](int i) {
+  // dynamic chunks: on a shared machine a preempted thread's share is taken by the other
+  for_each_index_dynamic(s.threads, sp.size(), [&](int i) {
     Vec3 f = sp.f_ext[i], t = Vec3::Zero();
     double power = 0.0;
     own_pairs<Rolling>(s, i, f, t, power);

@@ -124,10 +124,10 @@ void integrate_first_half(State& s) {
   update_wall_poses(s);
 }
 
-void integrate_second_half(State& s) {
+void integrate_second_half(State& s, bool free_spheres_kicked) {
   const double half = 0.5 * s.dt;
   auto& sp = s.sp;
-  const int n = sp.size();
+  const int n = free_spheres_kicked ? 0 : sp.size();
   for_each_index(s.threads, n, [&](int i) {
     if (sp.fixed[i] || sp.clump[i] >= 0) return;
     sp.v[i] += (half / sp.mass[i]) * sp.f[i];

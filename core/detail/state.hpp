@@ -143,11 +143,12 @@ struct State {
 // The passes of Simulation::step, one file each.
 void update_wall_poses(State& s);                 // integrator.cpp
 void integrate_first_half(State& s);              // integrator.cpp: kick, drift
-void integrate_second_half(State& s);             // integrator.cpp: kick
+void integrate_second_half(State& s, bool free_spheres_kicked);  // integrator.cpp: kick (free spheres: unless done)
 void update_neighbours(State& s, bool force);     // neighbours.cpp
 void compute_contacts(State& s);                  // contact_pass.cpp
 void compute_bonds(State& s);                     // bond_pass.cpp
-void apply_body_forces(State& s);                 // body_forces.cpp: reductions, gravity, damping, walls
+void apply_body_forces(State& s, bool kick_free_spheres);  // body_forces.cpp: reductions, gravity, damping, walls;
+                                                   // kick_free_spheres: also the closing half kick of free spheres (one pass less)
 double elastic_energy(const State& s);            // contact_pass.cpp
 void rotate_free_rigid_body(Quat& q, Vec3& pi, const Vec3& inertia, double dt);  // integrator.cpp (NO_SQUISH)
 
