@@ -11,6 +11,12 @@ if(RICECAL_NATIVE)
 endif()
 if(RICECAL_SANITIZE)
   target_compile_options(ricecal_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12's flow analysis sees through the sanitizer instrumentation badly and
+  # reports std::variant storage as "maybe uninitialized" (a false positive);
+  # the warning stays on in every other build.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(ricecal_options INTERFACE -Wno-maybe-uninitialized)
+  endif()
   target_link_options(ricecal_options INTERFACE -fsanitize=address,undefined)
 endif()
 
