@@ -42,7 +42,7 @@ TEST_CASE("Maximise and minimise ramps with weights", "[doe]") {
   CHECK(desirability(goal(Goal::minimize, 0, 10), -1) == 1.0);
 }
 
-TEST_CASE("Overall desirability is the importance-weighted geometric mean; in-range goals do not count", "[doe]") {
+TEST_CASE("Overall desirability is the importance-weighted geometric mean and in-range goals do not count", "[doe]") {
   // qualityTools form: D = (d1^1 · d2^2 · d3^4)^(1/7)
   const std::vector<ResponseGoal> g = {goal(Goal::maximize, 0, 1, 0, 1, 1), goal(Goal::maximize, 0, 1, 0, 1, 2),
                                        goal(Goal::maximize, 0, 1, 0, 1, 4)};

@@ -3,6 +3,7 @@
 #include "sims_error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <unordered_map>

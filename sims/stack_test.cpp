@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace ricecal::sims {
@@ -28,7 +29,9 @@ double repose_angle_deg(const std::vector<SurfacePoint>& profile, double layer) 
   for (const auto& p : profile)
     if (p.z_m >= lo && p.z_m <= hi) n += 1, sx += p.r_m, sy += p.z_m, sxx += p.r_m * p.r_m, sxy += p.r_m * p.z_m;
   const double d = n * sxx - sx * sx;
-  if (n < 2 || d <= 0) return 0.0;
+  // Too few points on the flank (a cliff: the heap stands as a column) is not a
+  // 0 deg heap: report "not measurable" instead of a number.
+  if (n < 2 || d <= 0) return std::numeric_limits<double>::quiet_NaN();
   const double slope = (n * sxy - sx * sy) / d;
   return std::atan(std::max(0.0, -slope)) * 180 / kPi;
 }
@@ -38,10 +41,15 @@ nlohmann::json StackResult::responses() const {
   for (const auto& p : profile) prof.push_back({p.r_m, p.z_m});
   const double ps = wall_time_s > 0 ? static_cast<double>(particles) * static_cast<double>(steps) / wall_time_s : 0.0;
   const double ss = wall_time_s > 0 ? static_cast<double>(spheres) * static_cast<double>(steps) / wall_time_s : 0.0;
-  return {{"repose_angle_deg", repose_angle_deg}, {"particles", particles}, {"spheres", spheres}, {"steps", steps}, {"time_step_s", time_step_s},
+  // A NaN angle is written as null, with a warning saying why.
+  const bool measurable = std::isfinite(repose_angle_deg);
+  nlohmann::json out = {{"repose_angle_deg", measurable ? nlohmann::json(repose_angle_deg) : nlohmann::json(nullptr)}, {"particles", particles}, {"spheres", spheres}, {"steps", steps}, {"time_step_s", time_step_s},
           {"fill_top_m", fill_top_m}, {"surface_profile_r_z_m", prof},
           // The only fields that vary between identical runs: measured, not computed.
           {"timing", {{"wall_time_s", wall_time_s}, {"particle_steps_per_s", ps}, {"sphere_steps_per_s", ss}}}};
+  if (!measurable)
+    out["warning"] = "repose angle not measurable: fewer than 2 surface-profile points on the heap's flank (the heap stands as a cliff); lower the friction, widen the container or lift more slowly";
+  return out;
 }
 
 namespace {

@@ -32,7 +32,8 @@ struct SurfacePoint {
 // Least-squares line z = a + b r through the profile points on the heap's
 // flank: heights between layer + 10 % and layer + 90 % of (highest - layer),
 // `layer` = one particle thickness (the bed the heap stands on). The angle is
-// atan(-b) in degrees; 0 for a bed at most 1.5 layers high. Pure function.
+// atan(-b) in degrees; 0 for a bed at most 1.5 layers high; NaN ("not
+// measurable") when fewer than 2 points lie on the flank. Pure function.
 double repose_angle_deg(const std::vector<SurfacePoint>& profile, double layer_m);
 
 struct StackResult {

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 using namespace ricecal::sims;
 
 TEST_CASE("The repose angle is the slope of the least-squares line through the heap's flank", "[sims]") {
@@ -14,6 +16,9 @@ TEST_CASE("The repose angle is the slope of the least-squares line through the h
   CHECK(repose_angle_deg(cone, 1e-3) == Approx(30.0).epsilon(1e-9));
   std::vector<SurfacePoint> flat{{0, 1e-3}, {1e-3, 1e-3}, {2e-3, 1.2e-3}};
   CHECK(repose_angle_deg(flat, 1e-3) == 0.0);
+  // A cliff: one point at the top and the rest on the bed is not a 0 deg heap.
+  const std::vector<SurfacePoint> cliff{{0.0, 0.02}, {0.001, 0.001}, {0.002, 0.001}};
+  CHECK(std::isnan(repose_angle_deg(cliff, 1e-3)));
 }
 
 namespace {

@@ -141,7 +141,7 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   }
   if (o.grain_stalk_density_scale != 1)
     r.warnings.push_back("grain-stalk density x " + std::to_string(o.grain_stalk_density_scale) +
-                         ": an acceleration; compare threshing_rate_pct and pendulum_angular_momentum_loss_pct with a run at another scale");
+                         ": an acceleration; compare threshing_rate_pct and pendulum_energy_transfer_pct with a run at another scale");
 
   detail::check_article_step(r.warnings, o.article_time_step_s, sim, 1.0);
   const long total = static_cast<long>(std::ceil(o.duration_s / sim.time_step()));

@@ -60,7 +60,7 @@ TEST_CASE("Table 9 (BBD bending ANOVA) agrees cell by cell for all three stalks"
   }
 }
 
-TEST_CASE("Eqs 15 and 16 agree term by term; Eq 17 but for one digit slip in z5", "[paper]") {
+TEST_CASE("Eqs 15 and 16 agree term by term, and Eq 17 but for one digit slip in z5", "[paper]") {
   CHECK(disagreeing(block("04_bbd_bending_primary.json", "Eq (15)")) == 0);
   CHECK(disagreeing(block("05_bbd_bending_secondary.json", "Eq (16)")) == 0);
   CHECK(disagreeing(block("06_bbd_bending_tertiary.json", "Eq (17)")) == 1);

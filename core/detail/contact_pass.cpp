@@ -175,8 +175,7 @@ inline void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_
 template <RollingKind Rolling>
 void all_contacts(State& s) {
   auto& sp = s.sp;
-  // dynamic chunks: on a shared machine a preempted thread's share is taken by the other
-  for_each_index_dynamic(s.threads, sp.size(), [&](int i) {
+  for_each_index(s.threads, sp.size(), [&](int i) {
     Vec3 f = sp.f_ext[i], t = Vec3::Zero();
     double power = 0.0;
     own_pairs<Rolling>(s, i, f, t, power);
