@@ -36,7 +36,11 @@ MassProperties union_mass_properties(const std::vector<ClumpSphere>& spheres, do
                                      const MassIntegrationOptions& options = {});
 
 // A clump shape in its principal body frame: centre of mass at the origin,
-// principal axes along x, y, z.
+// principal axes along x, y, z. A hand-made template is valid: nothing in core
+// recomputes mass, volume or inertia from `spheres` (the contact spheres may be
+// fewer than the body the mass describes). Scene::add_clump only rescales mass
+// and inertia by material density * volume_m3 / mass_kg; each clump sphere
+// reports mass_kg / sphere count as its own mass().
 struct ClumpTemplate {
   std::vector<ClumpSphere> spheres;        // centres in the body frame
   double volume_m3 = 0.0;                  // of the union
