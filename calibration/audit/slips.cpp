@@ -56,6 +56,23 @@ std::string single_digit_edit(const std::string& a, const std::string& b) {
   return "";
 }
 
+// The printed value times 10^m (m = -30..30, m != 0) agrees with the computed
+// one under `agrees` (full or one digit fewer): a power-of-ten slip.
+static std::optional<Slip> power_of_ten_slip(const PrintedValue& p, double c, bool (PrintedValue::*agrees)(double) const,
+                                             const char* what) {
+  for (int m = -30; m <= 30; ++m) {
+    if (m == 0) continue;
+    const double scale = std::pow(10.0, m);
+    PrintedValue shifted = p;
+    shifted.value = p.value * scale;
+    shifted.half_unit = p.half_unit * std::abs(scale);
+    if ((shifted.*agrees)(c))
+      return Slip{"power_of_ten", "printed " + p.text + " is the computed " + doe::format_number(c, p.significant + 1) +
+                                      " times 1e" + std::to_string(-m) + what};
+  }
+  return std::nullopt;
+}
+
 std::optional<Slip> find_slip(const PrintedValue& p, double c) {
   if (p.kind != PrintedValue::Kind::exact || !std::isfinite(c)) return std::nullopt;
   if (c != 0.0 && p.value != 0.0) {
@@ -63,28 +80,12 @@ std::optional<Slip> find_slip(const PrintedValue& p, double c) {
     neg.value = -p.value;
     if (neg.agrees(c))
       return Slip{"sign", "printed " + p.text + " is the computed " + doe::format_number(c, p.significant + 1) + " with its sign flipped"};
-    for (int m = -30; m <= 30; ++m) {
-      if (m == 0) continue;
-      const double scale = std::pow(10.0, m);
-      PrintedValue shifted = p;
-      shifted.value = p.value * scale;
-      shifted.half_unit = p.half_unit * std::abs(scale);
-      if (shifted.agrees(c))
-        return Slip{"power_of_ten", "printed " + p.text + " is the computed " + doe::format_number(c, p.significant + 1) +
-                                        " times 1e" + std::to_string(-m) + " (a power-of-ten slip)"};
-    }
+    if (auto slip = power_of_ten_slip(p, c, &PrintedValue::agrees, " (a power-of-ten slip)")) return slip;
   }
   if (c != 0.0 && p.value != 0.0)
-    for (int m = -30; m <= 30; ++m) {
-      if (m == 0) continue;
-      const double scale = std::pow(10.0, m);
-      PrintedValue shifted = p;
-      shifted.value = p.value * scale;
-      shifted.half_unit = p.half_unit * std::abs(scale);
-      if (shifted.agrees_to_fewer_digits(c))
-        return Slip{"power_of_ten", "printed " + p.text + " is the computed " + doe::format_number(c, p.significant + 1) +
-                                        " times 1e" + std::to_string(-m) + " (a power-of-ten slip; the last digit also differs)"};
-    }
+    if (auto slip = power_of_ten_slip(p, c, &PrintedValue::agrees_to_fewer_digits,
+                                      " (a power-of-ten slip; the last digit also differs)"))
+      return slip;
   const std::string pd = printed_digits(p.text);
   if (pd.size() >= 3 && c != 0.0 && decimal_exponent(c) == decimal_exponent(p.value) &&
       (c > 0) == (p.value > 0)) {
