@@ -45,15 +45,36 @@ std::string RunSummary::brief_report() const {
 }
 
 int Simulation::sphere_count() const { return s_->sp.size(); }
-Vec3 Simulation::position(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.x[s]; }
-Vec3 Simulation::velocity(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.v[s]; }
-Vec3 Simulation::angular_velocity(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.w[s]; }
+// A moving clump's spheres are computed from the clump: between neighbour
+// rebuilds the engine keeps only the spheres that can touch something current.
+namespace {
+struct SphereMotion {
+  Vec3 x, v, w;
+};
+SphereMotion sphere_motion(const detail::State& st, SphereId s) {
+  const int c = st.sp.clump[s];
+  if (c < 0 || st.cl.fixed[c]) return {st.sp.x[s], st.sp.v[s], st.sp.w[s]};
+  const Mat3 rot = st.cl.q[c].toRotationMatrix();
+  SphereMotion m;
+  m.w = detail::clump_omega(st.cl, c, rot);
+  detail::clump_sphere_motion(st.cl, c, rot, m.w, st.sp.body_offset[s], m.x, m.v);
+  return m;
+}
+}  // namespace
+
+Vec3 Simulation::position(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return sphere_motion(*s_, s).x; }
+Vec3 Simulation::velocity(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return sphere_motion(*s_, s).v; }
+Vec3 Simulation::angular_velocity(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return sphere_motion(*s_, s).w; }
 Vec3 Simulation::force(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.f[s]; }
 Vec3 Simulation::torque(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.t[s]; }
 double Simulation::radius(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.r[s]; }
 double Simulation::mass(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.mass[s]; }
 ClumpId Simulation::clump_of(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.clump[s]; }
-void Simulation::set_external_force(SphereId s, const Vec3& force) { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); s_->sp.f_ext[s] = force; }
+void Simulation::set_external_force(SphereId s, const Vec3& force) {
+  check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size());
+  s_->sp.f_ext[s] = force;
+  if (!s_->sp.is_active[s] && !force.isZero(0.0)) s_->rebuild_needed = true;  // a loaded sphere is visited every step
+}
 
 int Simulation::clump_count() const { return s_->cl.size(); }
 Vec3 Simulation::clump_position(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.x[c]; }

@@ -33,14 +33,16 @@ void apply_body_forces(State& s, bool kick_free_spheres) {
   const auto& p = s.pairs;
   const auto& w = s.wc;
   const auto& b = s.bonds;
-  const int n = sp.size();
   const bool local = s.damping == models::DampingKind::local;
   const double alpha = s.opt.local_damping;
   const Vec3 g = s.opt.gravity;
   const bool has_bonds = !b.sphere_offsets.empty();
 
   // continues the sums of the contact pass (user load, own pairs, walls): pairs naming i, then bonds
-  for_each_index(s.threads, n, [&](int i) {
+  const int* active = sp.active.data();
+  const int n_active = static_cast<int>(sp.active.size());
+  for_each_index(s.threads, n_active, [&](int a) {
+    const int i = active[a];
     Vec3 f = sp.f[i], t = sp.t[i];
     double power = sp.power[i];
     for (int e = p.rev_offsets[i]; e < p.rev_offsets[i + 1]; ++e) {
@@ -76,7 +78,8 @@ void apply_body_forces(State& s, bool kick_free_spheres) {
   std::vector<double> clump_power(cl.size(), 0.0);
   for_each_index(s.threads, cl.size(), [&](int c) {
     Vec3 f = cl.m[c] * g, t = Vec3::Zero();
-    for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k) {
+    for (int e = cl.live_offsets[c]; e < cl.live_offsets[c + 1]; ++e) {  // the others carry no force
+      const int k = cl.live_sphere[e];
       f += sp.f[k];
       t += (sp.x[k] - cl.x[c]).cross(sp.f[k]) + sp.t[k];
     }
@@ -107,7 +110,7 @@ void apply_body_forces(State& s, bool kick_free_spheres) {
   }
 
   double power = 0.0;
-  for (int i = 0; i < n; ++i) power += sp.power[i];
+  for (int a = 0; a < n_active; ++a) power += sp.power[active[a]];
   for (double cp : clump_power) power += cp;
   s.dissipated += power * s.dt;
 }

@@ -175,7 +175,9 @@ inline void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_
 template <RollingKind Rolling>
 void all_contacts(State& s) {
   auto& sp = s.sp;
-  for_each_index(s.threads, sp.size(), [&](int i) {
+  const int* active = sp.active.data();
+  for_each_index(s.threads, static_cast<int>(sp.active.size()), [&](int a) {
+    const int i = active[a];
     Vec3 f = sp.f_ext[i], t = Vec3::Zero();
     double power = 0.0;
     own_pairs<Rolling>(s, i, f, t, power);

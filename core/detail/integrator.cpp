@@ -28,22 +28,28 @@ void rotate_about(int k, double tau, Quat& q, Vec3& pi, const Vec3& inertia) {
   q = q * Quat(Eigen::AngleAxisd(phi, axis));
 }
 
-void update_clump_spheres(State& s, int c, bool predict) {
+// The clump's spheres follow it; `all`: every sphere (rebuilds), else only
+// the active ones (the others cannot touch anything before the next rebuild).
+void update_clump_spheres(State& s, int c, bool predict, bool all = false) {
   auto& cl = s.cl;
+  auto& sp = s.sp;
   const Mat3 rot = cl.q[c].toRotationMatrix();
-  const Vec3 omega = rot * (rot.transpose() * cl.L[c]).cwiseQuotient(cl.inertia[c]);
-  for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k) {
-    s.sp.x[k] = cl.x[c] + rot * s.sp.body_offset[k];
-    s.sp.v[k] = cl.v[c] + omega.cross(s.sp.x[k] - cl.x[c]);
-    s.sp.w[k] = omega;
-  }
-  if (!predict) return;
+  const Vec3 omega = clump_omega(cl, c, rot);
   const double half = 0.5 * s.dt;
   const Vec3 v_end = cl.v[c] + (half / cl.m[c]) * cl.f[c];
-  const Vec3 omega_end = rot * (rot.transpose() * (cl.L[c] + half * cl.t[c])).cwiseQuotient(cl.inertia[c]);
-  for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k) {
-    s.sp.v_end[k] = v_end + omega_end.cross(s.sp.x[k] - cl.x[c]);
-    s.sp.w_end[k] = omega_end;
+  const Vec3 omega_end = predict ? Vec3(rot * (rot.transpose() * (cl.L[c] + half * cl.t[c])).cwiseQuotient(cl.inertia[c]))
+                                 : Vec3::Zero();
+  auto one = [&](int k) {
+    clump_sphere_motion(cl, c, rot, omega, sp.body_offset[k], sp.x[k], sp.v[k]);
+    sp.w[k] = omega;
+    if (!predict) return;
+    sp.v_end[k] = v_end + omega_end.cross(sp.x[k] - cl.x[c]);
+    sp.w_end[k] = omega_end;
+  };
+  if (all || cl.live_offsets.empty()) {
+    for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k) one(k);
+  } else {
+    for (int e = cl.live_offsets[c]; e < cl.live_offsets[c + 1]; ++e) one(cl.live_sphere[e]);
   }
 }
 
@@ -56,6 +62,12 @@ void rotate_free_rigid_body(Quat& q, Vec3& pi, const Vec3& inertia, double dt) {
   rotate_about(1, 0.5 * dt, q, pi, inertia);
   rotate_about(2, 0.5 * dt, q, pi, inertia);
   q.normalize();
+}
+
+void refresh_clump_spheres(State& s) {
+  for_each_index(s.threads, s.cl.size(), [&](int c) {
+    if (!s.cl.fixed[c]) update_clump_spheres(s, c, true, true);
+  });
 }
 
 void update_wall_poses(State& s) {
@@ -80,8 +92,9 @@ void update_wall_poses(State& s) {
 void integrate_first_half(State& s) {
   const double dt = s.dt, half = 0.5 * dt;
   auto& sp = s.sp;
-  const int n = sp.size();
-  for_each_index(s.threads, n, [&](int i) {
+  const int* active = sp.active.data();
+  for_each_index(s.threads, static_cast<int>(sp.active.size()), [&](int a) {
+    const int i = active[a];
     if (sp.fixed[i]) {
       sp.x[i] += dt * sp.v[i];
       sp.v_end[i] = sp.v[i];

@@ -95,7 +95,69 @@ void carry_history(const State& s, const std::vector<int>& old_off, const std::v
   });
 }
 
+// Which spheres the per-step passes visit until the next rebuild (state.hpp):
+// all but the clump spheres with nothing to touch, no bond and no load.
+// The ones left out get zero force, so the clump sums need not visit them.
+void mark_active(State& s) {
+  auto& sp = s.sp;
+  auto& cl = s.cl;
+  const auto& p = s.pairs;
+  const auto& w = s.wc;
+  const auto& b = s.bonds;
+  const int n = sp.size();
+  sp.is_active.assign(n, 1);
+  sp.active.clear();
+  for (int i = 0; i < n; ++i) {
+    const int c = sp.clump[i];
+    if (c >= 0 && !cl.fixed[c]) {
+      const bool has_bond = !b.sphere_offsets.empty() && b.sphere_offsets[i + 1] > b.sphere_offsets[i];
+      const bool has_pair = p.offsets[i + 1] > p.offsets[i] || p.rev_offsets[i + 1] > p.rev_offsets[i];
+      const bool has_wall = w.offsets[i + 1] > w.offsets[i];
+      if (!has_bond && !has_pair && !has_wall && sp.f_ext[i].isZero(0.0)) {
+        sp.is_active[i] = 0;
+        sp.f[i].setZero(), sp.t[i].setZero(), sp.power[i] = 0.0;
+        continue;
+      }
+    }
+    sp.active.push_back(i);
+  }
+  cl.live_offsets.assign(cl.size() + 1, 0);
+  cl.live_sphere.clear();
+  for (int c = 0; c < cl.size(); ++c) {
+    for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k)
+      if (sp.is_active[k]) cl.live_sphere.push_back(k);
+    cl.live_offsets[c + 1] = static_cast<int>(cl.live_sphere.size());
+  }
+  cl.x_at_build = cl.x;
+  cl.q_at_build = cl.q;
+  cl.extent.assign(cl.size(), 0.0);
+  for (int c = 0; c < cl.size(); ++c)
+    for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k)
+      cl.extent[c] = std::max(cl.extent[c], sp.body_offset[k].norm());
+}
+
+// The largest distance any sphere of a moving clump can have moved since the
+// rebuild: |dx_c| + |R - R_0| max|offset|, with |R - R_0| = 2 sin(theta/2) for
+// the rotation theta between the two orientations (cos(theta/2) = |q . q0|).
+double max_clump_sphere_move(const State& s) {
+  const auto& cl = s.cl;
+  double m = 0.0;
+  for (int c = 0; c < cl.size(); ++c) {
+    if (cl.fixed[c]) continue;
+    const double dot = std::min(1.0, std::abs(cl.q[c].dot(cl.q_at_build[c])));
+    m = std::max(m, (cl.x[c] - cl.x_at_build[c]).norm() + 2.0 * std::sqrt(std::max(0.0, 1.0 - dot * dot)) * cl.extent[c]);
+  }
+  return m;
+}
+
+// Moving clump spheres are bounded by their clump's move (their stored x may be stale).
+bool moves_with_clump(const State& s, int i) {
+  const int c = s.sp.clump[i];
+  return c >= 0 && !s.cl.fixed[c];
+}
+
 void rebuild(State& s) {
+  refresh_clump_spheres(s);
   auto& sp = s.sp;
   const int n = sp.size();
   double r_max = 0.0;
@@ -152,6 +214,7 @@ void rebuild(State& s) {
   w.touching.assign(mw, 0);
 
   sp.x_at_build = sp.x;
+  mark_active(s);
   for (auto& wall : s.walls) {
     wall.displacement_at_build = wall.displacement;
     wall.angle_at_build = wall.owner >= 0 ? s.hinged[wall.owner].theta : 0.0;
@@ -167,17 +230,23 @@ void update_neighbours(State& s, bool force) {
   const int n = sp.size();
   if (n == 0 && !s.pairs.offsets.empty() && !force) return;  // nothing can touch anything
   double max_move2 = 0.0;
+  double clump_move = 0.0;
   if (!force && !s.rebuild_needed && static_cast<int>(sp.x_at_build.size()) == n) {
+    const bool clumps = s.cl.size() > 0;
+    auto move2 = [&](int i) {
+      return clumps && moves_with_clump(s, i) ? 0.0 : (sp.x[i] - sp.x_at_build[i]).squaredNorm();
+    };
     if (s.threads <= 1) {
-      for (int i = 0; i < n; ++i) max_move2 = std::max(max_move2, (sp.x[i] - sp.x_at_build[i]).squaredNorm());
+      for (int i = 0; i < n; ++i) max_move2 = std::max(max_move2, move2(i));
     } else {
 #pragma omp parallel for num_threads(s.threads) schedule(static) reduction(max : max_move2)
-      for (int i = 0; i < n; ++i) max_move2 = std::max(max_move2, (sp.x[i] - sp.x_at_build[i]).squaredNorm());
+      for (int i = 0; i < n; ++i) max_move2 = std::max(max_move2, move2(i));
     }
+    if (clumps) clump_move = max_clump_sphere_move(s);
   } else {
     force = true;
   }
-  const double max_move = std::sqrt(max_move2);
+  const double max_move = std::max(std::sqrt(max_move2), clump_move);
   double wall_move = 0.0;
   for (const auto& w : s.walls) {
     double d = (w.displacement - w.displacement_at_build).norm();

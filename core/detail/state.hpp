@@ -25,6 +25,13 @@ struct SphereStore {
   std::vector<double> power;          // dissipation of the step, per sphere (fixed-order sum)
   std::vector<int> material, clump;
   std::vector<unsigned char> fixed;
+  // The spheres the per-step passes visit, ascending: free and fixed spheres,
+  // and those clump spheres that have a contact or wall candidate, a bond or
+  // a load. The other clump spheres cannot touch anything before the next
+  // neighbour rebuild, so their x, v, w are left stale between rebuilds
+  // (refreshed at every rebuild; readouts compute them from the clump).
+  std::vector<int> active;
+  std::vector<unsigned char> is_active;
   int size() const { return static_cast<int>(x.size()); }
 };
 
@@ -36,6 +43,10 @@ struct ClumpStore {
   std::vector<double> m;
   std::vector<int> first, count;
   std::vector<unsigned char> fixed;   // moves at constant velocity; its spheres are marked fixed too
+  std::vector<int> live_offsets, live_sphere;  // per clump: its active spheres, ascending (set at rebuild)
+  std::vector<Vec3> x_at_build;       // centre at the last rebuild
+  std::vector<Quat> q_at_build;       // orientation at the last rebuild
+  std::vector<double> extent;         // max |body offset| + 0: bounds a sphere's move by the clump's
   int size() const { return static_cast<int>(x.size()); }
 };
 
@@ -140,10 +151,22 @@ struct State {
   CellGrid grid;
 };
 
+// World position, velocity and spin of sphere k of (non-fixed) clump c, from
+// the clump's state: the one formula of the integrator and the readouts.
+inline void clump_sphere_motion(const ClumpStore& cl, int c, const Mat3& rot, const Vec3& omega, const Vec3& offset,
+                                Vec3& x, Vec3& v) {
+  x = cl.x[c] + rot * offset;
+  v = cl.v[c] + omega.cross(x - cl.x[c]);
+}
+inline Vec3 clump_omega(const ClumpStore& cl, int c, const Mat3& rot) {
+  return rot * (rot.transpose() * cl.L[c]).cwiseQuotient(cl.inertia[c]);
+}
+
 // The passes of Simulation::step, one file each.
 void update_wall_poses(State& s);                 // integrator.cpp
 void integrate_first_half(State& s);              // integrator.cpp: kick, drift
 void integrate_second_half(State& s, bool free_spheres_kicked);  // integrator.cpp: kick (free spheres: unless done)
+void refresh_clump_spheres(State& s);             // integrator.cpp: x, v, w, v_end, w_end of every clump sphere
 void update_neighbours(State& s, bool force);     // neighbours.cpp
 void compute_contacts(State& s);                  // contact_pass.cpp
 void compute_bonds(State& s);                     // bond_pass.cpp
