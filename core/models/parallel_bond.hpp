@@ -15,8 +15,12 @@
 // Stored vectors are turned with the bond each step (the rotation that carries
 // the previous axis onto the current one, then the mean spin about the axis;
 // dem_anchors.md section 8.5) so the law is objective under rigid rotation.
+// The elastic energy of a bond is computed from its state (elastic_energy in
+// core/detail/contact_pass.cpp), not per step.
 // v_rel is the velocity of j relative to i at the bond centre, so the forces
 // here act on i; j receives the opposite force and moment.
+#include <cmath>
+
 #include "../types.hpp"
 
 namespace ricecal::core::models {
@@ -46,15 +50,66 @@ struct ParallelBondResult {
   double normal_stress = 0.0;         // sigma
   double shear_stress = 0.0;          // tau
   bool breaks = false;
-  double elastic_energy = 0.0;        // F_n^2/(2 S_n A) + |F_t|^2/(2 S_t A) + M_n^2/(2 S_t J) + |M_t|^2/(2 S_n I)
 };
 
-// n: current unit axis from i to j; v_rel, w_rel as above.
-ParallelBondResult parallel_bond(const ParallelBondSection& b, const Vec3& n, const Vec3& v_rel,
-                                 const Vec3& w_rel, const Vec3& w_mean, double dt, ParallelBondState& state);
-
 // sigma and tau of a stored state (for output).
-void parallel_bond_stresses(const ParallelBondSection& b, const ParallelBondState& state, double& sigma,
-                            double& tau);
+inline void parallel_bond_stresses(const ParallelBondSection& b, const ParallelBondState& s, double& sigma,
+                                   double& tau) {
+  sigma = s.normal_force / b.area + s.bending_moment.norm() * b.radius / b.inertia;
+  tau = s.shear_force.norm() / b.area + std::abs(s.twist_moment) * b.radius / b.polar;
+}
+
+// Turns the stored shear force and bending moment with the bond: the shortest
+// rotation carrying the previous axis a onto the current n (Rodrigues with
+// v = a x n, c = a . n: R x = x + v x x + v x (v x x) / (1 + c) -- no trig, no
+// square root), then the mean spin phi about n (both vectors lie in the plane
+// normal to n, where the turn is cos(phi) x + sin(phi) n x x).
+inline void turn_with_bond(ParallelBondState& s, const Vec3& n, double phi) {
+  const Vec3 v = s.axis.cross(n);
+  const double c = s.axis.dot(n);
+  auto carry = [&](const Vec3& x) -> Vec3 {
+    if (c <= -0.5) return Quat::FromTwoVectors(s.axis, n) * x;  // > 120 degrees in one step: never in a stable run
+    const Vec3 vx = v.cross(x);
+    return x + vx + v.cross(vx) * (1.0 / (1.0 + c));
+  };
+  Vec3 f = carry(s.shear_force), m = carry(s.bending_moment);
+  f -= f.dot(n) * n;  // remove round-off drift out of the plane
+  m -= m.dot(n) * n;
+  if (phi != 0.0) {
+    const double cp = std::cos(phi), sp = std::sin(phi);
+    f = cp * f + sp * n.cross(f);
+    m = cp * m + sp * n.cross(m);
+  }
+  s.shear_force = f;
+  s.bending_moment = m;
+  s.axis = n;
+}
+
+// n: current unit axis from i to j; v_rel, w_rel as above. Inline: it is the
+// inner loop of every bonded scene.
+[[gnu::always_inline]] inline ParallelBondResult parallel_bond(const ParallelBondSection& b, const Vec3& n,
+                                                               const Vec3& v_rel, const Vec3& w_rel, const Vec3& w_mean,
+                                                               double dt, ParallelBondState& s) {
+  // 1. turn the stored vectors with the bond: axis change, then spin about the axis
+  turn_with_bond(s, n, w_mean.dot(n) * dt);
+
+  // 2. increments (PC2004 eqs. 6-9)
+  const double v_n = v_rel.dot(n);
+  const Vec3 v_t = v_rel - v_n * n;
+  const double w_n = w_rel.dot(n);
+  const Vec3 w_t = w_rel - w_n * n;
+  s.normal_force += b.s_n * b.area * v_n * dt;
+  s.shear_force += b.s_t * b.area * dt * v_t;
+  s.twist_moment += b.s_t * b.polar * w_n * dt;
+  s.bending_moment += b.s_n * b.inertia * dt * w_t;
+
+  // 3. result and failure (eq. 12)
+  ParallelBondResult r;
+  r.force_on_i = s.normal_force * n + s.shear_force;
+  r.moment_on_i = s.twist_moment * n + s.bending_moment;
+  parallel_bond_stresses(b, s, r.normal_stress, r.shear_stress);
+  r.breaks = !b.unbreakable && (r.normal_stress >= b.sigma_c || r.shear_stress >= b.tau_c);
+  return r;
+}
 
 }  // namespace ricecal::core::models
