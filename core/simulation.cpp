@@ -233,6 +233,7 @@ void Simulation::run_for(double duration_s) {
 
 double Simulation::time() const { return s_->t; }
 double Simulation::time_step() const { return s_->dt; }
+double Simulation::neighbour_skin() const { return s_->skin; }
 long Simulation::step_count() const { return s_->steps; }
 const TimeStepEstimate& Simulation::time_step_estimate() const { return s_->estimate; }
 const SimulationOptions& Simulation::options() const { return s_->opt; }

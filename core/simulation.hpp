@@ -32,6 +32,8 @@ struct SimulationOptions {
   double epsd_viscous_damping = 0.0;         // eta_r of the epsd rolling dashpot, in [0, 1]
   double skin_m = 0.0;                       // Verlet skin; 0 = 0.1 * smallest sphere diameter
   int threads = 0;                           // OpenMP threads; 0 = OpenMP default (1 below 4000 spheres + bonds)
+  bool packed_contacts = true;               // sphere pairs four at a time where the CPU has AVX2 (same results;
+                                             // false: one at a time, e.g. to compare the two)
   std::vector<std::string> validate() const;
 };
 
@@ -70,6 +72,7 @@ class Simulation {
 
   double time() const;
   double time_step() const;
+  double neighbour_skin() const;   // the Verlet skin in use [m]
   long step_count() const;
   const TimeStepEstimate& time_step_estimate() const;
   const SimulationOptions& options() const;

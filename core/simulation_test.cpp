@@ -175,8 +175,8 @@ Scene busy_scene() {
   return scene;
 }
 
-std::vector<double> run_busy(int threads) {
-  Simulation sim(busy_scene(), {.rolling_model = "cdt", .threads = threads});
+std::vector<double> run_busy(int threads, bool packed = true) {
+  Simulation sim(busy_scene(), {.rolling_model = "cdt", .threads = threads, .packed_contacts = packed});
   sim.run_steps(1500);
   REQUIRE(sim.contact_count() > 100);
   std::vector<double> out;
@@ -194,6 +194,20 @@ TEST_CASE("The same scene gives bit-identical results on 1 and 2 threads", "[cor
   const auto two = run_busy(2);
   REQUIRE(one.size() == two.size());
   CHECK(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)) == 0);
+}
+
+TEST_CASE("Sphere pairs four at a time (AVX2) give bit-identical results to one at a time", "[core]") {
+  // Each lane performs the scalar law's operations in the same order and
+  // there is no FMA contraction, so the two paths must agree exactly.
+  // (Without AVX2 both runs take the one-at-a-time path.)
+  const auto packed = run_busy(1, true);
+  const auto scalar = run_busy(1, false);
+  REQUIRE(packed.size() == scalar.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < packed.size(); ++k)
+    worst = std::max(worst, std::abs(packed[k] - scalar[k]) / std::max(1e-12, std::abs(scalar[k])));
+  INFO("largest relative difference " << worst);
+  CHECK(std::memcmp(packed.data(), scalar.data(), packed.size() * sizeof(double)) == 0);
 }
 
 TEST_CASE("A released pendulum strikes a sphere and angular momentum about the hinge is shared", "[core]") {

@@ -12,6 +12,7 @@ add_library(ricecal_sims
   bending_test.cpp
   bond_classes.cpp
   bond_derivation.cpp
+  coarse_spike.cpp
   coarse_stalk.cpp
   plant_geometry.cpp
   plant_options.cpp
@@ -23,6 +24,7 @@ add_library(ricecal_sims
   material_set.cpp
   particle_factory.cpp
   test_options.cpp
+  threshing_step.cpp
   threshing_test.cpp
   sims_error.cpp
 )
@@ -35,6 +37,7 @@ ricecal_add_test(NAME sims_tests
   SOURCES
     bending_test_test.cpp
     bond_derivation_test.cpp
+    coarse_spike_test.cpp
     coarse_stalk_test.cpp
     particle_factory_test.cpp
     plant_geometry_test.cpp
@@ -60,5 +63,5 @@ add_test(NAME "sims cli: an unknown test exits 2" COMMAND sh -c "$<TARGET_FILE:r
 # Long validations ([long]: CTest label "long", excluded from the default
 # suite; run with `ctest --preset long`). Tens of minutes on a loaded machine.
 ricecal_add_test(NAME sims_long_tests
-  SOURCES bending_long_test.cpp
+  SOURCES bending_long_test.cpp threshing_long_test.cpp
   LIBS ricecal_sims)

@@ -10,6 +10,15 @@
 //   - the force imbalance |F_probe + F_supports + weight| / F_probe at the peak,
 //   - the loading time over the first bending period T1 = 2 pi / omega1,
 //     omega1 = (pi/span)^2 sqrt(EI / (rho A)) (simply supported beam).
+//
+// mode "relaxed" (quasi-static equilibrium mode, issue 4 item 8): the probe
+// moves by descent / increments at the loading speed, stops, and the damped
+// sample settles (dynamic relaxation, local damping) until
+// |F_probe + W - F_supports| / F_probe and E_kin / E_el are both below
+// relax_tolerance; the curve is the equilibrium points and the peak is the
+// largest equilibrium force. Equilibrium does not depend on the loading speed,
+// the density scale or the step, only on the path (friction at the supports),
+// which stays monotonic. No retraction in this mode.
 #include "bond_classes.hpp"
 #include "material_set.hpp"
 #include "plant_options.hpp"
@@ -36,6 +45,20 @@ RingBeam ring_beam(const StalkOptions& stalk, const BondParameters& bond, double
 // F/delta = 1 / (L^3/(48 EI) + L/(4 GA)).
 double three_point_stiffness(const RingBeam& beam, double span_m);
 
+// The probe's descent (explicit mode): pieces of constant speed by probe travel from its
+// start (the gap included): a linear ramp over bending.ramp_m (10 steps from v/20 to
+// 19v/20), then the loading speed v.
+struct ProbePiece {
+  double travel_m = 0;
+  double speed_m_s = 0;
+};
+struct ProbeProfile {
+  std::vector<ProbePiece> pieces;
+  double duration_s() const;
+  double time_at(double travel_m) const;  // time at which the probe has travelled travel_m
+};
+ProbeProfile probe_profile(const BendingOptions& options);
+
 struct CurvePoint {
   double time_s = 0;
   double probe_travel_m = 0;    // probe displacement from its start
@@ -59,8 +82,12 @@ struct BendingResult {
   std::string time_step_limited_by;
   std::vector<std::string> warnings;   // e.g. the article's step is unstable for this model
   int bonds = 0, bonds_broken = 0;
+  std::string mode;                    // "explicit" or "relaxed" (BendingOptions::mode)
+  int unconverged_increments = 0;      // relaxed: increments that hit relax_max_periods
+  double hold_periods = 0;             // relaxed: total hold time in first bending periods
   long steps = 0;
-  double wall_seconds = 0;
+  double wall_seconds = 0;             // of the time stepping (core's summary)
+  double cpu_seconds = 0;              // process CPU time of the whole run, set-up included
   nlohmann::json responses() const;    // peak_force_N, quasi-static indicators, ...
 };
 

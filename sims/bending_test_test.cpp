@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 using namespace ricecal::sims;
 
 namespace {
@@ -132,4 +134,135 @@ TEST_CASE("Coarse stalk: rigid bodies of 3 and 5 rings with S/m bonds keep the b
   CHECK(c3 / fine == Approx(1.0).epsilon(0.02));
   CHECK(c5 / fine == Approx(1.0).epsilon(0.04));
   CHECK(std::abs(c3 / fine - 1) < std::abs(c5 / fine - 1));  // converges as the bodies shrink
+}
+
+namespace {
+// The fast path of studies/sims/bending-fast-article.json on the cheap sample:
+// coarse stalk (5 bodies of 5 rings), local damping, a raised time-step fraction.
+BendingResult fast_variant(double speed, double step_fraction, double skin_m = 0) {
+  BendingOptions o = BendingOptions::article();
+  o.sample_length_m = 0.010;  // 25 rings
+  o.span_m = 0.008;
+  o.descent_m = 0.2e-3;
+  o.loading_speed_m_s = speed;
+  o.retract = false;
+  o.rings_per_body = 5;
+  o.neighbour_skin_m = skin_m;
+  RunOptions run;
+  run.density_scale = 1e4;
+  run.damping = "local";
+  run.time_step_fraction = step_fraction;
+  return run_bending(o, PlantOptions::article(), BondTable::article(), MaterialSet::article(), run);
+}
+}  // namespace
+
+TEST_CASE("Fast bending settings: time-step fraction 0.9 gives the peak of fraction 0.5 within 0.5 % and halving the speed moves it by less than 2 %", "[sims]") {
+  const BendingResult reference = fast_variant(1.25e-3, 0.5);
+  const BendingResult fast = fast_variant(1.25e-3, 0.9);
+  const BendingResult half = fast_variant(0.625e-3, 0.9);
+  INFO("peaks reference " << reference.peak_force_N << " fast " << fast.peak_force_N << " half speed " << half.peak_force_N);
+  REQUIRE(reference.peak_force_N > 0);
+  CHECK(fast.time_step_s == Approx(reference.time_step_s * 0.9 / 0.5).epsilon(1e-9));
+  CHECK(fast.peak_force_N == Approx(reference.peak_force_N).epsilon(0.005));
+  CHECK(std::abs(fast.peak_force_N / half.peak_force_N - 1) < 0.02);
+  CHECK(fast.kinetic_over_elastic_at_peak < 0.01);
+  CHECK(fast.bonds_broken == 0);
+}
+
+TEST_CASE("The neighbour skin of a bending run changes its cost, not its result", "[sims]") {
+  const BendingResult core_default = fast_variant(2.5e-3, 0.9), wide = fast_variant(2.5e-3, 0.9, 0.2e-3);
+  CHECK(wide.peak_force_N == Approx(core_default.peak_force_N).epsilon(1e-9));
+  CHECK(wide.curve.back().deflection_m == Approx(core_default.curve.back().deflection_m).epsilon(1e-9));
+}
+
+namespace {
+// The cheap sample on frictionless supports and probe: the equilibrium at a given
+// probe travel is then unique (with friction it depends on the loading path).
+BendingResult frictionless_variant(const std::string& mode) {
+  BendingOptions o = BendingOptions::article();
+  o.sample_length_m = 0.010;
+  o.span_m = 0.008;
+  o.descent_m = 0.2e-3;
+  o.loading_speed_m_s = mode == "relaxed" ? 1e-2 : 1.25e-3;  // relaxed: fast moves, then held to equilibrium
+  o.retract = false;
+  o.rings_per_body = 5;
+  o.mode = mode;
+  o.increments = 4;
+  // The short sample's slowest mode is the probe's Hertz indentation, not the
+  // beam's first bending period T1 that the budget counts in.
+  o.relax_max_periods = 200;
+  RunOptions run;
+  run.density_scale = 1e4;
+  run.damping = "local";
+  MaterialSet m = MaterialSet::article();
+  m.contacts.at("stalk-steel").static_friction = 0;
+  m.contacts.at("stalk-steel").rolling_friction = 0;
+  return run_bending(o, PlantOptions::article(), BondTable::article(), m, run);
+}
+}  // namespace
+
+TEST_CASE("Relaxed bending mode: on frictionless supports its equilibrium peak equals the explicit run's within 2 %", "[sims]") {
+  const BendingResult explicit_run = frictionless_variant("explicit");
+  const BendingResult relaxed = frictionless_variant("relaxed");
+  INFO("peaks explicit " << explicit_run.peak_force_N << " relaxed " << relaxed.peak_force_N << " at " << relaxed.displacement_at_peak_m);
+  REQUIRE(relaxed.curve.size() == 4);  // one equilibrium point per increment
+  CHECK(relaxed.unconverged_increments == 0);
+  CHECK(relaxed.force_imbalance_at_peak < 2e-3);
+  CHECK(relaxed.kinetic_over_elastic_at_peak < 2e-3);
+  CHECK(relaxed.displacement_at_peak_m == Approx(0.2e-3).epsilon(0.01));
+  CHECK(relaxed.peak_force_N == Approx(explicit_run.peak_force_N).epsilon(0.02));
+  // The same secant stiffness halfway (the second of four equilibrium points; the
+  // explicit curve's first quarter still carries the probe's impact transient):
+  // the explicit curve's force interpolated at its displacement.
+  const CurvePoint& first = relaxed.curve[1];
+  const auto& c = explicit_run.curve;
+  auto above = std::find_if(c.begin(), c.end(), [&](const CurvePoint& p) { return p.displacement_m >= first.displacement_m; });
+  REQUIRE(above != c.begin());
+  REQUIRE(above != c.end());
+  const CurvePoint& lo = *(above - 1);
+  const double f = lo.force_N + (above->force_N - lo.force_N) * (first.displacement_m - lo.displacement_m) / (above->displacement_m - lo.displacement_m);
+  INFO("halfway point " << first.displacement_m << " m: relaxed " << first.force_N << " N, explicit " << f << " N");
+  CHECK(first.force_N == Approx(f).epsilon(0.03));
+}
+
+TEST_CASE("Bending mode and relaxation settings are checked", "[sims]") {
+  BendingOptions o = BendingOptions::article();
+  o.mode = "implicit";
+  o.increments = 0;
+  const auto p = o.validate(PlantOptions::article());
+  REQUIRE(p.size() == 2);
+  CHECK(p[0].path == "/bending/mode");
+  CHECK(p[1].path == "/bending/increments");
+  // Relaxation needs the local damping that settles each increment.
+  BendingOptions relaxed = BendingOptions::article();
+  relaxed.mode = "relaxed";
+  RunOptions undamped;
+  undamped.damping = "none";
+  CHECK_THROWS_WITH(run_bending(relaxed, PlantOptions::article(), BondTable::article(), MaterialSet::article(), undamped),
+                    Catch::Contains("/run/damping") && Catch::Contains("local"));
+}
+
+TEST_CASE("Probe profile: a ramp over ramp_m in 10 steps, then the loading speed, covering gap + descent", "[sims]") {
+  BendingOptions o = BendingOptions::article();
+  o.probe_start_gap_m = 0.2e-3;
+  o.descent_m = 15e-3;
+  o.loading_speed_m_s = 1e-3;
+  o.ramp_m = 3e-3;
+  const ProbeProfile p = probe_profile(o);
+  REQUIRE(p.pieces.size() == 11);
+  double travel = 0;
+  for (const auto& piece : p.pieces) travel += piece.travel_m;
+  CHECK(travel == Approx(15.2e-3).epsilon(1e-12));
+  CHECK(p.pieces.front().speed_m_s == Approx(0.05e-3).epsilon(1e-12));
+  CHECK(p.pieces.back().speed_m_s == Approx(1e-3).epsilon(1e-12));
+  // Ramp time: sum of 0.3 mm / (v (k + 0.5) / 10) = 0.3 s x sum 10 / (k + 0.5) over k = 0..9.
+  double ramp_time = 0;
+  for (int k = 0; k < 10; ++k) ramp_time += 0.3e-3 / (1e-3 * (k + 0.5) / 10);
+  CHECK(p.duration_s() == Approx(ramp_time + 12.2).epsilon(1e-12));
+  CHECK(p.time_at(3e-3) == Approx(ramp_time).epsilon(1e-12));
+  o.ramp_m = 0;
+  CHECK(probe_profile(o).duration_s() == Approx(15.2).epsilon(1e-12));
+  o.ramp_m = 0.02;
+  REQUIRE(o.validate(PlantOptions::article()).size() == 1);
+  CHECK(o.validate(PlantOptions::article())[0].path == "/bending/ramp_m");
 }

@@ -47,6 +47,7 @@ struct CoarsePlant {
   std::vector<char> sphere_touches;              // per geometry sphere: 1 = takes part in contacts
   std::vector<int> body_of_fine_body;            // fine body -> coarse body
   std::vector<int> sphere_of_fine_sphere;        // fine sphere -> coarse geometry sphere
+  std::vector<double> body_inertia_scale;        // per geometry body: principal inertia x this (coarse_spike.hpp); empty = 1 for all
 };
 
 // Coarsens the three hollow stalks of `fine` (bodies of Part::*_stalk that

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <limits>
 #include <map>
 
@@ -80,7 +81,7 @@ PlacedTemplate fine_template(const GeometryShape& sh, double density) {
 // (parallel-axis theorem), principal frame from the summed tensor; only the
 // spheres with touches = 1 are kept as contact spheres.
 PlacedTemplate composite_template(const GeometryShape& sh, const std::vector<ShapePart>& parts, const std::vector<GeometryShape>& fine_shapes,
-                                  double density, const std::vector<char>& touches, std::map<int, PlacedTemplate>& fine_cache) {
+                                  double density, const std::vector<char>& touches, double inertia_scale, std::map<int, PlacedTemplate>& fine_cache) {
   double mass = 0, volume = 0;
   Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
   struct Piece {
@@ -115,7 +116,9 @@ PlacedTemplate composite_template(const GeometryShape& sh, const std::vector<Sha
   t.com_design = com;
   t.shape.mass_kg = mass;
   t.shape.volume_m3 = volume;
-  t.shape.principal_inertia = eig.eigenvalues();
+  t.shape.principal_inertia = eig.eigenvalues();  // ascending
+  // Twist inertia scaling (coarse_spike.hpp): the smallest moment x scale, never above the middle one.
+  t.shape.principal_inertia(0) = std::min(inertia_scale * t.shape.principal_inertia(0), t.shape.principal_inertia(1));
   for (std::size_t i = 0; i < sh.centres.size(); ++i)
     if (touches[i]) t.shape.spheres.push_back({axes.transpose() * (sh.centres[i] - com), sh.radii_m[i]});
   return t;
@@ -151,7 +154,8 @@ PlacedGeometry place(core::Scene& scene, const PlantGeometry& g, const CoarsePla
         // The touching pattern is the same for every body of a shape only if it is taken from this body.
         std::vector<char> t(sh.centres.size());
         for (int i = 0; i < body.sphere_count; ++i) t[i] = touches(body.first_sphere + i);
-        it = templates.emplace(key, composite_template(sh, coarse->shape_parts[body.shape], coarse->fine_shapes, density, t, fine_cache[mat])).first;
+        const double scale = coarse->body_inertia_scale.empty() ? 1.0 : coarse->body_inertia_scale[b];
+        it = templates.emplace(key, composite_template(sh, coarse->shape_parts[body.shape], coarse->fine_shapes, density, t, scale, fine_cache[mat])).first;
       } else {
         it = templates.emplace(key, fine_template(sh, density)).first;
       }

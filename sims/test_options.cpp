@@ -28,7 +28,7 @@ const std::array<Field<RunOptions>, 12> kRunFields{{
     {"vtk_frames", &RunOptions::vtk_frames, "number of VTK snapshots"},
     {"max_bond_steps", &RunOptions::max_bond_steps, "refuse runs costing more bonds x steps"},
 }};
-const std::array<Field<BendingOptions>, 14> kBendingFields{{
+const std::array<Field<BendingOptions>, 20> kBendingFields{{
     {"stalk", &BendingOptions::stalk, "primary_stalk | secondary_stalk | tertiary_stalk"},
     {"sample_length_m", &BendingOptions::sample_length_m, "sample length (m), a whole number of ring pitches"},
     {"span_m", &BendingOptions::span_m, "distance between the supports (m)"},
@@ -43,8 +43,14 @@ const std::array<Field<BendingOptions>, 14> kBendingFields{{
     {"rings_per_body", &BendingOptions::rings_per_body, "coarse stalk: rings per rigid body (1 = ring-resolved)"},
     {"record_interval_m", &BendingOptions::record_interval_m, "probe travel between curve points (m); 0 = descent/200"},
     {"article_time_step_s", &BendingOptions::article_time_step_s, "the article's time step, checked and reported (s)"},
+    {"neighbour_skin_m", &BendingOptions::neighbour_skin_m, "Verlet skin of the neighbour lists (m); 0 = core default (0.1 x smallest sphere diameter)"},
+    {"ramp_m", &BendingOptions::ramp_m, "probe travel (m, gap included) of a linear speed ramp at the start; 0 = none"},
+    {"mode", &BendingOptions::mode, "\"explicit\" (continuous descent) or \"relaxed\" (equilibrium increments)"},
+    {"increments", &BendingOptions::increments, "relaxed: equal probe increments over the descent"},
+    {"relax_tolerance", &BendingOptions::relax_tolerance, "relaxed: force residual and kinetic/elastic ending an increment"},
+    {"relax_max_periods", &BendingOptions::relax_max_periods, "relaxed: hold budget per increment (first bending periods)"},
 }};
-const std::array<Field<ThreshingOptions>, 13> kThreshingFields{{
+const std::array<Field<ThreshingOptions>, 19> kThreshingFields{{
     {"pendulum_mass_kg", &ThreshingOptions::pendulum_mass_kg, "pendulum mass (kg)"},
     {"arm_length_m", &ThreshingOptions::arm_length_m, "hinge to head centre (m)"},
     {"release_angle_deg", &ThreshingOptions::release_angle_deg, "release angle from the vertical (deg), (0, 90]"},
@@ -52,12 +58,18 @@ const std::array<Field<ThreshingOptions>, 13> kThreshingFields{{
     {"strike_height_m", &ThreshingOptions::strike_height_m, "strike height above the plant base (m); 0 = spike middle"},
     {"plants", &ThreshingOptions::plants, "plants per run (1 or 2)"},
     {"plant_spacing_m", &ThreshingOptions::plant_spacing_m, "distance between two plants (m)"},
-    {"duration_s", &ThreshingOptions::duration_s, "simulated time after release (s)"},
+    {"duration_s", &ThreshingOptions::duration_s, "time after release (s); the free swing to contact is exact (not integrated), the rest simulated"},
+    {"contact_phase_s", &ThreshingOptions::contact_phase_s, "> 0: simulate this long from just before contact instead of up to duration_s (s)"},
     {"placement_jitter_m", &ThreshingOptions::placement_jitter_m, "seed-driven random shift of each plant (m)"},
     {"article_time_step_s", &ThreshingOptions::article_time_step_s, "the article's time step (s)"},
     {"rings_per_body", &ThreshingOptions::rings_per_body, "coarse stalk: rings per rigid body (1 = ring-resolved)"},
     {"stalk_contact_bonded_rings_only", &ThreshingOptions::stalk_contact_bonded_rings_only, "coarse stalk: only the bonded boundary rings touch"},
     {"grain_stalk_density_scale", &ThreshingOptions::grain_stalk_density_scale, "grain-stalk density x this (acceleration; check at two values)"},
+    {"stress_sample_interval_s", &ThreshingOptions::stress_sample_interval_s, "grain-bond stresses sampled this often for their peaks (s)"},
+    {"branch_spheres_per_body", &ThreshingOptions::branch_spheres_per_body, "coarse spike: branch spheres per rigid segment (1 = resolved)"},
+    {"rachis_spheres_per_body", &ThreshingOptions::rachis_spheres_per_body, "coarse spike: rachis spheres per rigid segment (1 = resolved)"},
+    {"grain_stalk_on_branch", &ThreshingOptions::grain_stalk_on_branch, "coarse spike: grain stalk rigid on its branch; grain-stalk - grain bond (S/2) kept"},
+    {"twist_inertia_scale", &ThreshingOptions::twist_inertia_scale, "smallest principal moment of elongated bodies (segments, coarse stalk bodies) x this, capped at the middle one (acceleration)"},
 }};
 const std::array<Field<StackOptions>, 19> kStackFields{{
     {"kind", &StackOptions::kind, "grain-grain | stalk-stalk | grain-stalk"},
@@ -139,6 +151,16 @@ std::vector<Problem> BendingOptions::validate(const PlantOptions& plant, const s
   detail::require_non_negative(out, path + "/record_interval_m", record_interval_m);
   detail::require_non_negative(out, path + "/hold_s", hold_s);
   check_article_step(out, path + "/article_time_step_s", article_time_step_s);
+  detail::require_non_negative(out, path + "/ramp_m", ramp_m);
+  detail::require_non_negative(out, path + "/neighbour_skin_m", neighbour_skin_m);
+  if (std::isfinite(ramp_m) && ramp_m > probe_start_gap_m + descent_m)
+    out.push_back({"sims.settings.217", path + "/ramp_m",
+                   num(ramp_m) + " m exceeds the probe's travel " + num(probe_start_gap_m + descent_m) + " m (gap + descent); shorten the ramp"});
+  if (mode != "explicit" && mode != "relaxed")
+    out.push_back({"sims.settings.215", path + "/mode", "'" + mode + "' is not a bending mode; use \"explicit\" or \"relaxed\""});
+  detail::require_count(out, path + "/increments", increments, 1, "increment count");
+  detail::require_range(out, path + "/relax_tolerance", relax_tolerance, 1e-9, 0.5, "");
+  detail::require_positive(out, path + "/relax_max_periods", relax_max_periods);
   if (!out.empty()) return out;
   if (span_m >= sample_length_m)
     out.push_back({"sims.settings.211", path + "/span_m",
@@ -179,6 +201,17 @@ std::vector<Problem> ThreshingOptions::validate(const std::string& path) const {
   if (rings_per_body < 1) out.push_back({"sims.settings.222", path + "/rings_per_body", std::to_string(rings_per_body) + " must be at least 1 (1 = ring-resolved)"});
   if (!(grain_stalk_density_scale >= 1) || !std::isfinite(grain_stalk_density_scale))
     out.push_back({"sims.settings.223", path + "/grain_stalk_density_scale", num(grain_stalk_density_scale) + " must be a finite number >= 1 (1 = physical density)"});
+  detail::require_non_negative(out, path + "/contact_phase_s", contact_phase_s);
+  detail::require_positive(out, path + "/stress_sample_interval_s", stress_sample_interval_s);
+  if (branch_spheres_per_body < 1)
+    out.push_back({"sims.settings.224", path + "/branch_spheres_per_body", std::to_string(branch_spheres_per_body) + " must be at least 1 (1 = resolved chain)"});
+  if (rachis_spheres_per_body < 1)
+    out.push_back({"sims.settings.225", path + "/rachis_spheres_per_body", std::to_string(rachis_spheres_per_body) + " must be at least 1 (1 = resolved chain)"});
+  if (!(twist_inertia_scale >= 1) || !std::isfinite(twist_inertia_scale))
+    out.push_back({"sims.settings.226", path + "/twist_inertia_scale", num(twist_inertia_scale) + " must be a finite number >= 1 (1 = physical inertia)"});
+  if (grain_stalk_on_branch && grain_stalk_density_scale != 1)
+    out.push_back({"sims.settings.227", path + "/grain_stalk_density_scale",
+                   "with grain_stalk_on_branch the grain stalks are part of their branch (no grain-stalk body to scale); use 1"});
   return out;
 }
 

@@ -47,6 +47,15 @@ struct BendingOptions {
   int rings_per_body = 1;          // coarse stalk: rings per rigid body (bond stiffness / this; see build_coarse_stalk_segment)
   double record_interval_m = 0;    // probe travel between curve points; 0 = descent / 200
   double article_time_step_s = 0;  // the article's step, checked against the stable step and reported
+  // Quasi-static equilibrium mode (issue 4 item 8; bending_test.hpp): "explicit" = one continuous
+  // descent at loading_speed_m_s; "relaxed" = `increments` equal probe steps, each moved at
+  // loading_speed_m_s and then held until the force residual and kinetic/elastic are < relax_tolerance.
+  double neighbour_skin_m = 0;     // Verlet skin of the neighbour lists (0 = core's default): the probe's travel / skin sets the rebuild count
+  double ramp_m = 0;               // explicit: probe travel (gap included) over which the speed rises linearly to loading_speed_m_s
+  std::string mode = "explicit";   // "explicit" | "relaxed"
+  int increments = 10;             // relaxed: equilibrium points over the descent (>= 1)
+  double relax_tolerance = 2e-3;   // relaxed: |F_probe + W - F_supports| / F_probe and E_kin / E_el below this = equilibrium
+  double relax_max_periods = 5;    // relaxed: hold budget per increment in first bending periods; beyond it the run warns
   static BendingOptions article();
   int rings(const PlantOptions& plant) const;  // sample_length / ring pitch
   std::vector<Problem> validate(const PlantOptions& plant, const std::string& path = "/bending") const;
@@ -60,12 +69,18 @@ struct ThreshingOptions {
   double strike_height_m = 0;      // height of the strike above the plant's base; 0 = middle of the spike
   int plants = 0;                  // plants per run (the article: 2)
   double plant_spacing_m = 0.01;   // distance between two plants, along the hinge axis
-  double duration_s = 0;           // simulated time after release
+  double duration_s = 0;           // time after release (the article: 0.3 s); the free swing to just before contact is exact, the rest is simulated
+  double contact_phase_s = 0;      // > 0: simulate exactly this long from just before contact instead (short checks); 0 = up to duration_s
   double placement_jitter_m = 1e-4;  // seed-driven random shift of each plant (varies the run)
   double article_time_step_s = 0;  // the article's step, checked and reported
   int rings_per_body = 1;          // coarse stalk: rings per rigid body (1 = ring-resolved; see coarse_stalk.hpp)
   bool stalk_contact_bonded_rings_only = false;  // coarse stalk: only bonded boundary rings touch (mass of all rings kept)
   double grain_stalk_density_scale = 1;  // grain-stalk spheres' density x this (checked acceleration; report it beside a run at another scale)
+  double stress_sample_interval_s = 1e-5;  // grain-bond stresses sampled this often for their peaks (s)
+  int branch_spheres_per_body = 1;  // coarse spike: primary-branch spheres per rigid segment (1 = resolved; see coarse_spike.hpp)
+  int rachis_spheres_per_body = 1;  // coarse spike: rachis spheres per rigid segment (1 = resolved)
+  bool grain_stalk_on_branch = false;  // coarse spike: grain-stalk sphere rigid on its branch, the grain-stalk - grain bond (S / 2) kept
+  double twist_inertia_scale = 1;  // smallest principal moment of elongated bodies (spike segments, coarse stalk bodies) x this, capped at the middle one (checked acceleration)
   static ThreshingOptions article();
   std::vector<Problem> validate(const std::string& path = "/threshing") const;
 };

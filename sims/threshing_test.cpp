@@ -1,9 +1,11 @@
 #include "threshing_test.hpp"
 
+#include "coarse_spike.hpp"
 #include "coarse_stalk.hpp"
 #include "detail/run_setup.hpp"
 #include "plant_geometry.hpp"
 #include "plant_scene.hpp"
+#include "threshing_step.hpp"
 
 #include <core/hinged_body.hpp>
 #include <core/output.hpp>
@@ -11,6 +13,8 @@
 #include <core/time_step.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -37,12 +41,33 @@ int detached_grains(int bodies, const std::vector<int>& grains, const std::vecto
   return n;
 }
 
+double free_swing_time_s(double L, double release, double contact, double g) {
+  const double k = std::sin(0.5 * release);
+  const double psi_c = std::asin(std::clamp(std::sin(0.5 * contact) / k, -1.0, 1.0));
+  // Composite Simpson on a smooth integrand (k < 1 for release < 180 deg).
+  const int n = 2000;
+  const double h = (0.5 * kPi - psi_c) / n;
+  auto f = [k](double psi) { return 1.0 / std::sqrt(1.0 - k * k * std::sin(psi) * std::sin(psi)); };
+  double sum = f(psi_c) + f(0.5 * kPi);
+  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(psi_c + i * h);
+  return std::sqrt(L / g) * sum * h / 3.0;
+}
+
 nlohmann::json ThreshingResult::responses() const {
   return {{"threshing_rate_pct", threshing_rate_pct}, {"threshed", threshed}, {"grains", grains}, {"impact_speed_m_s", impact_speed_m_s},
           {"pendulum_angle_start_deg", pendulum_angle_start_deg}, {"pendulum_angle_end_deg", pendulum_angle_end_deg}, {"bonds_broken", bonds_broken}, {"steps", steps}, {"time_step_s", time_step_s},
           {"physical_stable_step_s", physical_stable_step_s}, {"step_limited_by", step_limited_by}, {"rings_per_body", rings_per_body},
           {"grain_stalk_density_scale", grain_stalk_density_scale}, {"pendulum_energy_transfer_pct", pendulum_energy_transfer_pct},
-          {"bodies", bodies}, {"spheres_in_scene", spheres_in_scene}, {"bonds", bond_count}};
+          {"bodies", bodies}, {"spheres_in_scene", spheres_in_scene}, {"bonds", bond_count},
+          {"free_swing_s", free_swing_s}, {"simulated_s", simulated_s}, {"total_time_s", total_time_s},
+          {"step_limiting_bodies", step_limiting_bodies}, {"branch_spheres_per_body", branch_spheres_per_body},
+          {"rachis_spheres_per_body", rachis_spheres_per_body}, {"grain_stalk_on_branch", grain_stalk_on_branch},
+          {"twist_inertia_scale", twist_inertia_scale},
+          {"grain_bond_peak_normal_stress_median_Pa", grain_bond_peak_normal_stress_median_Pa},
+          {"grain_bond_peak_shear_stress_median_Pa", grain_bond_peak_shear_stress_median_Pa},
+          {"grain_bond_peak_normal_stress_max_Pa", grain_bond_peak_normal_stress_max_Pa},
+          {"grain_bond_peak_shear_stress_max_Pa", grain_bond_peak_shear_stress_max_Pa},
+          {"timing", {{"cpu_s", cpu_s}, {"wall_s", wall_s}}}};
 }
 
 ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& plant, const BondTable& bonds, const MaterialSet& materials,
@@ -69,7 +94,12 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   co.rings_per_body = o.rings_per_body;
   co.base_rings = o.rings_per_body > 1 ? held_rings : 0;
   co.bonded_rings_only = o.stalk_contact_bonded_rings_only;
-  const CoarsePlant coarse = coarsen_stalks(fine, co);
+  CoarseSpikeOptions so;
+  so.branch_spheres_per_body = o.branch_spheres_per_body;
+  so.rachis_spheres_per_body = o.rachis_spheres_per_body;
+  so.grain_stalk_on_branch = o.grain_stalk_on_branch;
+  so.twist_inertia_scale = o.twist_inertia_scale;
+  const CoarsePlant coarse = coarsen_spike(coarsen_stalks(fine, co), so);
   const PlantGeometry& g = coarse.geometry;
   // Held: the bodies holding the lowest `held_rings` rings of each plant's tertiary stalk.
   std::vector<int> roots;
@@ -114,6 +144,12 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
     r.warnings.push_back("the pendulum released at " + std::to_string(o.release_angle_deg) + " deg does not reach the spike");
   }
   const double omega = std::sqrt(std::max(0.0, 2 * kG * (std::cos(theta_c) - std::cos(theta0)) / L));
+  if (std::abs(theta_c) < theta0) r.free_swing_s = free_swing_time_s(L, theta0, std::abs(theta_c), kG);
+  r.simulated_s = o.contact_phase_s > 0 ? o.contact_phase_s : o.duration_s - r.free_swing_s;
+  if (!(r.simulated_s > 0))
+    throw SimsError("sims.settings.228", "/threshing/duration_s",
+                    std::to_string(o.duration_s) + " s after release ends before the pendulum reaches the spike (free swing " + std::to_string(r.free_swing_s) +
+                        " s); give a longer duration_s, or contact_phase_s > 0 to simulate a fixed time from contact");
   h.initial_angle_rad = theta_c;
   h.initial_angular_velocity_rad_s = omega;
   scene.add_hinged_body(h);
@@ -121,6 +157,14 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   r.pendulum_angle_start_deg = theta_c * 180 / kPi;
 
   r.rings_per_body = o.rings_per_body;
+  r.branch_spheres_per_body = o.branch_spheres_per_body;
+  r.rachis_spheres_per_body = o.rachis_spheres_per_body;
+  r.grain_stalk_on_branch = o.grain_stalk_on_branch;
+  r.twist_inertia_scale = o.twist_inertia_scale;
+  {
+    const std::vector<BodyStepLimit> limits = body_step_limits(scene, g, placed);
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, limits.size()); ++k) r.step_limiting_bodies.push_back(limits[k].describe());
+  }
   r.grain_stalk_density_scale = o.grain_stalk_density_scale;
   r.bodies = static_cast<int>(g.bodies.size());
   r.spheres_in_scene = scene.sphere_count();
@@ -129,34 +173,83 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   r.time_step_s = sim.time_step();
   r.step_limited_by = sim.time_step_estimate().limited_by;
   r.physical_stable_step_s = detail::physical_stable_step(sim, 1.0);
-  if (o.grain_stalk_density_scale != 1) {
-    // The stable step of the unscaled model: the same scene at the physical grain-stalk density.
+  if (o.grain_stalk_density_scale != 1 || o.twist_inertia_scale != 1) {
+    // The stable step of the unaccelerated model: the same scene at the physical grain-stalk density and inertia.
+    CoarsePlant unscaled = coarse;
+    std::fill(unscaled.body_inertia_scale.begin(), unscaled.body_inertia_scale.end(), 1.0);
     core::Scene physical;
     const SceneMaterials pm = add_materials(physical, materials, 1.0, 1.0);
-    add_geometry(physical, coarse, bonds, pm, [&](int b) -> std::optional<Eigen::Vector3d> {
+    add_geometry(physical, unscaled, bonds, pm, [&](int b) -> std::optional<Eigen::Vector3d> {
       if (held[b]) return Eigen::Vector3d::Zero();
       return std::nullopt;
     });
     r.physical_stable_step_s = core::estimate_time_step(physical, detail::core_options(run).max_rayleigh_fraction).stable_s;
   }
+  if (o.twist_inertia_scale != 1)
+    r.warnings.push_back("twist inertia x " + std::to_string(o.twist_inertia_scale) + " (smallest principal moment of elongated bodies): an acceleration; checked against the fine spike (sims/README.md)");
   if (o.grain_stalk_density_scale != 1)
     r.warnings.push_back("grain-stalk density x " + std::to_string(o.grain_stalk_density_scale) +
                          ": an acceleration; compare threshing_rate_pct and pendulum_energy_transfer_pct with a run at another scale");
 
   detail::check_article_step(r.warnings, o.article_time_step_s, sim, 1.0);
-  const long total = static_cast<long>(std::ceil(o.duration_s / sim.time_step()));
+  const long total = static_cast<long>(std::ceil(r.simulated_s / sim.time_step()));
   detail::check_budget(sim, total, run, "shorten threshing.duration_s (the strike itself lasts milliseconds), use 1 plant, or shorten the stalks (plant.*_stalk.rings and length_m)");
-  const int frames = run.vtk_frames;
-  int frame = 0;
-  while (sim.step_count() < total) {
-    const long chunk = frames > 0 ? std::max(1L, total / frames) : total;
-    sim.run_steps(std::min(chunk, total - sim.step_count()));
-    if (frames > 0 && !run.vtk_prefix.empty()) core::write_vtk(sim, run.vtk_prefix, frame++);
+  // The grain bonds (class grain_stalk) of each grain, for their peak stresses.
+  const std::vector<int> grains = g.bodies_of(Part::grain);
+  std::vector<std::vector<core::BondId>> grain_bonds(grains.size());
+  {
+    std::vector<int> grain_index(g.bodies.size(), -1), grain_of_stalk(g.spheres.size(), -1);
+    for (std::size_t k = 0; k < grains.size(); ++k) grain_index[grains[k]] = static_cast<int>(k);
+    for (const GeometryBond& b : g.bonds)  // grain stalk sphere -> its grain
+      if (b.bond_class == BondClass::grain_stalk) {
+        if (grain_index[g.spheres[b.j].body] >= 0) grain_of_stalk[b.i] = grain_index[g.spheres[b.j].body];
+        if (grain_index[g.spheres[b.i].body] >= 0) grain_of_stalk[b.j] = grain_index[g.spheres[b.i].body];
+      }
+    for (std::size_t k = 0; k < g.bonds.size(); ++k) {
+      const GeometryBond& b = g.bonds[k];
+      if (b.bond_class != BondClass::grain_stalk) continue;
+      const int gi = grain_of_stalk[b.i] >= 0 ? grain_of_stalk[b.i] : grain_of_stalk[b.j];
+      if (gi >= 0) grain_bonds[gi].push_back(placed.bond[k]);
+    }
   }
+  std::vector<double> peak_sigma(grains.size(), 0.0), peak_tau(grains.size(), 0.0);
+  auto sample = [&] {
+    for (std::size_t k = 0; k < grains.size(); ++k)
+      for (core::BondId b : grain_bonds[k]) {
+        const core::BondView v = sim.bond(b);
+        if (!v.intact) continue;
+        peak_sigma[k] = std::max(peak_sigma[k], v.normal_stress_pa);
+        peak_tau[k] = std::max(peak_tau[k], v.shear_stress_pa);
+      }
+  };
+  const int frames = run.vtk_frames;
+  const long frame_steps = frames > 0 ? std::max(1L, total / frames) : total;
+  const long sample_steps = std::max(1L, static_cast<long>(std::lround(o.stress_sample_interval_s / sim.time_step())));
+  int frame = 0;
+  const std::clock_t cpu0 = std::clock();
+  const auto wall0 = std::chrono::steady_clock::now();
+  while (sim.step_count() < total) {
+    const long to_frame = frame_steps - sim.step_count() % frame_steps;
+    sim.run_steps(std::min({sample_steps, to_frame, total - sim.step_count()}));
+    sample();
+    if (frames > 0 && !run.vtk_prefix.empty() && (sim.step_count() % frame_steps == 0 || sim.step_count() == total)) core::write_vtk(sim, run.vtk_prefix, frame++);
+  }
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  };
+  r.grain_bond_peak_normal_stress_median_Pa = median(peak_sigma);
+  r.grain_bond_peak_shear_stress_median_Pa = median(peak_tau);
+  r.grain_bond_peak_normal_stress_max_Pa = peak_sigma.empty() ? 0.0 : *std::max_element(peak_sigma.begin(), peak_sigma.end());
+  r.grain_bond_peak_shear_stress_max_Pa = peak_tau.empty() ? 0.0 : *std::max_element(peak_tau.begin(), peak_tau.end());
+  r.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.simulated_s = static_cast<double>(sim.step_count()) * sim.time_step();
+  r.total_time_s = r.free_swing_s + r.simulated_s;
   std::vector<std::pair<int, int>> links;
   for (std::size_t b = 0; b < g.bonds.size(); ++b)
     if (sim.bond(placed.bond[b]).intact) links.emplace_back(g.spheres[g.bonds[b].i].body, g.spheres[g.bonds[b].j].body);
-  const std::vector<int> grains = g.bodies_of(Part::grain);
   r.grains = static_cast<int>(grains.size());
   r.threshed = detached_grains(static_cast<int>(g.bodies.size()), grains, roots, links);
   r.threshing_rate_pct = r.grains > 0 ? 100.0 * r.threshed / r.grains : 0;

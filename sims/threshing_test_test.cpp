@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <limits>
 
 using namespace ricecal::sims;
@@ -28,7 +29,7 @@ PlantOptions short_plant() {
 ThreshingResult strike(double grain_strength_Pa) {
   ThreshingOptions o = ThreshingOptions::article();
   o.plants = 1;
-  o.duration_s = 5e-4;  // contact after ~0.05 ms; the head then moves ~1 mm into the spike
+  o.contact_phase_s = 5e-4;  // contact after ~0.05 ms; the head then moves ~1 mm into the spike
   BondTable b = BondTable::article();
   b[BondClass::grain_stalk].sigma_c_Pa = grain_strength_Pa;
   b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
@@ -64,7 +65,7 @@ namespace {
 ThreshingResult coarse_strike(double grain_strength_Pa, bool bonded_rings_only) {
   ThreshingOptions o = ThreshingOptions::article();
   o.plants = 1;
-  o.duration_s = 5e-4;
+  o.contact_phase_s = 5e-4;
   o.rings_per_body = 4;
   o.stalk_contact_bonded_rings_only = bonded_rings_only;
   o.grain_stalk_density_scale = 25;  // the configuration of the article-scale run (5x fewer steps)
@@ -91,7 +92,7 @@ TEST_CASE("Threshing on the coarse stalk: 0 % with unbreakable and 100 % with ze
 TEST_CASE("Grain-stalk density scaling lifts the step, is reported, and must be at least 1", "[sims]") {
   ThreshingOptions o = ThreshingOptions::article();
   o.plants = 1;
-  o.duration_s = 1e-6;
+  o.contact_phase_s = 1e-6;
   o.rings_per_body = 4;  // so that the stalk rings do not limit the step
   const ThreshingResult plain = run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{});
   o.grain_stalk_density_scale = 25;
@@ -106,4 +107,115 @@ TEST_CASE("Grain-stalk density scaling lifts the step, is reported, and must be 
   o.grain_stalk_density_scale = 0.5;
   CHECK_THROWS_WITH(run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{}),
                     Catch::Contains("/threshing/grain_stalk_density_scale"));
+}
+
+TEST_CASE("The free swing to contact takes the exact large-amplitude pendulum time", "[sims]") {
+  const double L = 0.25, g = 9.81, deg = 3.14159265358979323846 / 180;
+  // Release to the bottom is a quarter period: sqrt(L/g) K(sin(a/2)); K(sin 45 deg) = 1.854074677 (complete elliptic integral).
+  CHECK(free_swing_time_s(L, 90 * deg, 0.0, g) == Approx(1.854074677 * std::sqrt(L / g)).epsilon(1e-8));
+  // Small amplitude: pi/2 sqrt(L/g) (1 + a^2/16).
+  const double a = 2 * deg;
+  CHECK(free_swing_time_s(L, a, 0.0, g) == Approx(0.5 * 3.14159265358979323846 * std::sqrt(L / g) * (1 + a * a / 16)).epsilon(1e-7));
+  // To a contact angle before the bottom: against an independent RK4 integration of theta'' = -g/L sin(theta).
+  const double release = 45 * deg, contact = 10.7 * deg;
+  double th = -release, w = 0, t = 0;
+  const double h = 1e-6;
+  auto acc = [&](double x) { return -g / L * std::sin(x); };
+  while (th < -contact) {
+    const double k1x = w, k1w = acc(th);
+    const double k2x = w + 0.5 * h * k1w, k2w = acc(th + 0.5 * h * k1x);
+    const double k3x = w + 0.5 * h * k2w, k3w = acc(th + 0.5 * h * k2x);
+    const double k4x = w + h * k3w, k4w = acc(th + h * k3x);
+    const double th1 = th + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    if (th1 >= -contact) {
+      t += h * (-contact - th) / (th1 - th);  // linear interpolation of the crossing
+      break;
+    }
+    w += h / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
+    th = th1;
+    t += h;
+  }
+  CHECK(free_swing_time_s(L, release, contact, g) == Approx(t).epsilon(1e-6));
+}
+
+TEST_CASE("A duration that ends before the pendulum reaches the spike is an error naming the field", "[sims]") {
+  ThreshingOptions o = ThreshingOptions::article();
+  o.plants = 1;
+  o.duration_s = 0.1;  // the 45 deg free swing to the spike takes ~0.22 s
+  CHECK_THROWS_WITH(run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{}), Catch::Contains("/threshing/duration_s"));
+}
+
+namespace {
+// The coarse spike of studies/sims/threshing-fast.json on the short plant (coarse stalk of 4 rings per body).
+ThreshingOptions fast_spike(ThreshingOptions o) {
+  o.rings_per_body = 4;
+  o.branch_spheres_per_body = 8;
+  o.rachis_spheres_per_body = 7;
+  o.grain_stalk_on_branch = true;
+  o.twist_inertia_scale = 25;
+  return o;
+}
+ThreshingResult short_impact(const ThreshingOptions& o, double contact_phase_s, double grain_strength_Pa = -1) {
+  ThreshingOptions x = o;
+  x.plants = 1;
+  x.contact_phase_s = contact_phase_s;
+  BondTable b = BondTable::article();
+  if (grain_strength_Pa >= 0) b[BondClass::grain_stalk].sigma_c_Pa = b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
+  return run_threshing(x, short_plant(), b, MaterialSet::article(), RunOptions{});
+}
+double rel(double a, double b) { return std::abs(a / b - 1); }
+}  // namespace
+
+TEST_CASE("Threshing on the coarse spike: 0 % with unbreakable and 100 % with zero-strength grain bonds", "[sims]") {
+  const ThreshingResult keep = short_impact(fast_spike(ThreshingOptions::article()), 5e-4, 1e300);
+  CHECK(keep.grains == 68);
+  CHECK(keep.threshed == 0);
+  CHECK(keep.pendulum_angle_end_deg > keep.pendulum_angle_start_deg);
+  // 6 stalk bodies, 6 rachis segments, 80 branch segments (grain stalks on them), 68 grains.
+  CHECK(keep.bodies == 6 + 6 + 80 + 68);
+  const ThreshingResult loose = short_impact(fast_spike(ThreshingOptions::article()), 5e-4, 0.0);
+  CHECK(loose.threshed == loose.grains);
+  CHECK(loose.threshing_rate_pct == Approx(100.0));
+}
+
+// Each simplification of the coarse spike against the fine spike on the same
+// 3 ms impact of the short plant (fine: every sphere its own body, grain-stalk
+// density x25 as in threshing-coarse.json). Compared: the pendulum's energy
+// transfer and the grain bonds' peak normal stress (median and max over the
+// 68 grains). Measured (Release): grain stalk on branch 1.3 % / 0.0 % / 0.6 %;
+// rachis segments of 7 0.2 % / 7 % / 0.0 %; branch segments of 2 2.3 % / 2.7 % / 0.4 %.
+// Branch segments of 8 (the fast path) are NOT equivalent this early on the
+// stiff short plant (+28 % energy, x2.9 median stress): their check is the
+// whole plant over 30 ms (sims_long_tests, README).
+TEST_CASE("Coarse spike: grain stalk on its branch, rachis segments and short branch segments match the fine spike on a short impact", "[sims]") {
+  ThreshingOptions fine = ThreshingOptions::article();
+  fine.rings_per_body = 4;
+  fine.grain_stalk_density_scale = 25;
+  const ThreshingResult ref = short_impact(fine, 3e-3);
+  REQUIRE(ref.grain_bond_peak_normal_stress_max_Pa > 0);
+  auto compare = [&](const ThreshingResult& r, double energy_tol, double median_tol, double max_tol) {
+    INFO("energy " << r.pendulum_energy_transfer_pct << " vs " << ref.pendulum_energy_transfer_pct << "; median " << r.grain_bond_peak_normal_stress_median_Pa << " vs "
+                   << ref.grain_bond_peak_normal_stress_median_Pa << "; max " << r.grain_bond_peak_normal_stress_max_Pa << " vs " << ref.grain_bond_peak_normal_stress_max_Pa);
+    CHECK(r.threshed == 0);
+    CHECK(rel(r.pendulum_energy_transfer_pct, ref.pendulum_energy_transfer_pct) < energy_tol);
+    CHECK(rel(r.grain_bond_peak_normal_stress_median_Pa, ref.grain_bond_peak_normal_stress_median_Pa) < median_tol);
+    CHECK(rel(r.grain_bond_peak_normal_stress_max_Pa, ref.grain_bond_peak_normal_stress_max_Pa) < max_tol);
+  };
+  {  // grain stalk rigid on its branch sphere
+    ThreshingOptions o = fine;
+    o.grain_stalk_density_scale = 1;
+    o.grain_stalk_on_branch = true;
+    compare(short_impact(o, 3e-3), 0.03, 0.05, 0.05);
+  }
+  {  // rachis segments of 7 spheres with twist inertia x25
+    ThreshingOptions o = fine;
+    o.rachis_spheres_per_body = 7;
+    o.twist_inertia_scale = 25;
+    compare(short_impact(o, 3e-3), 0.03, 0.12, 0.05);
+  }
+  {  // branch segments of 2 spheres
+    ThreshingOptions o = fine;
+    o.branch_spheres_per_body = 2;
+    compare(short_impact(o, 3e-3), 0.05, 0.06, 0.05);
+  }
 }

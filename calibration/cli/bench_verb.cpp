@@ -19,17 +19,21 @@ void add_bench_verb(CLI::App& app, int& exit_code) {
     int threads = 1;
     long steps = 10000;
     bool json = false;
+    double skin_mm = 0.0;
     std::string cache;
   };
   auto args = std::make_shared<Args>();
   dense->add_option("--threads", args->threads, "OpenMP threads")->check(CLI::Range(1, 256));
   dense->add_option("--steps", args->steps, "timed steps")->check(CLI::Range(1L, 100000000L));
+  dense->add_option("--skin-mm", args->skin_mm, "Verlet skin [mm]; 0 = the engine's default (0.1 d = 0.25 mm); the anchor uses 0.5")
+      ->check(CLI::Range(0.0, 10.0));
   dense->add_flag("--json", args->json, "print one JSON object (particle_steps_per_s, ...)");
   dense->add_option("--cache", args->cache, "folder of the cached settled bed (default: bench_cache/ beside ricecal)");
   dense->callback([args, &exit_code] {
     core::bench::DenseBedOptions o;
     o.threads = args->threads;
     o.timed_steps = args->steps;
+    o.skin_m = args->skin_mm * 1e-3;
     o.verbose = !args->json;
     std::error_code ec;
     const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);

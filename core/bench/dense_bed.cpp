@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -89,7 +90,7 @@ std::string DenseBedResult::json() const {
   s.precision(6);
   s << "{\"benchmark\": \"dense-bed\", \"spheres\": " << spheres << ", \"threads\": " << threads
     << ", \"steps\": " << steps << ", \"wall_seconds\": " << wall_seconds
-    << ", \"particle_steps_per_s\": " << particle_steps_per_s << ", \"contacts_per_sphere\": " << contacts_per_sphere
+    << ", \"cpu_seconds\": " << cpu_seconds << ", \"skin_m\": " << skin_m << ", \"particle_steps_per_s\": " << particle_steps_per_s << ", \"contacts_per_sphere\": " << contacts_per_sphere
     << ", \"bytes_per_sphere\": " << bytes_per_sphere << ", \"neighbour_rebuilds\": " << neighbour_rebuilds
     << ", \"bed_from_cache\": " << (bed_from_cache ? "true" : "false") << ", \"cache_file\": \"" << cache_file << "\"}";
   return s.str();
@@ -98,8 +99,8 @@ std::string DenseBedResult::json() const {
 std::string DenseBedResult::brief_report() const {
   std::ostringstream s;
   s << "dense bed: " << spheres << " spheres, " << threads << " thread(s), " << steps << " steps in " << wall_seconds
-    << " s = " << particle_steps_per_s << " particle-steps/s; " << contacts_per_sphere << " contacts/sphere, "
-    << bytes_per_sphere << " bytes/sphere, " << neighbour_rebuilds << " rebuilds"
+    << " s (cpu " << cpu_seconds << " s) = " << particle_steps_per_s << " particle-steps/s; " << contacts_per_sphere << " contacts/sphere, "
+    << bytes_per_sphere << " bytes/sphere, " << neighbour_rebuilds << " rebuilds (skin " << skin_m * 1e3 << " mm)"
     << (bed_from_cache ? " (bed from cache " : " (bed poured now, ") << cache_file << ")";
   return s.str();
 }
@@ -137,7 +138,9 @@ DenseBedResult run_dense_bed(const DenseBedOptions& o) {
       out << '\n';
     }
   }
-  // spatial sort (cells of one diameter, z-y-x order): spheres near in space are near in memory
+  // spatial sort (cells of one diameter, z-y-x order, as LIGGGHTS sorts its
+  // atoms): spheres near in space are near in memory (a Morton order measured
+  // 4 % slower)
   auto cell_key = [](const std::array<double, 9>& row) {
     auto c = [](double x) { return static_cast<long>(std::floor((x + 0.1) / (2 * kRadius))); };
     return (c(row[2]) * 1000 + c(row[1])) * 1000 + c(row[0]);
@@ -147,13 +150,16 @@ DenseBedResult run_dense_bed(const DenseBedOptions& o) {
   const MaterialId m = add_grain(scene);
   add_box(scene, m);
   for (const auto& row : bed) scene.add_sphere({row[0], row[1], row[2]}, kRadius, m, {row[3], row[4], row[5]}, {row[6], row[7], row[8]});
-  Simulation sim(std::move(scene), {.time_step_s = 2e-6, .rolling_model = "cdt", .skin_m = 0.5e-3, .threads = o.threads});
+  Simulation sim(std::move(scene), {.time_step_s = 2e-6, .rolling_model = "cdt", .skin_m = o.skin_m, .threads = o.threads});
   sim.run_steps(200);  // warm-up (history builds, caches fill)
   const int rebuilds0 = sim.summary().neighbour_rebuilds;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   sim.run_steps(o.timed_steps);
+  r.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   r.wall_seconds = seconds_since(t0);
   r.spheres = sim.sphere_count();
+  r.skin_m = sim.neighbour_skin();
   r.threads = o.threads;
   r.steps = o.timed_steps;
   r.particle_steps_per_s = r.spheres * static_cast<double>(r.steps) / r.wall_seconds;

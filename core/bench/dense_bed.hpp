@@ -20,6 +20,8 @@ struct DenseBedOptions {
   double pour_time_s = 0.25;            // pour + settle duration
   double pour_time_step_s = 4e-6;       // pour step (0.31 Rayleigh; the timed steps use 2e-6 like the anchor)
   std::string cache_dir = ".";          // where the settled bed is cached
+  double skin_m = 0.0;                  // Verlet skin of the timed steps; 0 = the engine's default (0.1 d);
+                                        // the anchor's `neighbor 0.0005` is 5e-4
   bool verbose = true;                  // progress on stderr
 };
 
@@ -28,6 +30,9 @@ struct DenseBedResult {
   int threads = 0;
   long steps = 0;
   double wall_seconds = 0.0;
+  double skin_m = 0.0;                  // the Verlet skin used
+  double cpu_seconds = 0.0;             // process CPU time of the timed steps (all threads): on a shared
+                                        // machine, the 1-thread figure that being descheduled does not inflate
   double particle_steps_per_s = 0.0;
   double contacts_per_sphere = 0.0;     // touching sphere-sphere + sphere-wall pairs / spheres
   std::size_t bytes_per_sphere = 0;

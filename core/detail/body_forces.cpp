@@ -45,10 +45,9 @@ void apply_body_forces(State& s, bool kick_free_spheres) {
     const int i = active[a];
     Vec3 f = sp.f[i], t = sp.t[i];
     double power = sp.power[i];
-    for (int e = p.rev_offsets[i]; e < p.rev_offsets[i + 1]; ++e) {
-      const int k = p.rev_entry[e];
-      f -= p.force[k];
-      t += p.torque_j[k];
+    for (int e = p.rev_offsets[i]; e < p.rev_offsets[i + 1]; ++e) {  // stored at reverse slots: contiguous
+      f -= p.force[e];
+      t += p.torque_j[e];
     }
     if (has_bonds)
       for (int e = b.sphere_offsets[i]; e < b.sphere_offsets[i + 1]; ++e) {

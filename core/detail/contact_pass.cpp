@@ -76,8 +76,8 @@ inline void own_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_s
         touching[k] = 0;
         shear[k].setZero();
         if constexpr (Rolling == RollingKind::epsd) p.rolling[k].setZero();
-        force_j[k].setZero();
-        torque_j[k].setZero();
+        force_j[p.rev_slot[k]].setZero();
+        torque_j[p.rev_slot[k]].setZero();
       }
       continue;
     }
@@ -109,15 +109,15 @@ inline void own_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_s
     t_sum += -cri * n_x_ft + roll;
     power_sum += power;
     shear[k] = spring;
-    force_j[k] = force;
-    torque_j[k] = -crj * n_x_ft - roll;
+    force_j[p.rev_slot[k]] = force;
+    torque_j[p.rev_slot[k]] = -crj * n_x_ft - roll;
     touching[k] = 1;
   }
 }
 
 // The wall candidates of sphere i, in entry order; the wall side stored for the wall totals.
 template <RollingKind Rolling>
-inline void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
+void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
   auto& sp = s.sp;
   auto& w = s.wc;
   const int nm = s.materials;
@@ -169,6 +169,192 @@ inline void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_
   }
 }
 
+// ---- Sphere pairs four at a time (rolling none or cdt) ----
+// A block of spheres is handled in three sweeps: (1) the distance test over
+// their candidate pairs, collecting the touching ones in list order; (2) the
+// contact laws on packs of four touching pairs (lanes.hpp: four independent
+// chains of square roots and divisions instead of one), each pair's j side
+// and history stored in the pair, its i side in the scratch slot; (3) per
+// sphere, the sum in list order, then its walls -- the same order as the
+// one-at-a-time path, and a pair's result does not depend on its lane.
+
+struct PairScratch {
+  std::vector<int> pair, first;     // touching pair entries of the block; per sphere of the block: first slot
+  std::vector<Vec3> force, torque;  // i side per slot
+  std::vector<double> power;
+};
+
+using models::Pack;
+using models::V3;
+
+// Packs built from four lanes in registers (two-lane halves from two scalars):
+// writing single lanes through memory would stall on store forwarding.
+template <typename Lane>
+inline Pack pack_of(Lane&& lane) {
+  return Pack(models::Double4{lane(0), lane(1), lane(2), lane(3)});
+}
+inline V3<Pack> pack_of(const Vec3* __restrict a, const int* idx) {
+  return {pack_of([&](int l) { return a[idx[l]].x(); }), pack_of([&](int l) { return a[idx[l]].y(); }),
+          pack_of([&](int l) { return a[idx[l]].z(); })};
+}
+inline Vec3 get(const V3<Pack>& v, int l) { return {v.x.lane(l), v.y.lane(l), v.z.lane(l)}; }
+
+// The laws for the touching pairs in slots [m, m + count), count <= 4; unused lanes repeat slot m.
+template <RollingKind Rolling>
+[[gnu::always_inline]] inline void four_pairs(State& s, const int* __restrict owner, PairScratch& b, int m, int count) {
+  const SphereStore& sp = s.sp;
+  PairStore& p = s.pairs;
+  int K[models::kPackWidth], I[models::kPackWidth], J[models::kPackWidth], M[models::kPackWidth];
+  for (int l = 0; l < models::kPackWidth; ++l) {
+    const int slot = m + (l < count ? l : 0);
+    K[l] = b.pair[slot], I[l] = owner[slot], J[l] = p.partner[K[l]];
+    M[l] = sp.material[I[l]] * s.materials + sp.material[J[l]];
+  }
+  const models::HertzMindlinPair* __restrict table = s.hm_pair.data();
+  const MaterialPairConstants* __restrict rolling_table = s.pair_table.data();
+  const double* __restrict radius = sp.r.data();
+  models::HertzMindlinPairOf<Pack> hm;
+  hm.e_star = pack_of([&](int l) { return table[M[l]].e_star; });
+  hm.g_star = pack_of([&](int l) { return table[M[l]].g_star; });
+  hm.beta = pack_of([&](int l) { return table[M[l]].beta; });
+  hm.friction = pack_of([&](int l) { return table[M[l]].friction; });
+  hm.damping_ratio_t = pack_of([&](int l) { return table[M[l]].damping_ratio_t; });
+  hm.r_star = pack_of([&](int l) { return p.r_star[K[l]]; });
+  hm.m_star = pack_of([&](int l) { return p.m_star[K[l]]; });
+  const Pack mu_r = pack_of([&](int l) { return rolling_table[M[l]].rolling_friction; });
+  const Pack ri = pack_of([&](int l) { return radius[I[l]]; });
+  const Pack rj = pack_of([&](int l) { return radius[J[l]]; });
+  const V3<Pack> d = pack_of(sp.x.data(), I) - pack_of(sp.x.data(), J);
+  const V3<Pack> wi = pack_of(sp.w.data(), I), wj = pack_of(sp.w.data(), J);
+  V3<Pack> spring = pack_of(p.shear.data(), K);
+
+  const Pack dist = models::sqrt_of(dot(d, d));
+  const V3<Pack> n = (1.0 / dist) * d;  // one division, not three
+  const Pack delta = (ri + rj) - dist;
+  const Pack cri = ri - 0.5 * delta, crj = rj - 0.5 * delta;
+  const V3<Pack> v_rel = (pack_of(sp.v.data(), I) - cri * cross(wi, n)) - (pack_of(sp.v.data(), J) + crj * cross(wj, n));
+  const V3<Pack> v_damp = (pack_of(sp.v_end.data(), I) - cri * cross(pack_of(sp.w_end.data(), I), n)) -
+                          (pack_of(sp.v_end.data(), J) + crj * cross(pack_of(sp.w_end.data(), J), n));
+  const auto c = models::hertz_mindlin_law<Pack>(hm, delta, n, v_rel, v_damp, s.dt, spring);
+  const V3<Pack> n_x_ft = cross(n, c.tangential_force);
+  const V3<Pack> force = c.normal_force + c.tangential_force;
+  Pack power = c.dissipated_power;
+  V3<Pack> roll{Pack(0.0), Pack(0.0), Pack(0.0)};
+  if constexpr (Rolling == RollingKind::cdt) {
+    Pack rolling_power;
+    roll = models::rolling_cdt_law<Pack>(mu_r, hm.r_star, c.elastic_normal_force, n, wi - wj, rolling_power);
+    power = power + rolling_power;
+  }
+  const V3<Pack> torque_i = (-cri) * n_x_ft + roll;
+  const V3<Pack> torque_j = (-crj) * n_x_ft - roll;
+  for (int l = 0; l < count; ++l) {
+    const int slot = m + l, k = K[l];
+    p.shear[k] = get(spring, l);
+    const Vec3 f = get(force, l);
+    p.force[p.rev_slot[k]] = f;
+    p.torque_j[p.rev_slot[k]] = get(torque_j, l);
+    p.touching[k] = 1;
+    b.force[slot] = f;
+    b.torque[slot] = get(torque_i, l);
+    b.power[slot] = power.lane(l);
+  }
+}
+
+template <RollingKind Rolling>
+[[gnu::always_inline]] inline void block_contacts(State& s, int a0, int a1, PairScratch& b, std::vector<int>& owner_store) {
+  auto& sp = s.sp;
+  auto& p = s.pairs;
+  const int* __restrict active = sp.active.data();
+  const int* __restrict offsets = p.offsets.data();
+  int candidates = 0;
+  for (int a = a0; a < a1; ++a) candidates += offsets[active[a] + 1] - offsets[active[a]];
+  b.pair.resize(candidates), owner_store.resize(candidates);
+  b.first.resize(a1 - a0 + 1);
+  {  // (1) distance test: touching pairs compacted without a branch on the (unpredictable) outcome
+    const Vec3* __restrict x = sp.x.data();
+    const double* __restrict radius = sp.r.data();
+    const int* __restrict partner = p.partner.data();
+    unsigned char* __restrict touching = p.touching.data();
+    int* __restrict pair = b.pair.data();
+    int* __restrict owner = owner_store.data();
+    int* __restrict first = b.first.data();
+    int slots = 0;
+    for (int a = a0; a < a1; ++a) {
+      const int i = active[a];
+      first[a - a0] = slots;
+      const Vec3 xi = x[i];
+      const double ri = radius[i];
+      const int k_end = offsets[i + 1];
+      for (int k = offsets[i]; k < k_end; ++k) {
+        const int j = partner[k];
+        const double sum = ri + radius[j];
+        const bool now = (xi - x[j]).squaredNorm() < sum * sum;
+        pair[slots] = k, owner[slots] = i;
+        slots += now;
+        if (!now && touching[k]) {  // separated: history and stored result cleared
+          touching[k] = 0;
+          p.shear[k].setZero();
+          p.force[p.rev_slot[k]].setZero();
+          p.torque_j[p.rev_slot[k]].setZero();
+        }
+      }
+    }
+    first[a1 - a0] = slots;
+  }
+  const int slots = b.first[a1 - a0];
+  b.force.resize(slots), b.torque.resize(slots), b.power.resize(slots);
+  for (int m = 0; m < slots; m += models::kPackWidth)  // (2) the laws
+    four_pairs<Rolling>(s, owner_store.data(), b, m, std::min(models::kPackWidth, slots - m));
+  for (int a = a0; a < a1; ++a) {  // (3) per sphere: own pairs in list order, then walls
+    const int i = active[a];
+    Vec3 f = sp.f_ext[i], t = Vec3::Zero();
+    double power = 0.0;
+    for (int slot = b.first[a - a0]; slot < b.first[a - a0 + 1]; ++slot) {
+      f += b.force[slot];
+      t += b.torque[slot];
+      power += b.power[slot];
+    }
+    wall_pairs<Rolling>(s, i, f, t, power);
+    sp.f[i] = f;
+    sp.t[i] = t;
+    sp.power[i] = power;
+  }
+}
+
+// The block kernel compiled for AVX2 (everything it calls from lanes.hpp and
+// the laws is always_inline, so it is generated here with 4-wide registers;
+// no FMA: results equal the one-at-a-time path's). Chosen at run time.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define RICECAL_PACKED_CONTACTS 1
+template <RollingKind Rolling>
+__attribute__((target("avx2"))) void block_contacts_avx2(State& s, int a0, int a1, PairScratch& b, std::vector<int>& owner) {
+  block_contacts<Rolling>(s, a0, a1, b, owner);
+}
+#endif
+
+bool cpu_has_avx2() {
+#ifdef RICECAL_PACKED_CONTACTS
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+#else
+  return false;
+#endif
+}
+
+template <RollingKind Rolling>
+void all_contacts_in_packs(State& s) {
+#ifdef RICECAL_PACKED_CONTACTS
+  constexpr int kBlock = 64;  // spheres per block: ~140 touching pairs, scratch stays in L1
+  for_each_chunk(s.threads, static_cast<int>(s.sp.active.size()), kBlock, [&](int a0, int a1) {
+    thread_local PairScratch scratch;
+    thread_local std::vector<int> owner;
+    block_contacts_avx2<Rolling>(s, a0, a1, scratch, owner);
+  });
+#else
+  (void)s;
+#endif
+}
+
 // One pass over the spheres: each sphere's own pairs, then its walls. The
 // per-sphere sums start from the user load and continue in apply_body_forces
 // (pairs naming the sphere, then bonds), always in that order.
@@ -191,9 +377,14 @@ void all_contacts(State& s) {
 }  // namespace
 
 void compute_contacts(State& s) {
+  const bool packed = s.opt.packed_contacts && cpu_has_avx2();
   switch (s.rolling) {
-    case RollingKind::none: all_contacts<RollingKind::none>(s); break;
-    case RollingKind::cdt: all_contacts<RollingKind::cdt>(s); break;
+    case RollingKind::none:
+      if (packed) all_contacts_in_packs<RollingKind::none>(s); else all_contacts<RollingKind::none>(s);
+      break;
+    case RollingKind::cdt:
+      if (packed) all_contacts_in_packs<RollingKind::cdt>(s); else all_contacts<RollingKind::cdt>(s);
+      break;
     case RollingKind::epsd: all_contacts<RollingKind::epsd>(s); break;
   }
 }

@@ -196,6 +196,8 @@ void rebuild(State& s) {
   p.rev_entry.resize(m);
   std::vector<int> fill(p.rev_offsets.begin(), p.rev_offsets.end() - 1);
   for (std::size_t k = 0; k < m; ++k) p.rev_entry[fill[p.partner[k]]++] = static_cast<int>(k);
+  p.rev_slot.resize(m);
+  for (std::size_t e = 0; e < m; ++e) p.rev_slot[p.rev_entry[e]] = static_cast<int>(e);
 
   // sphere-wall pairs
   auto& w = s.wc;

@@ -57,7 +57,11 @@ struct PairStore {
   std::vector<int> rev_offsets, rev_entry;  // per j: entries k with partner[k] == j, ascending
   std::vector<double> r_star, m_star;       // R* and m* of the pair (mixed once per rebuild, not per step)
   std::vector<Vec3> shear, rolling;         // history: tangential spring, rolling spring (epsd only)
-  std::vector<Vec3> force, torque_j;        // the j side for the reduction: force on i (j gets -force), torque on j
+  std::vector<int> rev_slot;                // per entry k: its position in rev_entry
+  // The j side for the reduction, stored at the pair's reverse slot (so j sums
+  // a contiguous run -- scattered writes here are cheaper than scattered reads
+  // there): force on i (j gets -force), torque on j. Zero while not touching.
+  std::vector<Vec3> force, torque_j;
   std::vector<unsigned char> touching;
   int size() const { return static_cast<int>(partner.size()); }
 };
