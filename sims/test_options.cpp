@@ -50,7 +50,7 @@ const std::array<Field<BendingOptions>, 20> kBendingFields{{
     {"relax_tolerance", &BendingOptions::relax_tolerance, "relaxed: force residual and kinetic/elastic ending an increment"},
     {"relax_max_periods", &BendingOptions::relax_max_periods, "relaxed: hold budget per increment (first bending periods)"},
 }};
-const std::array<Field<ThreshingOptions>, 19> kThreshingFields{{
+const std::array<Field<ThreshingOptions>, 20> kThreshingFields{{
     {"pendulum_mass_kg", &ThreshingOptions::pendulum_mass_kg, "pendulum mass (kg)"},
     {"arm_length_m", &ThreshingOptions::arm_length_m, "hinge to head centre (m)"},
     {"release_angle_deg", &ThreshingOptions::release_angle_deg, "release angle from the vertical (deg), (0, 90]"},
@@ -65,6 +65,7 @@ const std::array<Field<ThreshingOptions>, 19> kThreshingFields{{
     {"rings_per_body", &ThreshingOptions::rings_per_body, "coarse stalk: rings per rigid body (1 = ring-resolved)"},
     {"stalk_contact_bonded_rings_only", &ThreshingOptions::stalk_contact_bonded_rings_only, "coarse stalk: only the bonded boundary rings touch"},
     {"grain_stalk_density_scale", &ThreshingOptions::grain_stalk_density_scale, "grain-stalk density x this (acceleration; check at two values)"},
+    {"neighbour_skin_m", &ThreshingOptions::neighbour_skin_m, "Verlet skin of the neighbour lists (m); 0 = core default (0.1 x smallest sphere diameter)"},
     {"stress_sample_interval_s", &ThreshingOptions::stress_sample_interval_s, "grain-bond stresses sampled this often for their peaks (s)"},
     {"branch_spheres_per_body", &ThreshingOptions::branch_spheres_per_body, "coarse spike: branch spheres per rigid segment (1 = resolved)"},
     {"rachis_spheres_per_body", &ThreshingOptions::rachis_spheres_per_body, "coarse spike: rachis spheres per rigid segment (1 = resolved)"},
@@ -203,6 +204,7 @@ std::vector<Problem> ThreshingOptions::validate(const std::string& path) const {
     out.push_back({"sims.settings.223", path + "/grain_stalk_density_scale", num(grain_stalk_density_scale) + " must be a finite number >= 1 (1 = physical density)"});
   detail::require_non_negative(out, path + "/contact_phase_s", contact_phase_s);
   detail::require_positive(out, path + "/stress_sample_interval_s", stress_sample_interval_s);
+  detail::require_non_negative(out, path + "/neighbour_skin_m", neighbour_skin_m);
   if (branch_spheres_per_body < 1)
     out.push_back({"sims.settings.224", path + "/branch_spheres_per_body", std::to_string(branch_spheres_per_body) + " must be at least 1 (1 = resolved chain)"});
   if (rachis_spheres_per_body < 1)

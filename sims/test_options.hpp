@@ -76,6 +76,7 @@ struct ThreshingOptions {
   int rings_per_body = 1;          // coarse stalk: rings per rigid body (1 = ring-resolved; see coarse_stalk.hpp)
   bool stalk_contact_bonded_rings_only = false;  // coarse stalk: only bonded boundary rings touch (mass of all rings kept)
   double grain_stalk_density_scale = 1;  // grain-stalk spheres' density x this (checked acceleration; report it beside a run at another scale)
+  double neighbour_skin_m = 0;     // Verlet skin of the neighbour lists (0 = core's default): the head's travel / skin sets the rebuild count
   double stress_sample_interval_s = 1e-5;  // grain-bond stresses sampled this often for their peaks (s)
   int branch_spheres_per_body = 1;  // coarse spike: primary-branch spheres per rigid segment (1 = resolved; see coarse_spike.hpp)
   int rachis_spheres_per_body = 1;  // coarse spike: rachis spheres per rigid segment (1 = resolved)

@@ -26,6 +26,7 @@ ThreshingResult impact(bool fast, double grain_strength_Pa) {
     o.rachis_spheres_per_body = 7;
     o.grain_stalk_on_branch = true;
     o.twist_inertia_scale = 25;
+    o.neighbour_skin_m = 2e-4;
   } else {
     o.rings_per_body = 32;
     o.grain_stalk_density_scale = 25;

@@ -169,7 +169,9 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   r.bodies = static_cast<int>(g.bodies.size());
   r.spheres_in_scene = scene.sphere_count();
   r.bond_count = scene.bond_count();
-  core::Simulation sim(std::move(scene), detail::core_options(run));
+  core::SimulationOptions sim_options = detail::core_options(run);
+  sim_options.skin_m = o.neighbour_skin_m;  // 0 = core's default; only the rebuild count changes, not the contacts found
+  core::Simulation sim(std::move(scene), sim_options);
   r.time_step_s = sim.time_step();
   r.step_limited_by = sim.time_step_estimate().limited_by;
   r.physical_stable_step_s = detail::physical_stable_step(sim, 1.0);

@@ -219,3 +219,14 @@ TEST_CASE("Coarse spike: grain stalk on its branch, rachis segments and short br
     compare(short_impact(o, 3e-3), 0.05, 0.06, 0.05);
   }
 }
+
+TEST_CASE("The threshing neighbour skin does not change a short impact (same contacts, fewer rebuilds)", "[sims]") {
+  ThreshingOptions o = fast_spike(ThreshingOptions::article());
+  const ThreshingResult a = short_impact(o, 1e-3);
+  o.neighbour_skin_m = 2e-4;
+  const ThreshingResult b = short_impact(o, 1e-3);
+  REQUIRE(a.grain_bond_peak_normal_stress_max_Pa > 0);
+  CHECK(b.pendulum_energy_transfer_pct == Approx(a.pendulum_energy_transfer_pct).epsilon(1e-9));
+  CHECK(b.grain_bond_peak_normal_stress_max_Pa == Approx(a.grain_bond_peak_normal_stress_max_Pa).epsilon(1e-9));
+  CHECK(b.pendulum_angle_end_deg == Approx(a.pendulum_angle_end_deg).epsilon(1e-9));
+}

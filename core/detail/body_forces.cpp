@@ -41,8 +41,8 @@ void apply_body_forces(State& s, bool kick_free_spheres) {
   // continues the sums of the contact pass (user load, own pairs, walls): pairs naming i, then bonds
   const int* active = sp.active.data();
   const int n_active = static_cast<int>(sp.active.size());
-  for_each_index(s.threads, n_active, [&](int a) {
-    const int i = active[a];
+  // one sphere: returns its dissipated power of the step
+  auto one = [&](int i) {
     Vec3 f = sp.f[i], t = sp.t[i];
     double power = sp.power[i];
     for (int e = p.rev_offsets[i]; e < p.rev_offsets[i + 1]; ++e) {  // stored at reverse slots: contiguous
@@ -66,11 +66,19 @@ void apply_body_forces(State& s, bool kick_free_spheres) {
     }
     sp.f[i] = f;
     sp.t[i] = t;
-    sp.power[i] = power;
     if (kick_free_spheres && sp.clump[i] < 0 && !sp.fixed[i]) {  // as integrate_second_half would
       sp.v[i] += (half / sp.mass[i]) * f;
       sp.w[i] += (half * sp.inv_inertia[i]) * t;
     }
+    return power;
+  };
+  // dissipation summed per fixed chunk of spheres, then the chunks in order: the same sum for any thread count
+  constexpr int kChunk = 512;
+  std::vector<double> chunk_power((n_active + kChunk - 1) / kChunk, 0.0);
+  for_each_chunk(s.threads, n_active, kChunk, [&](int a0, int a1) {
+    double chunk_sum = 0.0;
+    for (int a = a0; a < a1; ++a) chunk_sum += one(active[a]);
+    chunk_power[a0 / kChunk] = chunk_sum;
   });
 
   auto& cl = s.cl;
@@ -109,7 +117,7 @@ void apply_body_forces(State& s, bool kick_free_spheres) {
   }
 
   double power = 0.0;
-  for (int a = 0; a < n_active; ++a) power += sp.power[active[a]];
+  for (double cp : chunk_power) power += cp;
   for (double cp : clump_power) power += cp;
   s.dissipated += power * s.dt;
 }

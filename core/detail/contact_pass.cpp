@@ -125,8 +125,10 @@ void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
   for (int k = w.offsets[i]; k < w.offsets[i + 1]; ++k) {
     const WallState& wall = s.walls[w.wall_part[k] / 8];
     const int part = w.wall_part[k] % 8;
-    const Vec3 origin = wall.pivot + wall.displacement;
-    const Vec3 x0 = wall.rot.transpose() * (sp.x[i] - origin) + wall.pivot;
+    const Vec3& origin = wall.origin;
+    // a wall that only translates needs no rotation (most walls; the pendulum head rotates)
+    const Vec3 x0 = wall.rotates ? Vec3(wall.rot.transpose() * (sp.x[i] - origin) + wall.pivot)
+                                 : Vec3(sp.x[i] - wall.displacement);
     WallTouch touch;
     if (!wall_touch(wall.shape, part, x0, sp.r[i], touch)) {
       if (w.touching[k]) {
@@ -141,9 +143,9 @@ void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
     w.touching[k] = 1;
     const double delta = sp.r[i] - touch.distance;
     const double cr = touch.distance;
-    const Vec3 n = wall.rot * touch.normal;
-    const Vec3 cp = wall.rot * (touch.point - wall.pivot) + origin;
-    const Vec3 v_wall = wall.velocity + wall.omega.cross(cp - origin);
+    const Vec3 n = wall.rotates ? Vec3(wall.rot * touch.normal) : touch.normal;
+    const Vec3 cp = wall.rotates ? Vec3(wall.rot * (touch.point - wall.pivot) + origin) : Vec3(touch.point + wall.displacement);
+    const Vec3 v_wall = wall.rotates ? Vec3(wall.velocity + wall.omega.cross(cp - origin)) : wall.velocity;
     const Vec3 v_rel = sp.v[i] - cr * sp.w[i].cross(n) - v_wall;
     const Vec3 v_end = sp.v_end[i] - cr * sp.w_end[i].cross(n) - v_wall;
     models::HertzMindlinPair hm = s.hm_pair[sp.material[i] * nm + wall.material];
@@ -160,7 +162,7 @@ void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
                               1.4 * sp.contact_mass[i] * sp.r[i] * sp.r[i],
                               Rolling == RollingKind::epsd ? w.rolling[k] : dummy, roll, power);
     }
-    const Vec3 ref = wall.rot * (wall.reference - wall.pivot) + origin;
+    const Vec3& ref = wall.reference_world;
     f_sum += force;
     t_sum += -cr * n.cross(f.tangential_force) + roll;
     power_sum += power;
@@ -214,14 +216,21 @@ template <RollingKind Rolling>
   const MaterialPairConstants* __restrict rolling_table = s.pair_table.data();
   const double* __restrict radius = sp.r.data();
   models::HertzMindlinPairOf<Pack> hm;
-  hm.e_star = pack_of([&](int l) { return table[M[l]].e_star; });
-  hm.g_star = pack_of([&](int l) { return table[M[l]].g_star; });
-  hm.beta = pack_of([&](int l) { return table[M[l]].beta; });
-  hm.friction = pack_of([&](int l) { return table[M[l]].friction; });
-  hm.damping_ratio_t = pack_of([&](int l) { return table[M[l]].damping_ratio_t; });
+  Pack mu_r;
+  if (M[0] == M[1] && M[1] == M[2] && M[2] == M[3]) {  // one pair of materials in all lanes (the usual case): broadcast
+    const auto& c = table[M[0]];
+    hm.e_star = c.e_star, hm.g_star = c.g_star, hm.beta = c.beta, hm.friction = c.friction;
+    hm.damping_ratio_t = c.damping_ratio_t, mu_r = rolling_table[M[0]].rolling_friction;
+  } else {
+    hm.e_star = pack_of([&](int l) { return table[M[l]].e_star; });
+    hm.g_star = pack_of([&](int l) { return table[M[l]].g_star; });
+    hm.beta = pack_of([&](int l) { return table[M[l]].beta; });
+    hm.friction = pack_of([&](int l) { return table[M[l]].friction; });
+    hm.damping_ratio_t = pack_of([&](int l) { return table[M[l]].damping_ratio_t; });
+    mu_r = pack_of([&](int l) { return rolling_table[M[l]].rolling_friction; });
+  }
   hm.r_star = pack_of([&](int l) { return p.r_star[K[l]]; });
   hm.m_star = pack_of([&](int l) { return p.m_star[K[l]]; });
-  const Pack mu_r = pack_of([&](int l) { return rolling_table[M[l]].rolling_friction; });
   const Pack ri = pack_of([&](int l) { return radius[I[l]]; });
   const Pack rj = pack_of([&](int l) { return radius[J[l]]; });
   const V3<Pack> d = pack_of(sp.x.data(), I) - pack_of(sp.x.data(), J);
@@ -288,10 +297,11 @@ template <RollingKind Rolling>
       for (int k = offsets[i]; k < k_end; ++k) {
         const int j = partner[k];
         const double sum = ri + radius[j];
+        const bool was = touching[k];
         const bool now = (xi - x[j]).squaredNorm() < sum * sum;
         pair[slots] = k, owner[slots] = i;
         slots += now;
-        if (!now && touching[k]) {  // separated: history and stored result cleared
+        if (was & !now) {  // separated (rare, so a predictable branch): history and stored result cleared
           touching[k] = 0;
           p.shear[k].setZero();
           p.force[p.rev_slot[k]].setZero();

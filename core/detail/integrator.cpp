@@ -77,15 +77,16 @@ void update_wall_poses(State& s) {
       w.pivot = h.body.hinge_point;
       w.rot = Eigen::AngleAxisd(h.theta, h.body.axis).toRotationMatrix();
       w.omega = h.theta_dot * h.body.axis;
-      continue;
-    }
-    if (w.overridden) {
+      w.rotates = true;
+    } else if (w.overridden) {
       w.velocity = w.override_v;
       w.displacement = w.override_d0 + w.override_v * (s.t - w.override_t0);
     } else {
       w.velocity = w.motion.velocity_at(s.t);
       w.displacement = w.motion.displacement_at(s.t);
     }
+    w.origin = w.pivot + w.displacement;
+    w.reference_world = w.rot * (w.reference - w.pivot) + w.origin;
   }
 }
 

@@ -105,6 +105,10 @@ struct WallState {
   Vec3 displacement_at_build = Vec3::Zero();
   double angle_at_build = 0.0;
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+  // per step, from the pose (update_wall_poses): what every contact with the wall would recompute
+  bool rotates = false;             // hinged: rot is not the identity
+  Vec3 origin = Vec3::Zero();       // pivot + displacement
+  Vec3 reference_world = Vec3::Zero();  // the torque reference point, moved with the wall
 };
 
 struct HingedState {
