@@ -58,17 +58,24 @@ TEST_CASE("At small deflection the bending force equals the ring-bond beam formu
 }
 
 namespace {
-BendingResult cheap_variant(double speed) {
+// The cheap sample: 25 rings of the primary stalk on an 8 mm span, 0.2 mm descent.
+BendingOptions cheap_sample(double speed) {
   BendingOptions o = BendingOptions::article();
   o.sample_length_m = 0.010;  // 25 rings
   o.span_m = 0.008;
   o.descent_m = 0.2e-3;
   o.loading_speed_m_s = speed;
   o.retract = false;
+  return o;
+}
+RunOptions cheap_run() {
   RunOptions run;
   run.density_scale = 1e4;
   run.damping = "local";
-  return run_bending(o, PlantOptions::article(), BondTable::article(), MaterialSet::article(), run);
+  return run;
+}
+BendingResult cheap_variant(double speed) {
+  return run_bending(cheap_sample(speed), PlantOptions::article(), BondTable::article(), MaterialSet::article(), cheap_run());
 }
 }  // namespace
 
@@ -140,17 +147,10 @@ namespace {
 // The fast path of studies/sims/bending-fast-article.json on the cheap sample:
 // coarse stalk (5 bodies of 5 rings), local damping, a raised time-step fraction.
 BendingResult fast_variant(double speed, double step_fraction, double skin_m = 0) {
-  BendingOptions o = BendingOptions::article();
-  o.sample_length_m = 0.010;  // 25 rings
-  o.span_m = 0.008;
-  o.descent_m = 0.2e-3;
-  o.loading_speed_m_s = speed;
-  o.retract = false;
+  BendingOptions o = cheap_sample(speed);
   o.rings_per_body = 5;
   o.neighbour_skin_m = skin_m;
-  RunOptions run;
-  run.density_scale = 1e4;
-  run.damping = "local";
+  RunOptions run = cheap_run();
   run.time_step_fraction = step_fraction;
   return run_bending(o, PlantOptions::article(), BondTable::article(), MaterialSet::article(), run);
 }
