@@ -193,11 +193,10 @@ void rebuild(State& s) {
   p.rev_offsets.assign(n + 1, 0);
   for (int j : p.partner) ++p.rev_offsets[j + 1];
   for (int i = 0; i < n; ++i) p.rev_offsets[i + 1] += p.rev_offsets[i];
-  p.rev_entry.resize(m);
+  // each entry's slot among the entries naming its j (ascending k within a j)
   std::vector<int> fill(p.rev_offsets.begin(), p.rev_offsets.end() - 1);
-  for (std::size_t k = 0; k < m; ++k) p.rev_entry[fill[p.partner[k]]++] = static_cast<int>(k);
   p.rev_slot.resize(m);
-  for (std::size_t e = 0; e < m; ++e) p.rev_slot[p.rev_entry[e]] = static_cast<int>(e);
+  for (std::size_t k = 0; k < m; ++k) p.rev_slot[k] = fill[p.partner[k]]++;
 
   // sphere-wall pairs
   auto& w = s.wc;

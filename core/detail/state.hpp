@@ -54,10 +54,10 @@ struct ClumpStore {
 struct PairStore {
   std::vector<int> offsets;                 // per i: [offsets[i], offsets[i+1])
   std::vector<int> partner;                 // j, ascending within each i
-  std::vector<int> rev_offsets, rev_entry;  // per j: entries k with partner[k] == j, ascending
+  std::vector<int> rev_offsets;             // per j: [rev_offsets[j], rev_offsets[j+1]) the slots of the entries naming j
   std::vector<double> r_star, m_star;       // R* and m* of the pair (mixed once per rebuild, not per step)
   std::vector<Vec3> shear, rolling;         // history: tangential spring, rolling spring (epsd only)
-  std::vector<int> rev_slot;                // per entry k: its position in rev_entry
+  std::vector<int> rev_slot;                // per entry k: its slot among the entries naming partner[k] (ascending k)
   // The j side for the reduction, stored at the pair's reverse slot (so j sums
   // a contiguous run -- scattered writes here are cheaper than scattered reads
   // there): force on i (j gets -force), torque on j. Zero while not touching.
