@@ -7,12 +7,10 @@
 using namespace ricecal::sims;
 
 namespace {
-// A short primary-stalk sample (16 mm, 40 rings, 12 mm span) pressed 20 um and
-// held until it is at rest. Stalk contact modulus raised to 280 MPa so the
-// probe does not sink into the rings: the test is about the bonds.
-BendingResult small_deflection(double stiffness_factor) {
+// A primary-stalk sample on a 12 mm span pressed 20 um and held until it is at rest.
+BendingOptions held_small_deflection(double sample_length_m) {
   BendingOptions o = BendingOptions::article();
-  o.sample_length_m = 0.016;
+  o.sample_length_m = sample_length_m;
   o.span_m = 0.012;
   o.descent_m = 20e-6;
   o.loading_speed_m_s = 5e-4;
@@ -20,6 +18,13 @@ BendingResult small_deflection(double stiffness_factor) {
   o.hold_s = 0.4;
   o.retract = false;
   o.record_interval_m = 1e-6;
+  return o;
+}
+
+// 16 mm (40 rings). Stalk contact modulus raised to 280 MPa so the probe does
+// not sink into the rings: the test is about the bonds.
+BendingResult small_deflection(double stiffness_factor) {
+  BendingOptions o = held_small_deflection(0.016);
   RunOptions run;
   run.density_scale = 1e6;
   run.damping = "local";
@@ -113,15 +118,7 @@ namespace {
 // 45 primary rings (18 mm) on a 12 mm span: mid-span and support rings are
 // the centres of 5-ring bodies.
 double small_deflection_stiffness(int rings_per_body) {
-  BendingOptions o = BendingOptions::article();
-  o.sample_length_m = 0.018;
-  o.span_m = 0.012;
-  o.descent_m = 20e-6;
-  o.loading_speed_m_s = 5e-4;
-  o.probe_start_gap_m = 0;
-  o.hold_s = 0.4;
-  o.retract = false;
-  o.record_interval_m = 1e-6;
+  BendingOptions o = held_small_deflection(0.018);
   o.rings_per_body = rings_per_body;
   RunOptions run;
   run.density_scale = 1e6;
