@@ -22,6 +22,25 @@ TEST_CASE("The repose angle is the slope of the least-squares line through the h
 }
 
 namespace {
+// The spheres of the tube and box checks: grain material with E lowered to
+// 28.7 MPa (a larger step), the given friction with itself and the acrylic.
+MaterialSet soft_spheres(double mu, double mu_roll) {
+  MaterialSet m = MaterialSet::article();
+  m.materials["grain"].youngs_modulus_Pa = 2.87e7;
+  for (const char* pair : {"grain-grain", "acrylic-grain"}) {
+    m.contacts[pair].static_friction = mu;
+    m.contacts[pair].rolling_friction = mu_roll;
+  }
+  return m;
+}
+RunOptions epsd_run() {
+  RunOptions run;
+  run.rolling_model = "epsd";
+  return run;
+}
+}  // namespace
+
+namespace {
 // 200 spheres of 4 mm (grain material, E lowered to 28.7 MPa for a 3x larger
 // step) in a 24 mm tube lifted at 0.1 m/s.
 double angle(double mu, double mu_roll) {
@@ -32,15 +51,7 @@ double angle(double mu, double mu_roll) {
   o.tube_diameter_m = 0.024;
   o.lift_start_s = 0.15;
   o.duration_s = 0.8;
-  MaterialSet m = MaterialSet::article();
-  m.materials["grain"].youngs_modulus_Pa = 2.87e7;
-  for (const char* pair : {"grain-grain", "acrylic-grain"}) {
-    m.contacts[pair].static_friction = mu;
-    m.contacts[pair].rolling_friction = mu_roll;
-  }
-  RunOptions run;
-  run.rolling_model = "epsd";
-  return run_stack(o, PlantOptions::article(), m, run).repose_angle_deg;
+  return run_stack(o, PlantOptions::article(), soft_spheres(mu, mu_roll), epsd_run()).repose_angle_deg;
 }
 }  // namespace
 
@@ -69,15 +80,7 @@ StackResult box_of_spheres(double mu, double mu_roll) {
   o.box_height_m = 0.04;
   o.lift_start_s = 0.15;
   o.duration_s = 1.0;
-  MaterialSet m = MaterialSet::article();
-  m.materials["grain"].youngs_modulus_Pa = 2.87e7;
-  for (const char* pair : {"grain-grain", "acrylic-grain"}) {
-    m.contacts[pair].static_friction = mu;
-    m.contacts[pair].rolling_friction = mu_roll;
-  }
-  RunOptions run;
-  run.rolling_model = "epsd";
-  return run_stack(o, PlantOptions::article(), m, run);
+  return run_stack(o, PlantOptions::article(), soft_spheres(mu, mu_roll), epsd_run());
 }
 }  // namespace
 

@@ -1,9 +1,11 @@
 // Contacts: geometry -> pair constants -> force law -> stored result, for
-// every candidate sphere pair and sphere-wall pair, in one pass over the
-// spheres. Sphere i's own pairs (i < j) and walls are summed into i at once,
-// in list order; the j side is stored per pair and summed by j later in a
-// fixed order (body_forces.cpp), so no entry is written by two threads. The rolling model is a template parameter, so the pair
-// loop has no virtual calls or per-pair branching on the model.
+// every candidate sphere pair and sphere-wall pair. Sphere i's own pairs
+// (i < j) and walls are summed into i in list order; the j side is stored at
+// the pair's reverse slot and summed by j later in a fixed order
+// (body_forces.cpp), so no entry is written by two threads. Two paths with the
+// same results: pairs four at a time (AVX2 kernel, rolling none or cdt) and
+// one at a time (other CPUs, epsd). The rolling model is a template parameter,
+// so the pair loop has no virtual calls or per-pair branching on the model.
 #include <cmath>
 
 #include "../models/rolling_cdt.hpp"
