@@ -200,8 +200,8 @@ Simulation::Simulation(Scene scene, const SimulationOptions& options) : s_(std::
   s.dt = 0.0;
   detail::update_wall_poses(s);
   detail::update_neighbours(s, true);
-  detail::compute_contacts(s);
   detail::compute_bonds(s);
+  detail::compute_contacts(s, false);
   detail::apply_body_forces(s, false);
   s.dt = dt;
 }
@@ -215,9 +215,10 @@ void Simulation::step() {
   State& s = *s_;
   detail::integrate_first_half(s);        // kick with last forces, drift positions and walls
   detail::update_neighbours(s, false);    // rebuild the Verlet lists only if something moved far enough
-  detail::compute_contacts(s);            // sphere-sphere and sphere-wall laws, stored per pair
   detail::compute_bonds(s);               // parallel bonds, stored per bond; failures
-  detail::apply_body_forces(s, true);     // fixed-order sums, gravity, loads, damping, walls, hinges; kick free spheres
+  detail::compute_contacts(s, true);      // sphere-sphere and sphere-wall laws, stored per pair; spheres finished
+                                          // (fixed-order sums, gravity, damping, kick) where their pairs are done
+  detail::apply_body_forces(s, true);     // the other spheres finished; clumps, walls, hinges, dissipation
   detail::integrate_second_half(s, true); // kick clumps and hinged bodies with the new forces
 }
 

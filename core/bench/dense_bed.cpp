@@ -5,6 +5,8 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -33,6 +35,21 @@ void add_box(Scene& scene, MaterialId m) {
   scene.add_wall({.name = "x+", .shape = Plane{{kHalf, 0, 0}, {-1, 0, 0}}, .material = m});
   scene.add_wall({.name = "y-", .shape = Plane{{0, -kHalf, 0}, {0, 1, 0}}, .material = m});
   scene.add_wall({.name = "y+", .shape = Plane{{0, kHalf, 0}, {0, -1, 0}}, .material = m});
+}
+
+// FNV-1a over the bytes of every sphere's position, velocity and spin.
+std::string state_digest(const Simulation& sim) {
+  std::uint64_t h = 14695981039346656037ull;
+  auto add = [&h](const Vec3& a) {
+    unsigned char bytes[3 * sizeof(double)];
+    const double xyz[3] = {a.x(), a.y(), a.z()};
+    std::memcpy(bytes, xyz, sizeof bytes);
+    for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
+  };
+  for (int i = 0; i < sim.sphere_count(); ++i) add(sim.position(i)), add(sim.velocity(i)), add(sim.angular_velocity(i));
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -92,6 +109,7 @@ std::string DenseBedResult::json() const {
     << ", \"steps\": " << steps << ", \"wall_seconds\": " << wall_seconds
     << ", \"cpu_seconds\": " << cpu_seconds << ", \"skin_m\": " << skin_m << ", \"particle_steps_per_s\": " << particle_steps_per_s << ", \"contacts_per_sphere\": " << contacts_per_sphere
     << ", \"bytes_per_sphere\": " << bytes_per_sphere << ", \"neighbour_rebuilds\": " << neighbour_rebuilds
+    << ", \"state_digest\": \"" << state_digest << "\""
     << ", \"bed_from_cache\": " << (bed_from_cache ? "true" : "false") << ", \"cache_file\": \"" << cache_file << "\"}";
   return s.str();
 }
@@ -100,7 +118,8 @@ std::string DenseBedResult::brief_report() const {
   std::ostringstream s;
   s << "dense bed: " << spheres << " spheres, " << threads << " thread(s), " << steps << " steps in " << wall_seconds
     << " s (cpu " << cpu_seconds << " s) = " << particle_steps_per_s << " particle-steps/s; " << contacts_per_sphere << " contacts/sphere, "
-    << bytes_per_sphere << " bytes/sphere, " << neighbour_rebuilds << " rebuilds (skin " << skin_m * 1e3 << " mm)"
+    << bytes_per_sphere << " bytes/sphere, " << neighbour_rebuilds << " rebuilds (skin " << skin_m * 1e3 << " mm), state "
+    << state_digest
     << (bed_from_cache ? " (bed from cache " : " (bed poured now, ") << cache_file << ")";
   return s.str();
 }
@@ -166,6 +185,7 @@ DenseBedResult run_dense_bed(const DenseBedOptions& o) {
   r.contacts_per_sphere = static_cast<double>(sim.contact_count()) / r.spheres;
   r.bytes_per_sphere = sim.bytes_per_sphere();
   r.neighbour_rebuilds = sim.summary().neighbour_rebuilds - rebuilds0;
+  r.state_digest = state_digest(sim);
   return r;
 }
 

@@ -37,6 +37,8 @@ struct DenseBedResult {
   double contacts_per_sphere = 0.0;     // touching sphere-sphere + sphere-wall pairs / spheres
   std::size_t bytes_per_sphere = 0;
   int neighbour_rebuilds = 0;
+  std::string state_digest;             // FNV-1a of the bits of every sphere's x, v, w after the timed steps:
+                                        // equal digests = bit-identical runs (threads, skins, builds)
   bool bed_from_cache = false;
   double pour_wall_seconds = 0.0;       // 0 if the bed came from the cache
   std::string cache_file;

@@ -1,83 +1,36 @@
-// Body forces: the stored per-pair and per-bond results summed per sphere in
-// a fixed order (user load, own pairs and walls -- summed by the contact pass
-// -- then pairs naming it, then bonds),
-// per clump in sphere order and per wall in entry order -- so the sums are
-// the same for any thread count. Then gravity, loads and damping.
+// Body forces: the spheres' sums finished (finish_sphere.hpp: pairs naming
+// the sphere, bonds, gravity, damping, kick) where the contact pass could not,
+// then per clump in sphere order and per wall in entry order -- so the sums
+// are the same for any thread count -- and the step's dissipation.
 #include <cmath>
 
+#include "finish_sphere.hpp"
 #include "parallel.hpp"
 #include "state.hpp"
 
 namespace ricecal::core::detail {
 
-namespace {
-
-// PFC local damping (Cundall 1987; Itasca PFC manual): each component of the
-// force is reduced by alpha |F| against the velocity. Returns the power removed.
-double damp(Vec3& f, const Vec3& v, double alpha) {
-  double power = 0.0;
-  for (int c = 0; c < 3; ++c) {
-    if (v[c] == 0.0) continue;
-    const double df = alpha * std::abs(f[c]) * (v[c] > 0.0 ? 1.0 : -1.0);
-    f[c] -= df;
-    power += df * v[c];
-  }
-  return power;
-}
-
-}  // namespace
-
 void apply_body_forces(State& s, bool kick_free_spheres) {
-  const double half = 0.5 * s.dt;
   auto& sp = s.sp;
-  const auto& p = s.pairs;
   const auto& w = s.wc;
-  const auto& b = s.bonds;
   const bool local = s.damping == models::DampingKind::local;
   const double alpha = s.opt.local_damping;
   const Vec3 g = s.opt.gravity;
-  const bool has_bonds = !b.sphere_offsets.empty();
 
-  // continues the sums of the contact pass (user load, own pairs, walls): pairs naming i, then bonds
+  // the spheres the contact pass could not finish (their pairs were not all done there)
+  const std::vector<int>& todo = s.all_unfinished ? sp.active : s.unfinished;
+  for_each_index(s.threads, static_cast<int>(todo.size()), [&](int a) {
+    const int i = todo[a];
+    finish_sphere(s, i, sp.f[i], sp.t[i], sp.power[i], kick_free_spheres);
+  });
+  // dissipation summed per fixed chunk of spheres, then the chunks in order: the same sum for any thread count
   const int* active = sp.active.data();
   const int n_active = static_cast<int>(sp.active.size());
-  // one sphere: returns its dissipated power of the step
-  auto one = [&](int i) {
-    Vec3 f = sp.f[i], t = sp.t[i];
-    double power = sp.power[i];
-    for (int e = p.rev_offsets[i]; e < p.rev_offsets[i + 1]; ++e) {  // stored at reverse slots: contiguous
-      f -= p.force[e];
-      t += p.torque_j[e];
-    }
-    if (has_bonds)
-      for (int e = b.sphere_offsets[i]; e < b.sphere_offsets[i + 1]; ++e) {
-        const int k = b.sphere_entry[e] / 2;
-        if (b.sphere_entry[e] % 2 == 0) {
-          f += b.force[k];
-          t += b.torque_i[k];
-        } else {
-          f -= b.force[k];
-          t += b.torque_j[k];
-        }
-      }
-    if (sp.clump[i] < 0 && !sp.fixed[i]) {
-      f += sp.mass[i] * g;
-      if (local) power += damp(f, sp.v[i], alpha) + damp(t, sp.w[i], alpha);
-    }
-    sp.f[i] = f;
-    sp.t[i] = t;
-    if (kick_free_spheres && sp.clump[i] < 0 && !sp.fixed[i]) {  // as integrate_second_half would
-      sp.v[i] += (half / sp.mass[i]) * f;
-      sp.w[i] += (half * sp.inv_inertia[i]) * t;
-    }
-    return power;
-  };
-  // dissipation summed per fixed chunk of spheres, then the chunks in order: the same sum for any thread count
   constexpr int kChunk = 512;
   std::vector<double> chunk_power((n_active + kChunk - 1) / kChunk, 0.0);
   for_each_chunk(s.threads, n_active, kChunk, [&](int a0, int a1) {
     double chunk_sum = 0.0;
-    for (int a = a0; a < a1; ++a) chunk_sum += one(active[a]);
+    for (int a = a0; a < a1; ++a) chunk_sum += sp.power[active[a]];
     chunk_power[a0 / kChunk] = chunk_sum;
   });
 
@@ -93,7 +46,7 @@ void apply_body_forces(State& s, bool kick_free_spheres) {
     if (local) {
       const Mat3 rot = cl.q[c].toRotationMatrix();
       const Vec3 omega = rot * (rot.transpose() * cl.L[c]).cwiseQuotient(cl.inertia[c]);
-      clump_power[c] = damp(f, cl.v[c], alpha) + damp(t, omega, alpha);
+      clump_power[c] = local_damping(f, cl.v[c], alpha) + local_damping(t, omega, alpha);
     }
     cl.f[c] = f;
     cl.t[c] = t;

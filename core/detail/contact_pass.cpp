@@ -1,8 +1,9 @@
 // Contacts: geometry -> pair constants -> force law -> stored result, for
 // every candidate sphere pair and sphere-wall pair. Sphere i's own pairs
 // (i < j) and walls are summed into i in list order; the j side is stored at
-// the pair's reverse slot and summed by j later in a fixed order
-// (body_forces.cpp), so no entry is written by two threads. Two paths with the
+// the pair's reverse slot and summed by j in a fixed order (finish_sphere.hpp:
+// here, once all of j's pairs are done, else in body_forces.cpp), so no entry
+// is written by two threads. Two paths with the
 // same results: pairs four at a time (AVX2 kernel, rolling none or cdt) and
 // one at a time (other CPUs, epsd). The rolling model is a template parameter,
 // so the pair loop has no virtual calls or per-pair branching on the model.
@@ -10,6 +11,7 @@
 
 #include "../models/rolling_cdt.hpp"
 #include "../models/rolling_epsd.hpp"
+#include "finish_sphere.hpp"
 #include "parallel.hpp"
 #include "state.hpp"
 #include "wall_geometry.hpp"
@@ -184,6 +186,7 @@ void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
 
 struct PairScratch {
   std::vector<int> pair, first;     // touching pair entries of the block; per sphere of the block: first slot
+  std::vector<int> slot_at;         // per candidate entry of the block: touching pairs before it
   std::vector<Vec3> force, torque;  // i side per slot
   std::vector<double> power;
 };
@@ -271,53 +274,55 @@ template <RollingKind Rolling>
   }
 }
 
+// Spheres whose reverse partners all lie at or after range_first (in this
+// thread's range, so evaluated by now) are finished here (finish_sphere.hpp);
+// the others are listed in `unfinished` for apply_body_forces.
 template <RollingKind Rolling>
-[[gnu::always_inline]] inline void block_contacts(State& s, int a0, int a1, PairScratch& b, std::vector<int>& owner_store) {
+[[gnu::always_inline]] inline void block_contacts(State& s, int a0, int a1, PairScratch& b, std::vector<int>& owner_store,
+                                                  int range_first, bool kick, std::vector<int>& unfinished) {
   auto& sp = s.sp;
   auto& p = s.pairs;
   const int* __restrict active = sp.active.data();
   const int* __restrict offsets = p.offsets.data();
-  int candidates = 0;
-  for (int a = a0; a < a1; ++a) candidates += offsets[active[a] + 1] - offsets[active[a]];
-  b.pair.resize(candidates), owner_store.resize(candidates);
+  // the block's candidates are one run of entries: spheres left out of `active` have none
+  const int k0 = offsets[active[a0]], k1 = offsets[active[a1 - 1] + 1];
+  b.pair.resize(k1 - k0), owner_store.resize(k1 - k0), b.slot_at.resize(k1 - k0 + 1);
   b.first.resize(a1 - a0 + 1);
-  {  // (1) distance test: touching pairs compacted without a branch on the (unpredictable) outcome
+  {  // (1) distance test, one flat loop over the run (a loop per sphere would mispredict its
+     // exit at every sphere): touching pairs compacted without a branch on the outcome
     const Vec3* __restrict x = sp.x.data();
     const double* __restrict radius = sp.r.data();
     const int* __restrict partner = p.partner.data();
+    const int* __restrict pair_owner = p.owner.data();
     unsigned char* __restrict touching = p.touching.data();
     int* __restrict pair = b.pair.data();
     int* __restrict owner = owner_store.data();
-    int* __restrict first = b.first.data();
+    int* __restrict slot_at = b.slot_at.data() - k0;
     int slots = 0;
-    for (int a = a0; a < a1; ++a) {
-      const int i = active[a];
-      first[a - a0] = slots;
-      const Vec3 xi = x[i];
-      const double ri = radius[i];
-      const int k_end = offsets[i + 1];
-      for (int k = offsets[i]; k < k_end; ++k) {
-        const int j = partner[k];
-        const double sum = ri + radius[j];
-        const bool was = touching[k];
-        const bool now = (xi - x[j]).squaredNorm() < sum * sum;
-        pair[slots] = k, owner[slots] = i;
-        slots += now;
-        if (was & !now) {  // separated (rare, so a predictable branch): history and stored result cleared
-          touching[k] = 0;
-          p.shear[k].setZero();
-          p.force[p.rev_slot[k]].setZero();
-          p.torque_j[p.rev_slot[k]].setZero();
-        }
+    for (int k = k0; k < k1; ++k) {
+      const int i = pair_owner[k], j = partner[k];
+      const double sum = radius[i] + radius[j];
+      const bool was = touching[k];
+      const bool now = (x[i] - x[j]).squaredNorm() < sum * sum;
+      pair[slots] = k, owner[slots] = i, slot_at[k] = slots;
+      slots += now;
+      if (was & !now) {  // separated (rare, so a predictable branch): history and stored result cleared
+        touching[k] = 0;
+        p.shear[k].setZero();
+        p.force[p.rev_slot[k]].setZero();
+        p.torque_j[p.rev_slot[k]].setZero();
       }
     }
-    first[a1 - a0] = slots;
+    slot_at[k1] = slots;
+    for (int a = a0; a < a1; ++a) b.first[a - a0] = slot_at[offsets[active[a]]];
+    b.first[a1 - a0] = slots;
   }
   const int slots = b.first[a1 - a0];
   b.force.resize(slots), b.torque.resize(slots), b.power.resize(slots);
   for (int m = 0; m < slots; m += models::kPackWidth)  // (2) the laws
     four_pairs<Rolling>(s, owner_store.data(), b, m, std::min(models::kPackWidth, slots - m));
-  for (int a = a0; a < a1; ++a) {  // (3) per sphere: own pairs in list order, then walls
+  const int* __restrict first_rev_owner = p.first_rev_owner.data();
+  for (int a = a0; a < a1; ++a) {  // (3) per sphere: own pairs in list order, then walls, then finished if it can be
     const int i = active[a];
     Vec3 f = sp.f_ext[i], t = Vec3::Zero();
     double power = 0.0;
@@ -327,9 +332,14 @@ template <RollingKind Rolling>
       power += b.power[slot];
     }
     wall_pairs<Rolling>(s, i, f, t, power);
-    sp.f[i] = f;
-    sp.t[i] = t;
-    sp.power[i] = power;
+    if (first_rev_owner[i] >= range_first) {
+      finish_sphere(s, i, f, t, power, kick);
+    } else {
+      sp.f[i] = f;
+      sp.t[i] = t;
+      sp.power[i] = power;
+      unfinished.push_back(i);
+    }
   }
 }
 
@@ -339,8 +349,9 @@ template <RollingKind Rolling>
 #if defined(__x86_64__) && defined(__GNUC__)
 #define RICECAL_PACKED_CONTACTS 1
 template <RollingKind Rolling>
-__attribute__((target("avx2"))) void block_contacts_avx2(State& s, int a0, int a1, PairScratch& b, std::vector<int>& owner) {
-  block_contacts<Rolling>(s, a0, a1, b, owner);
+__attribute__((target("avx2"))) void block_contacts_avx2(State& s, int a0, int a1, PairScratch& b, std::vector<int>& owner,
+                                                          int range_first, bool kick, std::vector<int>& unfinished) {
+  block_contacts<Rolling>(s, a0, a1, b, owner, range_first, kick, unfinished);
 }
 #endif
 
@@ -353,23 +364,46 @@ bool cpu_has_avx2() {
 #endif
 }
 
+// Blocks of spheres in order, one contiguous range of blocks per thread (so a
+// sphere's lower partners in its own range are done before its block ends).
 template <RollingKind Rolling>
-void all_contacts_in_packs(State& s) {
+void all_contacts_in_packs(State& s, bool kick) {
 #ifdef RICECAL_PACKED_CONTACTS
   constexpr int kBlock = 64;  // spheres per block: ~140 touching pairs, scratch stays in L1
-  for_each_chunk(s.threads, static_cast<int>(s.sp.active.size()), kBlock, [&](int a0, int a1) {
+  const int* active = s.sp.active.data();
+  const int n_active = static_cast<int>(s.sp.active.size());
+  const int blocks = (n_active + kBlock - 1) / kBlock;
+  const int ranges = s.threads <= 1 || blocks < 2 * s.threads ? 1 : s.threads;
+  s.unfinished_by_range.resize(ranges);
+  auto range = [&](int r) {
+    std::vector<int>& unfinished = s.unfinished_by_range[r];
+    unfinished.clear();
+    const int c0 = static_cast<int>(static_cast<long>(blocks) * r / ranges);
+    const int c1 = static_cast<int>(static_cast<long>(blocks) * (r + 1) / ranges);
+    if (c0 == c1) return;
     thread_local PairScratch scratch;
     thread_local std::vector<int> owner;
-    block_contacts_avx2<Rolling>(s, a0, a1, scratch, owner);
-  });
+    for (int c = c0; c < c1; ++c)
+      block_contacts_avx2<Rolling>(s, c * kBlock, std::min(n_active, (c + 1) * kBlock), scratch, owner, active[c0 * kBlock],
+                                   kick, unfinished);
+  };
+  if (ranges == 1) {
+    range(0);
+  } else {
+#pragma omp parallel for num_threads(ranges) schedule(static, 1)
+    for (int r = 0; r < ranges; ++r) range(r);
+  }
+  s.unfinished.clear();
+  for (const auto& u : s.unfinished_by_range) s.unfinished.insert(s.unfinished.end(), u.begin(), u.end());
+  s.all_unfinished = false;
 #else
-  (void)s;
+  (void)s, (void)kick;
 #endif
 }
 
 // One pass over the spheres: each sphere's own pairs, then its walls. The
-// per-sphere sums start from the user load and continue in apply_body_forces
-// (pairs naming the sphere, then bonds), always in that order.
+// per-sphere sums start from the user load and are finished in
+// apply_body_forces (pairs naming the sphere, then bonds), always in that order.
 template <RollingKind Rolling>
 void all_contacts(State& s) {
   auto& sp = s.sp;
@@ -388,14 +422,15 @@ void all_contacts(State& s) {
 
 }  // namespace
 
-void compute_contacts(State& s) {
+void compute_contacts(State& s, bool kick_free_spheres) {
   const bool packed = s.opt.packed_contacts && cpu_has_avx2();
+  s.all_unfinished = true;  // the one-at-a-time path leaves every sphere to apply_body_forces
   switch (s.rolling) {
     case RollingKind::none:
-      if (packed) all_contacts_in_packs<RollingKind::none>(s); else all_contacts<RollingKind::none>(s);
+      if (packed) all_contacts_in_packs<RollingKind::none>(s, kick_free_spheres); else all_contacts<RollingKind::none>(s);
       break;
     case RollingKind::cdt:
-      if (packed) all_contacts_in_packs<RollingKind::cdt>(s); else all_contacts<RollingKind::cdt>(s);
+      if (packed) all_contacts_in_packs<RollingKind::cdt>(s, kick_free_spheres); else all_contacts<RollingKind::cdt>(s);
       break;
     case RollingKind::epsd: all_contacts<RollingKind::epsd>(s); break;
   }

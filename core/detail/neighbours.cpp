@@ -182,9 +182,11 @@ void rebuild(State& s) {
   // radius and mass parts of the pair constants: fixed while the list lives
   p.r_star.resize(m);
   p.m_star.resize(m);
+  p.owner.resize(m);
   for_each_index(s.threads, n, [&](int i) {
     for (int k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
       const int j = p.partner[k];
+      p.owner[k] = i;
       p.r_star[k] = sp.r[i] * sp.r[j] / (sp.r[i] + sp.r[j]);
       p.m_star[k] = reduced(sp.contact_mass[i], sp.contact_mass[j]);
     }
@@ -196,7 +198,13 @@ void rebuild(State& s) {
   // each entry's slot among the entries naming its j (ascending k within a j)
   std::vector<int> fill(p.rev_offsets.begin(), p.rev_offsets.end() - 1);
   p.rev_slot.resize(m);
-  for (std::size_t k = 0; k < m; ++k) p.rev_slot[k] = fill[p.partner[k]]++;
+  p.first_rev_owner.assign(n, INT_MAX);
+  for (int i = 0; i < n; ++i)
+    for (int k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
+      const int j = p.partner[k];
+      p.rev_slot[k] = fill[j]++;
+      p.first_rev_owner[j] = std::min(p.first_rev_owner[j], i);
+    }
 
   // sphere-wall pairs
   auto& w = s.wc;

@@ -2,6 +2,7 @@
 // The stores a Simulation runs on (internal). Structure of arrays: one
 // array per field. Per-pair and per-bond results are stored, then summed per
 // sphere in a fixed order, so results do not depend on the thread count.
+#include <climits>
 #include <vector>
 
 #include "../models/hertz_mindlin.hpp"
@@ -54,10 +55,12 @@ struct ClumpStore {
 struct PairStore {
   std::vector<int> offsets;                 // per i: [offsets[i], offsets[i+1])
   std::vector<int> partner;                 // j, ascending within each i
+  std::vector<int> owner;                   // i of each entry
   std::vector<int> rev_offsets;             // per j: [rev_offsets[j], rev_offsets[j+1]) the slots of the entries naming j
   std::vector<double> r_star, m_star;       // R* and m* of the pair (mixed once per rebuild, not per step)
   std::vector<Vec3> shear, rolling;         // history: tangential spring, rolling spring (epsd only)
   std::vector<int> rev_slot;                // per entry k: its slot among the entries naming partner[k] (ascending k)
+  std::vector<int> first_rev_owner;         // per j: the lowest sphere with an entry naming j (INT_MAX if none)
   // The j side for the reduction, stored at the pair's reverse slot (so j sums
   // a contiguous run -- scattered writes here are cheaper than scattered reads
   // there): force on i (j gets -force), torque on j. Zero while not touching.
@@ -157,6 +160,11 @@ struct State {
   std::vector<models::HertzMindlinPair> hm_pair;   // materials^2, radius and mass parts left out
   int materials = 0;
   CellGrid grid;
+  // Active spheres the contact pass left unfinished (finish_sphere.hpp) for
+  // apply_body_forces; all of them when all_unfinished.
+  std::vector<int> unfinished;
+  bool all_unfinished = true;
+  std::vector<std::vector<int>> unfinished_by_range;  // the contact pass's lists per thread range
 };
 
 // World position, velocity and spin of sphere k of (non-fixed) clump c, from
@@ -176,10 +184,11 @@ void integrate_first_half(State& s);              // integrator.cpp: kick, drift
 void integrate_second_half(State& s, bool free_spheres_kicked);  // integrator.cpp: kick (free spheres: unless done)
 void refresh_clump_spheres(State& s);             // integrator.cpp: x, v, w, v_end, w_end of every clump sphere
 void update_neighbours(State& s, bool force);     // neighbours.cpp
-void compute_contacts(State& s);                  // contact_pass.cpp
-void compute_bonds(State& s);                     // bond_pass.cpp
-void apply_body_forces(State& s, bool kick_free_spheres);  // body_forces.cpp: reductions, gravity, damping, walls;
-                                                   // kick_free_spheres: also the closing half kick of free spheres (one pass less)
+void compute_bonds(State& s);                     // bond_pass.cpp (before the contacts: spheres are finished there)
+void compute_contacts(State& s, bool kick_free_spheres);   // contact_pass.cpp; finishes the spheres it can
+void apply_body_forces(State& s, bool kick_free_spheres);  // body_forces.cpp: the other spheres finished, clump,
+                                                   // wall and hinge sums, dissipation; kick_free_spheres: the
+                                                   // closing half kick of free spheres is done in finish_sphere
 double elastic_energy(const State& s);            // contact_pass.cpp
 void rotate_free_rigid_body(Quat& q, Vec3& pi, const Vec3& inertia, double dt);  // integrator.cpp (NO_SQUISH)
 
