@@ -184,11 +184,22 @@ void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
 // sphere, the sum in list order, then its walls -- the same order as the
 // one-at-a-time path, and a pair's result does not depend on its lane.
 
+// Touching sphere-wall candidates of a block: geometry found one at a time
+// (the shapes differ), the law then four at a time like the pairs.
+struct WallScratch {
+  std::vector<int> entry, sphere, wall, first;  // per slot; per sphere of the block: first slot
+  std::vector<double> delta, lever;             // overlap; centre-to-surface distance (the moment arm)
+  std::vector<Vec3> normal, point, wall_velocity;  // world frame
+  std::vector<Vec3> force, torque;              // i side per slot
+  std::vector<double> power;
+};
+
 struct PairScratch {
   std::vector<int> pair, first;     // touching pair entries of the block; per sphere of the block: first slot
   std::vector<int> slot_at;         // per candidate entry of the block: touching pairs before it
   std::vector<Vec3> force, torque;  // i side per slot
   std::vector<double> power;
+  WallScratch walls;
 };
 
 using models::Pack;
@@ -197,14 +208,14 @@ using models::V3;
 // Packs built from four lanes in registers (two-lane halves from two scalars):
 // writing single lanes through memory would stall on store forwarding.
 template <typename Lane>
-inline Pack pack_of(Lane&& lane) {
+[[gnu::always_inline]] inline Pack pack_of(Lane&& lane) {
   return Pack(models::Double4{lane(0), lane(1), lane(2), lane(3)});
 }
-inline V3<Pack> pack_of(const Vec3* __restrict a, const int* idx) {
+[[gnu::always_inline]] inline V3<Pack> pack_of(const Vec3* __restrict a, const int* idx) {
   return {pack_of([&](int l) { return a[idx[l]].x(); }), pack_of([&](int l) { return a[idx[l]].y(); }),
           pack_of([&](int l) { return a[idx[l]].z(); })};
 }
-inline Vec3 get(const V3<Pack>& v, int l) { return {v.x.lane(l), v.y.lane(l), v.z.lane(l)}; }
+[[gnu::always_inline]] inline Vec3 get(const V3<Pack>& v, int l) { return {v.x.lane(l), v.y.lane(l), v.z.lane(l)}; }
 
 // The laws for the touching pairs in slots [m, m + count), count <= 4; unused lanes repeat slot m.
 template <RollingKind Rolling>
@@ -274,6 +285,109 @@ template <RollingKind Rolling>
   }
 }
 
+// The wall law for touching slots [m, m + count) of the block, count <= 4 (unused lanes repeat slot m).
+template <RollingKind Rolling>
+[[gnu::always_inline]] inline void four_walls(State& s, WallScratch& ws, int m, int count) {
+  const SphereStore& sp = s.sp;
+  WallContactStore& wc = s.wc;
+  int K[models::kPackWidth], I[models::kPackWidth], W[models::kPackWidth], S[models::kPackWidth], M[models::kPackWidth];
+  for (int l = 0; l < models::kPackWidth; ++l) {
+    S[l] = m + (l < count ? l : 0);
+    K[l] = ws.entry[S[l]], I[l] = ws.sphere[S[l]], W[l] = ws.wall[S[l]];
+    M[l] = sp.material[I[l]] * s.materials + s.walls[W[l]].material;
+  }
+  const models::HertzMindlinPair* __restrict table = s.hm_pair.data();
+  const MaterialPairConstants* __restrict rolling_table = s.pair_table.data();
+  models::HertzMindlinPairOf<Pack> hm;
+  hm.e_star = pack_of([&](int l) { return table[M[l]].e_star; });
+  hm.g_star = pack_of([&](int l) { return table[M[l]].g_star; });
+  hm.beta = pack_of([&](int l) { return table[M[l]].beta; });
+  hm.friction = pack_of([&](int l) { return table[M[l]].friction; });
+  hm.damping_ratio_t = pack_of([&](int l) { return table[M[l]].damping_ratio_t; });
+  const Pack mu_r = pack_of([&](int l) { return rolling_table[M[l]].rolling_friction; });
+  hm.r_star = pack_of([&](int l) { return sp.r[I[l]]; });
+  hm.m_star = pack_of([&](int l) { return sp.contact_mass[I[l]]; });
+  const Pack delta = pack_of([&](int l) { return ws.delta[S[l]]; });
+  const Pack cr = pack_of([&](int l) { return ws.lever[S[l]]; });
+  const V3<Pack> n = pack_of(ws.normal.data(), S), cp = pack_of(ws.point.data(), S);
+  const V3<Pack> v_wall = pack_of(ws.wall_velocity.data(), S);
+  const V3<Pack> wi = pack_of(sp.w.data(), I);
+  V3<Pack> spring = pack_of(wc.shear.data(), K);
+  const V3<Pack> v_rel = (pack_of(sp.v.data(), I) - cr * cross(wi, n)) - v_wall;
+  const V3<Pack> v_damp = (pack_of(sp.v_end.data(), I) - cr * cross(pack_of(sp.w_end.data(), I), n)) - v_wall;
+  const auto c = models::hertz_mindlin_law<Pack>(hm, delta, n, v_rel, v_damp, s.dt, spring);
+  const V3<Pack> force = c.normal_force + c.tangential_force;
+  Pack power = c.dissipated_power;
+  V3<Pack> roll{Pack(0.0), Pack(0.0), Pack(0.0)};
+  if constexpr (Rolling == RollingKind::cdt) {
+    V3<Pack> omega_wall;
+    omega_wall.x = pack_of([&](int l) { return s.walls[W[l]].omega.x(); });
+    omega_wall.y = pack_of([&](int l) { return s.walls[W[l]].omega.y(); });
+    omega_wall.z = pack_of([&](int l) { return s.walls[W[l]].omega.z(); });
+    Pack rolling_power;
+    roll = models::rolling_cdt_law<Pack>(mu_r, hm.r_star, c.elastic_normal_force, n, wi - omega_wall, rolling_power);
+    power = power + rolling_power;
+  }
+  V3<Pack> ref;
+  ref.x = pack_of([&](int l) { return s.walls[W[l]].reference_world.x(); });
+  ref.y = pack_of([&](int l) { return s.walls[W[l]].reference_world.y(); });
+  ref.z = pack_of([&](int l) { return s.walls[W[l]].reference_world.z(); });
+  const V3<Pack> torque_i = (-cr) * cross(n, c.tangential_force) + roll;
+  const V3<Pack> wall_torque = cross(cp - ref, -force) - roll;
+  for (int l = 0; l < count; ++l) {
+    const int slot = m + l, k = K[l];
+    wc.shear[k] = get(spring, l);
+    wc.force[k] = get(force, l);
+    wc.wall_torque[k] = get(wall_torque, l);
+    ws.force[slot] = wc.force[k];
+    ws.torque[slot] = get(torque_i, l);
+    ws.power[slot] = power.lane(l);
+  }
+}
+
+// The wall candidates of the block's spheres: geometry one at a time (as
+// wall_pairs), the touching ones listed for the law.
+inline void block_wall_geometry(State& s, const int* active, int a0, int a1, WallScratch& ws) {
+  auto& sp = s.sp;
+  auto& wc = s.wc;
+  const int n_entries = wc.offsets[active[a1 - 1] + 1] - wc.offsets[active[a0]];
+  for (auto* v : {&ws.entry, &ws.sphere, &ws.wall}) v->resize(n_entries);
+  for (auto* v : {&ws.delta, &ws.lever}) v->resize(n_entries);
+  for (auto* v : {&ws.normal, &ws.point, &ws.wall_velocity}) v->resize(n_entries);
+  ws.first.resize(a1 - a0 + 1);
+  int slots = 0;
+  for (int a = a0; a < a1; ++a) {
+    const int i = active[a];
+    ws.first[a - a0] = slots;
+    for (int k = wc.offsets[i]; k < wc.offsets[i + 1]; ++k) {
+      const WallState& wall = s.walls[wc.wall_part[k] / 8];
+      const Vec3 x0 = wall.rotates ? Vec3(wall.rot.transpose() * (sp.x[i] - wall.origin) + wall.pivot)
+                                   : Vec3(sp.x[i] - wall.displacement);
+      WallTouch touch;
+      if (!wall_touch(wall.shape, wc.wall_part[k] % 8, x0, sp.r[i], touch)) {
+        if (wc.touching[k]) {
+          wc.touching[k] = 0;
+          wc.shear[k].setZero();
+          wc.force[k].setZero();
+          wc.wall_torque[k].setZero();
+        }
+        continue;
+      }
+      wc.touching[k] = 1;
+      const Vec3 n = wall.rotates ? Vec3(wall.rot * touch.normal) : touch.normal;
+      const Vec3 cp = wall.rotates ? Vec3(wall.rot * (touch.point - wall.pivot) + wall.origin)
+                                   : Vec3(touch.point + wall.displacement);
+      ws.entry[slots] = k, ws.sphere[slots] = i, ws.wall[slots] = wc.wall_part[k] / 8;
+      ws.delta[slots] = sp.r[i] - touch.distance, ws.lever[slots] = touch.distance;
+      ws.normal[slots] = n, ws.point[slots] = cp;
+      ws.wall_velocity[slots] = wall.rotates ? Vec3(wall.velocity + wall.omega.cross(cp - wall.origin)) : wall.velocity;
+      ++slots;
+    }
+  }
+  ws.first[a1 - a0] = slots;
+  ws.force.resize(slots), ws.torque.resize(slots), ws.power.resize(slots);
+}
+
 // Spheres whose reverse partners all lie at or after range_first (in this
 // thread's range, so evaluated by now) are finished here (finish_sphere.hpp);
 // the others are listed in `unfinished` for apply_body_forces.
@@ -302,11 +416,13 @@ template <RollingKind Rolling>
     for (int k = k0; k < k1; ++k) {
       const int i = pair_owner[k], j = partner[k];
       const double sum = radius[i] + radius[j];
-      const bool was = touching[k];
-      const bool now = (x[i] - x[j]).squaredNorm() < sum * sum;
+      const int was = touching[k];
+      const int now = (x[i] - x[j]).squaredNorm() < sum * sum;
       pair[slots] = k, owner[slots] = i, slot_at[k] = slots;
       slots += now;
-      if (was & !now) {  // separated (rare, so a predictable branch): history and stored result cleared
+      // separated (rare, so a predictable branch -- one comparison: `was && !now`
+      // would branch on the unpredictable `now` first): history and stored result cleared
+      if (was > now) {
         touching[k] = 0;
         p.shear[k].setZero();
         p.force[p.rev_slot[k]].setZero();
@@ -321,6 +437,10 @@ template <RollingKind Rolling>
   b.force.resize(slots), b.torque.resize(slots), b.power.resize(slots);
   for (int m = 0; m < slots; m += models::kPackWidth)  // (2) the laws
     four_pairs<Rolling>(s, owner_store.data(), b, m, std::min(models::kPackWidth, slots - m));
+  WallScratch& ws = b.walls;
+  block_wall_geometry(s, active, a0, a1, ws);
+  for (int m = 0, wall_slots = ws.first[a1 - a0]; m < wall_slots; m += models::kPackWidth)
+    four_walls<Rolling>(s, ws, m, std::min(models::kPackWidth, wall_slots - m));
   const int* __restrict first_rev_owner = p.first_rev_owner.data();
   for (int a = a0; a < a1; ++a) {  // (3) per sphere: own pairs in list order, then walls, then finished if it can be
     const int i = active[a];
@@ -331,7 +451,11 @@ template <RollingKind Rolling>
       t += b.torque[slot];
       power += b.power[slot];
     }
-    wall_pairs<Rolling>(s, i, f, t, power);
+    for (int slot = ws.first[a - a0]; slot < ws.first[a - a0 + 1]; ++slot) {
+      f += ws.force[slot];
+      t += ws.torque[slot];
+      power += ws.power[slot];
+    }
     if (first_rev_owner[i] >= range_first) {
       finish_sphere(s, i, f, t, power, kick);
     } else {
