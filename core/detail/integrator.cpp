@@ -5,7 +5,9 @@
 // Newns & Martyna 2002, J. Chem. Phys. 116, 8649): exact rotations about the
 // principal axes in the order 3(dt/2) 2(dt/2) 1(dt) 2(dt/2) 3(dt/2). Each
 // sub-rotation preserves |L| exactly; the energy error stays bounded, O(dt^2).
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "parallel.hpp"
 #include "state.hpp"
@@ -94,22 +96,37 @@ void integrate_first_half(State& s) {
   const double dt = s.dt, half = 0.5 * dt;
   auto& sp = s.sp;
   const int* active = sp.active.data();
-  for_each_index(s.threads, static_cast<int>(sp.active.size()), [&](int a) {
-    const int i = active[a];
-    if (sp.fixed[i]) {
-      sp.x[i] += dt * sp.v[i];
-      sp.v_end[i] = sp.v[i];
-      sp.w_end[i] = sp.w[i];
-    } else if (sp.clump[i] < 0) {
-      const Vec3 dv = (half / sp.mass[i]) * sp.f[i];
-      const Vec3 dw = (half * sp.inv_inertia[i]) * sp.t[i];
-      sp.v[i] += dv;
-      sp.w[i] += dw;
-      sp.x[i] += dt * sp.v[i];
-      sp.v_end[i] = sp.v[i] + dv;
-      sp.w_end[i] = sp.w[i] + dw;
+  const int n_active = static_cast<int>(sp.active.size());
+  // the largest squared move of a sphere since the neighbour rebuild, found
+  // here while x is at hand (update_neighbours); clump spheres move with their clump
+  const bool lists = static_cast<int>(sp.x_at_build.size()) == sp.size();
+  constexpr int kChunk = 2048;
+  std::vector<double> chunk_move2((n_active + kChunk - 1) / kChunk, 0.0);
+  for_each_chunk(s.threads, n_active, kChunk, [&](int a0, int a1) {
+    double move2 = 0.0;
+    for (int a = a0; a < a1; ++a) {
+      const int i = active[a];
+      if (sp.fixed[i]) {
+        sp.x[i] += dt * sp.v[i];
+        sp.v_end[i] = sp.v[i];
+        sp.w_end[i] = sp.w[i];
+      } else if (sp.clump[i] < 0) {
+        const Vec3 dv = (half / sp.mass[i]) * sp.f[i];
+        const Vec3 dw = (half * sp.inv_inertia[i]) * sp.t[i];
+        sp.v[i] += dv;
+        sp.w[i] += dw;
+        sp.x[i] += dt * sp.v[i];
+        sp.v_end[i] = sp.v[i] + dv;
+        sp.w_end[i] = sp.w[i] + dw;
+      } else {
+        continue;  // a moving clump's sphere: bounded by its clump's move (update_neighbours)
+      }
+      if (lists) move2 = std::max(move2, (sp.x[i] - sp.x_at_build[i]).squaredNorm());
     }
+    chunk_move2[a0 / kChunk] = move2;
   });
+  s.max_sphere_move2 = 0.0;
+  for (double m : chunk_move2) s.max_sphere_move2 = std::max(s.max_sphere_move2, m);
   auto& cl = s.cl;
   for_each_index(s.threads, cl.size(), [&](int c) {
     if (cl.fixed[c]) {  // its spheres drift by themselves (they are fixed spheres)

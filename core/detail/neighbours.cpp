@@ -150,12 +150,6 @@ double max_clump_sphere_move(const State& s) {
   return m;
 }
 
-// Moving clump spheres are bounded by their clump's move (their stored x may be stale).
-bool moves_with_clump(const State& s, int i) {
-  const int c = s.sp.clump[i];
-  return c >= 0 && !s.cl.fixed[c];
-}
-
 void rebuild(State& s) {
   refresh_clump_spheres(s);
   auto& sp = s.sp;
@@ -241,17 +235,8 @@ void update_neighbours(State& s, bool force) {
   double max_move2 = 0.0;
   double clump_move = 0.0;
   if (!force && !s.rebuild_needed && static_cast<int>(sp.x_at_build.size()) == n) {
-    const bool clumps = s.cl.size() > 0;
-    auto move2 = [&](int i) {
-      return clumps && moves_with_clump(s, i) ? 0.0 : (sp.x[i] - sp.x_at_build[i]).squaredNorm();
-    };
-    if (s.threads <= 1) {
-      for (int i = 0; i < n; ++i) max_move2 = std::max(max_move2, move2(i));
-    } else {
-#pragma omp parallel for num_threads(s.threads) schedule(static) reduction(max : max_move2)
-      for (int i = 0; i < n; ++i) max_move2 = std::max(max_move2, move2(i));
-    }
-    if (clumps) clump_move = max_clump_sphere_move(s);
+    max_move2 = s.max_sphere_move2;  // found by the drift (integrate_first_half); positions change nowhere else
+    if (s.cl.size() > 0) clump_move = max_clump_sphere_move(s);
   } else {
     force = true;
   }

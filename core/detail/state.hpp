@@ -145,6 +145,7 @@ struct State {
   int threads = 1;
   double skin = 0.0;
   bool rebuild_needed = true;
+  double max_sphere_move2 = 0.0;  // largest squared move since the rebuild of a sphere not in a moving clump (drift pass)
   int rebuilds = 0;
   double dissipated = 0.0;
   double wall_seconds = 0.0;

@@ -84,9 +84,7 @@ template <class R>
   const auto sliding = f_t_spring2 > f_t_max * f_t_max;  // then |f_spring| > 0
   const R scale = f_t_max / sqrt_of(select(sliding, f_t_spring2, R(1.0)));
   const V3<R> f_slide = scale * f_spring;
-  const R s_t_safe = select(s_t > 0.0, s_t, R(1.0));
-  const V3<R> spring_slide = (1.0 / s_t_safe) * (-f_slide);
-  shear = select(sliding, spring_slide, shear);
+  shear = select(sliding, scale * shear, shear);  // = -f_slide / S_t, without the division
   out.tangential_force = select(sliding, f_slide, f_spring - gamma_t * v_t_damp);
   out.dissipated_power = gamma_n * v_n * v_n + select(sliding, -dot(f_slide, v_t), gamma_t * dot(v_t_damp, v_t_damp));
   return out;
