@@ -74,13 +74,14 @@ void setup_stores(State& s) {
   const int n = scene.sphere_count();
   sp.x.resize(n), sp.v.resize(n), sp.w.resize(n), sp.body_offset.assign(n, Vec3::Zero());
   sp.f.assign(n, Vec3::Zero()), sp.t.assign(n, Vec3::Zero()), sp.f_ext.assign(n, Vec3::Zero());
-  sp.r.resize(n), sp.mass.resize(n), sp.contact_mass.resize(n), sp.inv_inertia.resize(n), sp.power.assign(n, 0.0);
+  sp.r.resize(n), sp.mass.resize(n), sp.contact_mass.resize(n), sp.inv_mass.resize(n), sp.inv_inertia.resize(n), sp.power.assign(n, 0.0);
   sp.material.resize(n), sp.clump.resize(n), sp.fixed.resize(n);
   for (int i = 0; i < n; ++i) {
     const auto& src = scene.spheres()[i];
     sp.x[i] = src.position, sp.v[i] = src.velocity, sp.w[i] = src.angular_velocity;
     sp.r[i] = src.radius_m, sp.material[i] = src.material, sp.clump[i] = src.clump, sp.fixed[i] = src.fixed;
     sp.mass[i] = mats[src.material].density_kg_m3 * 4.0 / 3.0 * pi * std::pow(src.radius_m, 3);
+    sp.inv_mass[i] = 1.0 / sp.mass[i];
     sp.inv_inertia[i] = 1.0 / (0.4 * sp.mass[i] * src.radius_m * src.radius_m);
     sp.contact_mass[i] = src.fixed ? 0.0 : sp.mass[i];
     if (src.fixed) sp.w[i].setZero();
@@ -100,6 +101,7 @@ void setup_stores(State& s) {
       sp.body_offset[k] = src.shape.spheres[k - src.first_sphere].centre;
       sp.contact_mass[k] = src.fixed ? 0.0 : src.shape.mass_kg;
       sp.mass[k] = src.shape.mass_kg / cl.count.back();
+      sp.inv_mass[k] = 1.0 / sp.mass[k];
       if (src.fixed) sp.fixed[k] = 1, sp.v[k] = src.velocity, sp.w[k].setZero();
     }
   }

@@ -193,7 +193,7 @@ std::size_t Simulation::bytes_per_sphere() const {
   const auto& s = *s_;
   const std::size_t v3 = sizeof(Vec3);
   const std::size_t n = s.sp.size();
-  std::size_t bytes = n * (9 * v3 + 5 * sizeof(double) + 4 * sizeof(int) + 2);  // sphere store (+ active list and flag, first reverse owner)
+  std::size_t bytes = n * (9 * v3 + 6 * sizeof(double) + 4 * sizeof(int) + 2);  // sphere store (+ active list and flag, first reverse owner)
   bytes += s.grid.sorted.size() * sizeof(int) * 2 + s.grid.cell_start.size() * sizeof(int);
   const auto& p = s.pairs;
   bytes += p.partner.size() * (sizeof(int) * 3 + 3 * v3 + 2 * sizeof(double) + 1) + p.rolling.size() * v3 +

@@ -63,7 +63,7 @@ inline double local_damping(Vec3& f, const Vec3& v, double alpha) {
   sp.power[i] = power;
   if (kick && free) {
     const double half = 0.5 * s.dt;
-    sp.v[i] += (half / sp.mass[i]) * f;
+    sp.v[i] += (half * sp.inv_mass[i]) * f;
     sp.w[i] += (half * sp.inv_inertia[i]) * t;
   }
 }

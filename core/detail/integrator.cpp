@@ -111,7 +111,7 @@ void integrate_first_half(State& s) {
         sp.v_end[i] = sp.v[i];
         sp.w_end[i] = sp.w[i];
       } else if (sp.clump[i] < 0) {
-        const Vec3 dv = (half / sp.mass[i]) * sp.f[i];
+        const Vec3 dv = (half * sp.inv_mass[i]) * sp.f[i];
         const Vec3 dw = (half * sp.inv_inertia[i]) * sp.t[i];
         sp.v[i] += dv;
         sp.w[i] += dw;
@@ -161,7 +161,7 @@ void integrate_second_half(State& s, bool free_spheres_kicked) {
   const int n = free_spheres_kicked ? 0 : sp.size();
   for_each_index(s.threads, n, [&](int i) {
     if (sp.fixed[i] || sp.clump[i] >= 0) return;
-    sp.v[i] += (half / sp.mass[i]) * sp.f[i];
+    sp.v[i] += (half * sp.inv_mass[i]) * sp.f[i];
     sp.w[i] += (half * sp.inv_inertia[i]) * sp.t[i];
   });
   auto& cl = s.cl;

@@ -22,6 +22,7 @@ struct SphereStore {
   std::vector<Vec3> x_at_build;       // position at the last neighbour rebuild
   std::vector<double> r, mass;        // radius, own mass
   std::vector<double> contact_mass;   // mass used in m* (clump mass for clump spheres, 0 = infinite)
+  std::vector<double> inv_mass;       // 1 / m (a multiplication in the kicks, not a division)
   std::vector<double> inv_inertia;    // free spheres: 1 / (0.4 m r^2)
   std::vector<double> power;          // dissipation of the step, per sphere (fixed-order sum)
   std::vector<int> material, clump;
