@@ -175,10 +175,11 @@ Scene busy_scene() {
   return scene;
 }
 
-std::vector<double> run_busy(int threads, bool packed = true) {
-  Simulation sim(busy_scene(), {.rolling_model = "cdt", .threads = threads, .packed_contacts = packed});
+std::vector<double> run_busy(int threads, bool packed = true, double skin_m = 0.0, int* rebuilds = nullptr) {
+  Simulation sim(busy_scene(), {.rolling_model = "cdt", .skin_m = skin_m, .threads = threads, .packed_contacts = packed});
   sim.run_steps(1500);
   REQUIRE(sim.contact_count() > 100);
+  if (rebuilds) *rebuilds = sim.summary().neighbour_rebuilds;
   std::vector<double> out;
   for (int i = 0; i < sim.sphere_count(); ++i)
     for (const Vec3& v : {sim.position(i), sim.velocity(i), sim.angular_velocity(i)}) out.insert(out.end(), v.data(), v.data() + 3);
@@ -208,6 +209,19 @@ TEST_CASE("Sphere pairs four at a time (AVX2) give bit-identical results to one 
     worst = std::max(worst, std::abs(packed[k] - scalar[k]) / std::max(1e-12, std::abs(scalar[k])));
   INFO("largest relative difference " << worst);
   CHECK(std::memcmp(packed.data(), scalar.data(), packed.size() * sizeof(double)) == 0);
+}
+
+TEST_CASE("Results do not depend on the Verlet skin: rebuilding the lists keeps every contact's state", "[core]") {
+  // The skin only decides when the lists are rebuilt. A pair (or sphere-wall
+  // pair) that separates in a step with a rebuild must lose its history as in
+  // any other step, so the touching flags are carried with the history.
+  int rebuilds_thin = 0, rebuilds_thick = 0;
+  const auto thin = run_busy(1, true, 2e-5, &rebuilds_thin);
+  const auto thick = run_busy(1, true, 3e-4, &rebuilds_thick);
+  INFO("rebuilds: " << rebuilds_thin << " (skin 0.02 mm) vs " << rebuilds_thick << " (0.3 mm)");
+  REQUIRE(rebuilds_thin > 2 * rebuilds_thick);
+  REQUIRE(thin.size() == thick.size());
+  CHECK(std::memcmp(thin.data(), thick.data(), thin.size() * sizeof(double)) == 0);
 }
 
 TEST_CASE("A released pendulum strikes a sphere and angular momentum about the hinge is shared", "[core]") {

@@ -80,11 +80,12 @@ void build_lists(const State& s, Candidates&& cand, std::vector<int>& offsets, s
 }
 
 // Moves history from (old_off, old_items) to (off, items): both sorted per sphere.
+template <typename T>
 void carry_history(const State& s, const std::vector<int>& old_off, const std::vector<int>& old_items,
-                   const std::vector<Vec3>& old_hist, const std::vector<int>& off, const std::vector<int>& items,
-                   std::vector<Vec3>& hist) {
+                   const std::vector<T>& old_hist, const std::vector<int>& off, const std::vector<int>& items,
+                   std::vector<T>& hist, const T& none) {
   const int n = s.sp.size();
-  hist.assign(items.size(), Vec3::Zero());
+  hist.assign(items.size(), none);
   if (old_hist.empty() || old_off.size() != off.size()) return;
   for_each_index(s.threads, n, [&](int i) {
     int a = old_off[i];
@@ -162,9 +163,14 @@ void rebuild(State& s) {
   auto& p = s.pairs;
   std::vector<int> off, items;
   build_lists(s, [&s](int i, auto&& visit) { candidates(s, i, visit); }, off, items);
+  // history and the touching flags: a pair that separates in this step is then
+  // seen to separate (and its history cleared), as without a rebuild
   std::vector<Vec3> shear, rolling;
-  carry_history(s, p.offsets, p.partner, p.shear, off, items, shear);
-  if (s.rolling == models::RollingKind::epsd) carry_history(s, p.offsets, p.partner, p.rolling, off, items, rolling);
+  std::vector<unsigned char> touching;
+  const Vec3 zero = Vec3::Zero();
+  carry_history(s, p.offsets, p.partner, p.shear, off, items, shear, zero);
+  if (s.rolling == models::RollingKind::epsd) carry_history(s, p.offsets, p.partner, p.rolling, off, items, rolling, zero);
+  carry_history(s, p.offsets, p.partner, p.touching, off, items, touching, static_cast<unsigned char>(0));
   p.offsets = std::move(off);
   p.partner = std::move(items);
   p.shear = std::move(shear);
@@ -172,7 +178,7 @@ void rebuild(State& s) {
   const std::size_t m = p.partner.size();
   p.force.assign(m, Vec3::Zero());
   p.torque_j.assign(m, Vec3::Zero());
-  p.touching.assign(m, 0);
+  p.touching = std::move(touching);
   // radius and mass parts of the pair constants: fixed while the list lives
   p.r_star.resize(m);
   p.m_star.resize(m);
@@ -205,8 +211,10 @@ void rebuild(State& s) {
   std::vector<int> woff, witems;
   build_lists(s, [&s](int i, auto&& visit) { wall_candidates(s, i, visit); }, woff, witems);
   std::vector<Vec3> wshear, wrolling;
-  carry_history(s, w.offsets, w.wall_part, w.shear, woff, witems, wshear);
-  if (s.rolling == models::RollingKind::epsd) carry_history(s, w.offsets, w.wall_part, w.rolling, woff, witems, wrolling);
+  std::vector<unsigned char> wtouching;
+  carry_history(s, w.offsets, w.wall_part, w.shear, woff, witems, wshear, zero);
+  if (s.rolling == models::RollingKind::epsd) carry_history(s, w.offsets, w.wall_part, w.rolling, woff, witems, wrolling, zero);
+  carry_history(s, w.offsets, w.wall_part, w.touching, woff, witems, wtouching, static_cast<unsigned char>(0));
   w.offsets = std::move(woff);
   w.wall_part = std::move(witems);
   w.shear = std::move(wshear);
@@ -214,7 +222,7 @@ void rebuild(State& s) {
   const std::size_t mw = w.wall_part.size();
   w.force.assign(mw, Vec3::Zero());
   w.wall_torque.assign(mw, Vec3::Zero());
-  w.touching.assign(mw, 0);
+  w.touching = std::move(wtouching);
 
   sp.x_at_build = sp.x;
   mark_active(s);
