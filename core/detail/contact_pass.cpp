@@ -119,6 +119,41 @@ inline void own_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_s
   }
 }
 
+// Where sphere i touches the wall of candidate k, in the world frame; false
+// (and the entry's history and stored result cleared if it was touching) if it
+// does not. One geometry for both paths.
+struct WallContactGeometry {
+  double delta = 0.0, lever = 0.0;  // overlap; centre-to-surface distance (the moment arm)
+  Vec3 normal, point, wall_velocity;
+};
+inline bool wall_contact_geometry(State& s, int i, int k, WallContactGeometry& g) {
+  const auto& sp = s.sp;
+  auto& w = s.wc;
+  const WallState& wall = s.walls[w.wall_part[k] / 8];
+  const Vec3& origin = wall.origin;
+  // a wall that only translates needs no rotation (most walls; the pendulum head rotates)
+  const Vec3 x0 = wall.rotates ? Vec3(wall.rot.transpose() * (sp.x[i] - origin) + wall.pivot)
+                               : Vec3(sp.x[i] - wall.displacement);
+  WallTouch touch;
+  if (!wall_touch(wall.shape, w.wall_part[k] % 8, x0, sp.r[i], touch)) {
+    if (w.touching[k]) {
+      w.touching[k] = 0;
+      w.shear[k].setZero();
+      if (!w.rolling.empty()) w.rolling[k].setZero();
+      w.force[k].setZero();
+      w.wall_torque[k].setZero();
+    }
+    return false;
+  }
+  w.touching[k] = 1;
+  g.delta = sp.r[i] - touch.distance;
+  g.lever = touch.distance;
+  g.normal = wall.rotates ? Vec3(wall.rot * touch.normal) : touch.normal;
+  g.point = wall.rotates ? Vec3(wall.rot * (touch.point - wall.pivot) + origin) : Vec3(touch.point + wall.displacement);
+  g.wall_velocity = wall.rotates ? Vec3(wall.velocity + wall.omega.cross(g.point - origin)) : wall.velocity;
+  return true;
+}
+
 // The wall candidates of sphere i, in entry order; the wall side stored for the wall totals.
 template <RollingKind Rolling>
 void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
@@ -127,29 +162,11 @@ void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
   const int nm = s.materials;
   const double dt = s.dt;
   for (int k = w.offsets[i]; k < w.offsets[i + 1]; ++k) {
+    WallContactGeometry g;
+    if (!wall_contact_geometry(s, i, k, g)) continue;
     const WallState& wall = s.walls[w.wall_part[k] / 8];
-    const int part = w.wall_part[k] % 8;
-    const Vec3& origin = wall.origin;
-    // a wall that only translates needs no rotation (most walls; the pendulum head rotates)
-    const Vec3 x0 = wall.rotates ? Vec3(wall.rot.transpose() * (sp.x[i] - origin) + wall.pivot)
-                                 : Vec3(sp.x[i] - wall.displacement);
-    WallTouch touch;
-    if (!wall_touch(wall.shape, part, x0, sp.r[i], touch)) {
-      if (w.touching[k]) {
-        w.touching[k] = 0;
-        w.shear[k].setZero();
-        if constexpr (Rolling == RollingKind::epsd) w.rolling[k].setZero();
-        w.force[k].setZero();
-        w.wall_torque[k].setZero();
-      }
-      continue;
-    }
-    w.touching[k] = 1;
-    const double delta = sp.r[i] - touch.distance;
-    const double cr = touch.distance;
-    const Vec3 n = wall.rotates ? Vec3(wall.rot * touch.normal) : touch.normal;
-    const Vec3 cp = wall.rotates ? Vec3(wall.rot * (touch.point - wall.pivot) + origin) : Vec3(touch.point + wall.displacement);
-    const Vec3 v_wall = wall.rotates ? Vec3(wall.velocity + wall.omega.cross(cp - origin)) : wall.velocity;
+    const double delta = g.delta, cr = g.lever;
+    const Vec3 &n = g.normal, &cp = g.point, &v_wall = g.wall_velocity;
     const Vec3 v_rel = sp.v[i] - cr * sp.w[i].cross(n) - v_wall;
     const Vec3 v_end = sp.v_end[i] - cr * sp.w_end[i].cross(n) - v_wall;
     models::HertzMindlinPair hm = s.hm_pair[sp.material[i] * nm + wall.material];
@@ -348,7 +365,6 @@ template <RollingKind Rolling>
 // The wall candidates of the block's spheres: geometry one at a time (as
 // wall_pairs), the touching ones listed for the law.
 inline void block_wall_geometry(State& s, const int* active, int a0, int a1, WallScratch& ws) {
-  auto& sp = s.sp;
   auto& wc = s.wc;
   const int n_entries = wc.offsets[active[a1 - 1] + 1] - wc.offsets[active[a0]];
   for (auto* v : {&ws.entry, &ws.sphere, &ws.wall}) v->resize(n_entries);
@@ -360,27 +376,11 @@ inline void block_wall_geometry(State& s, const int* active, int a0, int a1, Wal
     const int i = active[a];
     ws.first[a - a0] = slots;
     for (int k = wc.offsets[i]; k < wc.offsets[i + 1]; ++k) {
-      const WallState& wall = s.walls[wc.wall_part[k] / 8];
-      const Vec3 x0 = wall.rotates ? Vec3(wall.rot.transpose() * (sp.x[i] - wall.origin) + wall.pivot)
-                                   : Vec3(sp.x[i] - wall.displacement);
-      WallTouch touch;
-      if (!wall_touch(wall.shape, wc.wall_part[k] % 8, x0, sp.r[i], touch)) {
-        if (wc.touching[k]) {
-          wc.touching[k] = 0;
-          wc.shear[k].setZero();
-          wc.force[k].setZero();
-          wc.wall_torque[k].setZero();
-        }
-        continue;
-      }
-      wc.touching[k] = 1;
-      const Vec3 n = wall.rotates ? Vec3(wall.rot * touch.normal) : touch.normal;
-      const Vec3 cp = wall.rotates ? Vec3(wall.rot * (touch.point - wall.pivot) + wall.origin)
-                                   : Vec3(touch.point + wall.displacement);
+      WallContactGeometry g;
+      if (!wall_contact_geometry(s, i, k, g)) continue;
       ws.entry[slots] = k, ws.sphere[slots] = i, ws.wall[slots] = wc.wall_part[k] / 8;
-      ws.delta[slots] = sp.r[i] - touch.distance, ws.lever[slots] = touch.distance;
-      ws.normal[slots] = n, ws.point[slots] = cp;
-      ws.wall_velocity[slots] = wall.rotates ? Vec3(wall.velocity + wall.omega.cross(cp - wall.origin)) : wall.velocity;
+      ws.delta[slots] = g.delta, ws.lever[slots] = g.lever;
+      ws.normal[slots] = g.normal, ws.point[slots] = g.point, ws.wall_velocity[slots] = g.wall_velocity;
       ++slots;
     }
   }
