@@ -236,13 +236,13 @@ template <typename Lane>
 
 // The laws for the touching pairs in slots [m, m + count), count <= 4; unused lanes repeat slot m.
 template <RollingKind Rolling>
-[[gnu::always_inline]] inline void four_pairs(State& s, const int* __restrict owner, PairScratch& b, int m, int count) {
+[[gnu::always_inline]] inline void four_pairs(State& s, PairScratch& b, int m, int count) {
   const SphereStore& sp = s.sp;
   PairStore& p = s.pairs;
   int K[models::kPackWidth], I[models::kPackWidth], J[models::kPackWidth], M[models::kPackWidth];
   for (int l = 0; l < models::kPackWidth; ++l) {
     const int slot = m + (l < count ? l : 0);
-    K[l] = b.pair[slot], I[l] = owner[slot], J[l] = p.partner[K[l]];
+    K[l] = b.pair[slot], I[l] = p.owner[K[l]], J[l] = p.partner[K[l]];
     M[l] = sp.material[I[l]] * s.materials + sp.material[J[l]];
   }
   const models::HertzMindlinPair* __restrict table = s.hm_pair.data();
@@ -392,7 +392,7 @@ inline void block_wall_geometry(State& s, const int* active, int a0, int a1, Wal
 // thread's range, so evaluated by now) are finished here (finish_sphere.hpp);
 // the others are listed in `unfinished` for apply_body_forces.
 template <RollingKind Rolling>
-[[gnu::always_inline]] inline void block_contacts(State& s, int a0, int a1, PairScratch& b, std::vector<int>& owner_store,
+[[gnu::always_inline]] inline void block_contacts(State& s, int a0, int a1, PairScratch& b,
                                                   int range_first, bool kick, std::vector<int>& unfinished) {
   auto& sp = s.sp;
   auto& p = s.pairs;
@@ -400,7 +400,7 @@ template <RollingKind Rolling>
   const int* __restrict offsets = p.offsets.data();
   // the block's candidates are one run of entries: spheres left out of `active` have none
   const int k0 = offsets[active[a0]], k1 = offsets[active[a1 - 1] + 1];
-  b.pair.resize(k1 - k0), owner_store.resize(k1 - k0), b.slot_at.resize(k1 - k0 + 1);
+  b.pair.resize(k1 - k0), b.slot_at.resize(k1 - k0 + 1);
   b.first.resize(a1 - a0 + 1);
   {  // (1) distance test, one flat loop over the run (a loop per sphere would mispredict its
      // exit at every sphere): touching pairs compacted without a branch on the outcome
@@ -410,7 +410,6 @@ template <RollingKind Rolling>
     const int* __restrict pair_owner = p.owner.data();
     unsigned char* __restrict touching = p.touching.data();
     int* __restrict pair = b.pair.data();
-    int* __restrict owner = owner_store.data();
     int* __restrict slot_at = b.slot_at.data() - k0;
     int slots = 0;
     for (int k = k0; k < k1; ++k) {
@@ -418,7 +417,7 @@ template <RollingKind Rolling>
       const double sum = radius[i] + radius[j];
       const int was = touching[k];
       const int now = (x[i] - x[j]).squaredNorm() < sum * sum;
-      pair[slots] = k, owner[slots] = i, slot_at[k] = slots;
+      pair[slots] = k, slot_at[k] = slots;
       slots += now;
       // separated (rare, so a predictable branch -- one comparison: `was && !now`
       // would branch on the unpredictable `now` first): history and stored result cleared
@@ -436,7 +435,7 @@ template <RollingKind Rolling>
   const int slots = b.first[a1 - a0];
   b.force.resize(slots), b.torque.resize(slots), b.power.resize(slots);
   for (int m = 0; m < slots; m += models::kPackWidth)  // (2) the laws
-    four_pairs<Rolling>(s, owner_store.data(), b, m, std::min(models::kPackWidth, slots - m));
+    four_pairs<Rolling>(s, b, m, std::min(models::kPackWidth, slots - m));
   WallScratch& ws = b.walls;
   block_wall_geometry(s, active, a0, a1, ws);
   for (int m = 0, wall_slots = ws.first[a1 - a0]; m < wall_slots; m += models::kPackWidth)
@@ -473,9 +472,9 @@ template <RollingKind Rolling>
 #if defined(__x86_64__) && defined(__GNUC__)
 #define RICECAL_PACKED_CONTACTS 1
 template <RollingKind Rolling>
-__attribute__((target("avx2"))) void block_contacts_avx2(State& s, int a0, int a1, PairScratch& b, std::vector<int>& owner,
+__attribute__((target("avx2"))) void block_contacts_avx2(State& s, int a0, int a1, PairScratch& b,
                                                           int range_first, bool kick, std::vector<int>& unfinished) {
-  block_contacts<Rolling>(s, a0, a1, b, owner, range_first, kick, unfinished);
+  block_contacts<Rolling>(s, a0, a1, b, range_first, kick, unfinished);
 }
 #endif
 
@@ -506,9 +505,8 @@ void all_contacts_in_packs(State& s, bool kick) {
     const int c1 = static_cast<int>(static_cast<long>(blocks) * (r + 1) / ranges);
     if (c0 == c1) return;
     thread_local PairScratch scratch;
-    thread_local std::vector<int> owner;
     for (int c = c0; c < c1; ++c)
-      block_contacts_avx2<Rolling>(s, c * kBlock, std::min(n_active, (c + 1) * kBlock), scratch, owner, active[c0 * kBlock],
+      block_contacts_avx2<Rolling>(s, c * kBlock, std::min(n_active, (c + 1) * kBlock), scratch, active[c0 * kBlock],
                                    kick, unfinished);
   };
   if (ranges == 1) {
