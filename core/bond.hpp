@@ -12,21 +12,21 @@
 // Stiffnesses are per unit area (EDEM convention, N/m^3): the bond's axial
 // stiffness is k_n = S_n A with A = pi R_B^2, its bending stiffness S_n I with
 // I = pi R_B^4 / 4, its twisting stiffness S_t J with J = pi R_B^4 / 2.
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "types.hpp"
 
 namespace ricecal::core {
 
 struct BondParameters {
-  double normal_stiffness_pa_per_m = 1e10;   // S_n [N/m^3], > 0
-  double shear_stiffness_pa_per_m = 1e10;    // S_t [N/m^3], > 0
-  double critical_normal_stress_pa = 1e6;    // sigma_c [Pa], > 0 (tension + bending)
-  double critical_shear_stress_pa = 1e6;     // tau_c [Pa], > 0 (shear + twist)
-  double disk_scale = 1.0;                   // lambda: R_B = lambda min(R_i, R_j) (EDEM "bonded disk scale")
-  double radius_m = 0.0;                     // R_B [m]; 0 = use disk_scale (a positive value overrides it)
-  bool unbreakable = false;                  // true: never fails (for stiffness-only tests)
+  double normal_stiffness_pa_per_m = 1e10;  // S_n [N/m^3], > 0
+  double shear_stiffness_pa_per_m = 1e10;   // S_t [N/m^3], > 0
+  double critical_normal_stress_pa = 1e6;   // sigma_c [Pa], > 0 (tension + bending)
+  double critical_shear_stress_pa = 1e6;    // tau_c [Pa], > 0 (shear + twist)
+  double disk_scale = 1.0;                  // lambda: R_B = lambda min(R_i, R_j) (EDEM "bonded disk scale")
+  double radius_m = 0.0;                    // R_B [m]; 0 = use disk_scale (a positive value overrides it)
+  bool unbreakable = false;                 // true: never fails (for stiffness-only tests)
   std::vector<std::string> validate() const;
 };
 
@@ -36,14 +36,14 @@ struct BondParameters {
 struct BondView {
   SphereId i = -1, j = -1;
   bool intact = true;
-  double break_time_s = -1.0;      // simulation time of failure, -1 while intact
-  double radius_m = 0.0;           // R_B
-  double normal_force_n = 0.0;     // F_n along the bond axis, tension > 0
+  double break_time_s = -1.0;   // simulation time of failure, -1 while intact
+  double radius_m = 0.0;        // R_B
+  double normal_force_n = 0.0;  // F_n along the bond axis, tension > 0
   Vec3 shear_force_n = Vec3::Zero();
-  double twist_moment_nm = 0.0;    // M_n about the bond axis
+  double twist_moment_nm = 0.0;  // M_n about the bond axis
   Vec3 bending_moment_nm = Vec3::Zero();
-  double normal_stress_pa = 0.0;   // sigma = F_n/A + |M_t| R_B / I   (PC2004 eq. 8, tension positive)
-  double shear_stress_pa = 0.0;    // tau = |F_t|/A + |M_n| R_B / J
+  double normal_stress_pa = 0.0;  // sigma = F_n/A + |M_t| R_B / I   (PC2004 eq. 8, tension positive)
+  double shear_stress_pa = 0.0;   // tau = |F_t|/A + |M_n| R_B / J
 };
 
 }  // namespace ricecal::core

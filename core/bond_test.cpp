@@ -44,8 +44,11 @@ PullResult pull(const Vec3& velocity, const BondParameters& bp) {
 }
 
 BondParameters strong_bond() {
-  return {.normal_stiffness_pa_per_m = 1e12, .shear_stiffness_pa_per_m = 1e12, .critical_normal_stress_pa = 2e6,
-          .critical_shear_stress_pa = 1e6, .disk_scale = 1.0};
+  return {.normal_stiffness_pa_per_m = 1e12,
+          .shear_stiffness_pa_per_m = 1e12,
+          .critical_normal_stress_pa = 2e6,
+          .critical_shear_stress_pa = 1e6,
+          .disk_scale = 1.0};
 }
 
 }  // namespace
@@ -74,7 +77,7 @@ TEST_CASE("A broken bond never re-forms and its spheres then touch by contact", 
   scene.add_fixed_sphere({0, 0, 0}, r, m);
   const SphereId b = scene.add_fixed_sphere({2 * r, 0, 0}, r, m, {1e-2, 0, 0});
   scene.add_sphere({4 * r + 1e-4, 0, 0}, r, m);  // a free sphere, pushed back later
-  scene.add_bond(0, 2, strong_bond());             // far apart: force starts at zero
+  scene.add_bond(0, 2, strong_bond());           // far apart: force starts at zero
   scene.add_bond(0, b, strong_bond());
   Simulation sim(std::move(scene), {.gravity = Vec3::Zero()});
   while (sim.bond(1).intact && sim.time() < 0.1) sim.step();
@@ -94,8 +97,11 @@ struct Beam {
   MaterialId m = 0;
   double r = 1e-3;
   int n = 11;
-  BondParameters bp{.normal_stiffness_pa_per_m = 1e10, .shear_stiffness_pa_per_m = 1e10,
-                    .critical_normal_stress_pa = 1e9, .critical_shear_stress_pa = 1e9, .disk_scale = 1.0,
+  BondParameters bp{.normal_stiffness_pa_per_m = 1e10,
+                    .shear_stiffness_pa_per_m = 1e10,
+                    .critical_normal_stress_pa = 1e9,
+                    .critical_shear_stress_pa = 1e9,
+                    .disk_scale = 1.0,
                     .unbreakable = true};
   // EI = bending stiffness of one bond (S_n I) times its length 2r
   double ei() const { return bp.normal_stiffness_pa_per_m * 0.25 * kPi * std::pow(r, 4) * 2 * r; }
@@ -144,7 +150,8 @@ TEST_CASE("A bonded beam in three-point bending deflects as Euler-Bernoulli with
   for (int k = 0; k < beam.n; ++k) beam.scene.add_sphere({2 * r * k, 0, 0}, r, beam.m);
   REQUIRE(beam.scene.add_bonds_by_proximity(1e-9, beam.bp) == beam.n - 1);
   for (double x : {0.0, beam.length()})  // narrow blocks under the end spheres only
-    beam.scene.add_wall({.name = "support", .shape = Box{.centre = {x, 0, -r - 0.5 * r}, .half_extents_m = {0.5 * r, 2 * r, 0.5 * r}},
+    beam.scene.add_wall({.name = "support",
+                         .shape = Box{.centre = {x, 0, -r - 0.5 * r}, .half_extents_m = {0.5 * r, 2 * r, 0.5 * r}},
                          .material = steel});
   const double ei = beam.ei(), length = beam.length();
   const double load = 48 * ei * 1e-3 * length / std::pow(length, 3);  // deflection ~ L/1000
@@ -173,8 +180,11 @@ TEST_CASE("Bonds join spheres of different clumps and carry a load between them"
   const ClumpTemplate shape = make_clump_template(ring, 500, {}, &to_body);
   scene.add_fixed_clump(shape, {0, 0, 0}, to_body.conjugate(), m);
   const ClumpId free_ring = scene.add_clump(shape, {2 * r, 0, 0}, to_body.conjugate(), m);
-  BondParameters bp{.normal_stiffness_pa_per_m = 1e10, .shear_stiffness_pa_per_m = 1e10,
-                    .critical_normal_stress_pa = 1e9, .critical_shear_stress_pa = 1e9, .unbreakable = true};
+  BondParameters bp{.normal_stiffness_pa_per_m = 1e10,
+                    .shear_stiffness_pa_per_m = 1e10,
+                    .critical_normal_stress_pa = 1e9,
+                    .critical_shear_stress_pa = 1e9,
+                    .unbreakable = true};
   REQUIRE(scene.add_bonds_by_proximity(1e-7, bp) == 8);
   const SphereId pulled = scene.clumps()[free_ring].first_sphere;  // off-axis: the load also twists/bends
   Simulation sim(std::move(scene), {.gravity = Vec3::Zero(), .damping = "local", .local_damping = 0.7});

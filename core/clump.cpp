@@ -82,8 +82,8 @@ MassProperties union_mass_properties(const std::vector<ClumpSphere>& spheres, do
   mp.mass_kg = density * mp.volume_m3;
   mp.centre_of_mass = first / count;
   // second moment about the centre, plus each cell's own h^2/12 spread
-  const Mat3 cov = second / count - mp.centre_of_mass * mp.centre_of_mass.transpose() +
-                   Mat3::Identity() * (h * h / 12.0);
+  const Mat3 cov =
+      second / count - mp.centre_of_mass * mp.centre_of_mass.transpose() + Mat3::Identity() * (h * h / 12.0);
   const Mat3 inertia = mp.mass_kg * (cov.trace() * Mat3::Identity() - cov);
   Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia);
   mp.principal_inertia = eig.eigenvalues();

@@ -21,9 +21,9 @@ struct ClumpSphere {
 struct MassProperties {
   double volume_m3 = 0.0;
   double mass_kg = 0.0;
-  Vec3 centre_of_mass = Vec3::Zero();     // in the frame the spheres were given in
-  Vec3 principal_inertia = Vec3::Zero();  // I1, I2, I3 about the centre of mass [kg m^2]
-  Mat3 principal_axes = Mat3::Identity(); // columns: principal axes in the given frame (right-handed)
+  Vec3 centre_of_mass = Vec3::Zero();      // in the frame the spheres were given in
+  Vec3 principal_inertia = Vec3::Zero();   // I1, I2, I3 about the centre of mass [kg m^2]
+  Mat3 principal_axes = Mat3::Identity();  // columns: principal axes in the given frame (right-handed)
 };
 
 struct MassIntegrationOptions {
@@ -42,10 +42,10 @@ MassProperties union_mass_properties(const std::vector<ClumpSphere>& spheres, do
 // and inertia by material density * volume_m3 / mass_kg; each clump sphere
 // reports mass_kg / sphere count as its own mass().
 struct ClumpTemplate {
-  std::vector<ClumpSphere> spheres;        // centres in the body frame
-  double volume_m3 = 0.0;                  // of the union
-  double mass_kg = 0.0;                    // at the density it was made with
-  Vec3 principal_inertia = Vec3::Zero();   // about the centre of mass, at that density
+  std::vector<ClumpSphere> spheres;       // centres in the body frame
+  double volume_m3 = 0.0;                 // of the union
+  double mass_kg = 0.0;                   // at the density it was made with
+  Vec3 principal_inertia = Vec3::Zero();  // about the centre of mass, at that density
 };
 
 // Builds a template from spheres given in any frame (e.g. a grain's design
@@ -53,7 +53,6 @@ struct ClumpTemplate {
 // onto the body frame, so a clump placed with orientation q = identity has its
 // principal axes along world x, y, z.
 ClumpTemplate make_clump_template(const std::vector<ClumpSphere>& spheres, double density_kg_m3,
-                                  const MassIntegrationOptions& options = {},
-                                  Quat* design_to_body = nullptr);
+                                  const MassIntegrationOptions& options = {}, Quat* design_to_body = nullptr);
 
 }  // namespace ricecal::core

@@ -94,7 +94,8 @@ double slide_velocity(double theta, double mu, double time) {
   const double g = 9.81;
   // equilibrium overlap of each sphere under a quarter of the weight, so it starts at rest
   const double e_star = 1e7 / (2 * (1 - 0.09));
-  const double delta = std::pow(shape.mass_kg * g * std::cos(theta) / 4 / (4.0 / 3.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+  const double delta =
+      std::pow(shape.mass_kg * g * std::cos(theta) / 4 / (4.0 / 3.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
   scene.add_clump(shape, {0, 0, r - delta}, design_to_body.conjugate(), m);
   scene.add_wall({.name = "incline", .shape = Plane{}, .material = m});
   Simulation sim(std::move(scene), {.gravity = g * Vec3(std::sin(theta), 0, -std::cos(theta))});

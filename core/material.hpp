@@ -12,10 +12,10 @@
 namespace ricecal::core {
 
 struct Material {
-  std::string name = "material";      // used in messages and output
-  double youngs_modulus_pa = 1e7;     // E [Pa]
-  double poisson_ratio = 0.3;         // nu, in (-1, 0.5)
-  double density_kg_m3 = 1000.0;      // rho [kg/m^3]; walls ignore it
+  std::string name = "material";   // used in messages and output
+  double youngs_modulus_pa = 1e7;  // E [Pa]
+  double poisson_ratio = 0.3;      // nu, in (-1, 0.5)
+  double density_kg_m3 = 1000.0;   // rho [kg/m^3]; walls ignore it
 
   // Shear modulus G = E / (2 (1 + nu)).
   double shear_modulus_pa() const { return youngs_modulus_pa / (2.0 * (1.0 + poisson_ratio)); }
@@ -24,9 +24,9 @@ struct Material {
 };
 
 struct PairProperties {
-  double restitution = 0.5;        // e in (0, 1]: normal coefficient of restitution
-  double friction = 0.5;           // mu_s >= 0: Coulomb static friction coefficient
-  double rolling_friction = 0.0;   // mu_r >= 0: rolling friction coefficient (cdt / epsd)
+  double restitution = 0.5;       // e in (0, 1]: normal coefficient of restitution
+  double friction = 0.5;          // mu_s >= 0: Coulomb static friction coefficient
+  double rolling_friction = 0.0;  // mu_r >= 0: rolling friction coefficient (cdt / epsd)
   std::vector<std::string> validate() const;
 };
 

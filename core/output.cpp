@@ -61,7 +61,8 @@ void add_shape(Mesh& mesh, const WallShape& shape, int id, double plane_size) {
       const Vec3 s((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1);
       mesh.points.push_back(b.centre + b.axes * s.cwiseProduct(b.half_extents_m));
     }
-    poly({0, 1, 3, 2}), poly({4, 5, 7, 6}), poly({0, 1, 5, 4}), poly({2, 3, 7, 6}), poly({0, 2, 6, 4}), poly({1, 3, 7, 5});
+    poly({0, 1, 3, 2}), poly({4, 5, 7, 6}), poly({0, 1, 5, 4}), poly({2, 3, 7, 6}), poly({0, 2, 6, 4}),
+        poly({1, 3, 7, 5});
   }
 }
 

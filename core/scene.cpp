@@ -47,7 +47,8 @@ void Scene::set_pair(MaterialId a, MaterialId b, const PairProperties& propertie
   check_material(b, "set_pair");
   const auto msgs = properties.validate();
   if (!msgs.empty())
-    throw CoreError("core.scene.104", "pair ('" + materials_[a].name + "', '" + materials_[b].name + "'): " + join(msgs));
+    throw CoreError("core.scene.104",
+                    "pair ('" + materials_[a].name + "', '" + materials_[b].name + "'): " + join(msgs));
   const std::size_t n = materials_.size();
   pairs_[a * n + b] = properties;
   pairs_[b * n + a] = properties;
@@ -80,8 +81,8 @@ SphereId Scene::add_fixed_sphere(const Vec3& position, double radius_m, Material
   return s;
 }
 
-ClumpId Scene::add_clump(const ClumpTemplate& shape, const Vec3& position, const Quat& orientation,
-                         MaterialId material, const Vec3& velocity, const Vec3& angular_velocity) {
+ClumpId Scene::add_clump(const ClumpTemplate& shape, const Vec3& position, const Quat& orientation, MaterialId material,
+                         const Vec3& velocity, const Vec3& angular_velocity) {
   const std::string who = "clump " + std::to_string(clump_count());
   check_material(material, who);
   if (shape.spheres.empty() || !(shape.mass_kg > 0.0) || !(shape.volume_m3 > 0.0))
@@ -103,8 +104,8 @@ ClumpId Scene::add_clump(const ClumpTemplate& shape, const Vec3& position, const
   const Mat3 rot = c.orientation.toRotationMatrix();
   for (const auto& s : shape.spheres) {
     const Vec3 x = position + rot * s.centre;
-    const SphereId sid = add_sphere(x, s.radius_m, material, velocity + angular_velocity.cross(x - position),
-                                    angular_velocity);
+    const SphereId sid =
+        add_sphere(x, s.radius_m, material, velocity + angular_velocity.cross(x - position), angular_velocity);
     spheres_[sid].clump = id;
   }
   clumps_.push_back(std::move(c));
@@ -122,7 +123,8 @@ BondId Scene::add_bond(SphereId i, SphereId j, const BondParameters& parameters)
   const std::string who = "bond " + std::to_string(bond_count());
   check_sphere(i, who);
   check_sphere(j, who);
-  if (i == j) throw CoreError("core.scene.108", who + ": a sphere cannot be bonded to itself (sphere " + std::to_string(i) + ")");
+  if (i == j)
+    throw CoreError("core.scene.108", who + ": a sphere cannot be bonded to itself (sphere " + std::to_string(i) + ")");
   if (spheres_[i].clump >= 0 && spheres_[i].clump == spheres_[j].clump)
     throw CoreError("core.scene.109", who + ": spheres " + std::to_string(i) + " and " + std::to_string(j) +
                                           " are in the same clump " + std::to_string(spheres_[i].clump) +
@@ -154,7 +156,8 @@ int Scene::add_bonds_by_proximity(double max_gap_m, const BondParameters& parame
   int made = 0;
   for (const auto& [a, b] : pairs) {
     const SphereId i = ids[a], j = ids[b];
-    const double gap = (spheres_[i].position - spheres_[j].position).norm() - spheres_[i].radius_m - spheres_[j].radius_m;
+    const double gap =
+        (spheres_[i].position - spheres_[j].position).norm() - spheres_[i].radius_m - spheres_[j].radius_m;
     if (gap > max_gap_m) continue;
     if (spheres_[i].clump >= 0 && spheres_[i].clump == spheres_[j].clump) continue;
     if (std::binary_search(existing.begin(), existing.end(), std::make_pair(i, j))) continue;

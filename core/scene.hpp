@@ -32,23 +32,23 @@ struct SphereSpec {
   MaterialId material = 0;
   Vec3 velocity = Vec3::Zero();
   Vec3 angular_velocity = Vec3::Zero();
-  ClumpId clump = -1;          // set by add_clump; -1 for a free sphere
-  bool fixed = false;          // true: moves with `velocity` forever, ignores forces (supports, test rigs)
+  ClumpId clump = -1;  // set by add_clump; -1 for a free sphere
+  bool fixed = false;  // true: moves with `velocity` forever, ignores forces (supports, test rigs)
 };
 
 struct ClumpSpec {
   ClumpTemplate shape;
-  Vec3 position = Vec3::Zero();           // centre of mass, world
-  Quat orientation = Quat::Identity();    // body to world
+  Vec3 position = Vec3::Zero();         // centre of mass, world
+  Quat orientation = Quat::Identity();  // body to world
   Vec3 velocity = Vec3::Zero();
-  Vec3 angular_velocity = Vec3::Zero();   // world frame
+  Vec3 angular_velocity = Vec3::Zero();  // world frame
   MaterialId material = 0;
-  SphereId first_sphere = 0;              // its spheres are first_sphere .. first_sphere + size - 1
-  bool fixed = false;                     // true: moves at constant velocity, ignores forces
+  SphereId first_sphere = 0;  // its spheres are first_sphere .. first_sphere + size - 1
+  bool fixed = false;         // true: moves at constant velocity, ignores forces
 };
 
 struct BondSpec {
-  SphereId i = 0, j = 0;   // i < j after add_bond
+  SphereId i = 0, j = 0;  // i < j after add_bond
   BondParameters parameters;
 };
 
@@ -62,16 +62,15 @@ class Scene {
   std::optional<PairProperties> pair(MaterialId a, MaterialId b) const;
 
   // --- spheres and clumps ---------------------------------------------------
-  SphereId add_sphere(const Vec3& position, double radius_m, MaterialId material,
-                      const Vec3& velocity = Vec3::Zero(), const Vec3& angular_velocity = Vec3::Zero());
+  SphereId add_sphere(const Vec3& position, double radius_m, MaterialId material, const Vec3& velocity = Vec3::Zero(),
+                      const Vec3& angular_velocity = Vec3::Zero());
   // A sphere that ignores forces and moves at constant `velocity` (0 = fixed in space).
   SphereId add_fixed_sphere(const Vec3& position, double radius_m, MaterialId material,
                             const Vec3& velocity = Vec3::Zero());
   // Places a clump; its spheres are appended as consecutive sphere ids.
   // The template's mass is rescaled to this material's density.
-  ClumpId add_clump(const ClumpTemplate& shape, const Vec3& position, const Quat& orientation,
-                    MaterialId material, const Vec3& velocity = Vec3::Zero(),
-                    const Vec3& angular_velocity = Vec3::Zero());
+  ClumpId add_clump(const ClumpTemplate& shape, const Vec3& position, const Quat& orientation, MaterialId material,
+                    const Vec3& velocity = Vec3::Zero(), const Vec3& angular_velocity = Vec3::Zero());
 
   // A clump that ignores forces and moves at constant `velocity` without rotating (a clamp).
   ClumpId add_fixed_clump(const ClumpTemplate& shape, const Vec3& position, const Quat& orientation,
@@ -120,7 +119,7 @@ class Scene {
   std::vector<Wall> walls_;
   std::vector<HingedBody> hinged_;
   std::vector<std::vector<WallId>> hinged_walls_;
-  std::vector<int> wall_owner_;   // hinged body of each wall, -1 for kinematic walls
+  std::vector<int> wall_owner_;  // hinged body of each wall, -1 for kinematic walls
 };
 
 }  // namespace ricecal::core

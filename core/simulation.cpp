@@ -38,18 +38,21 @@ void check_needs(const models::ModelEntry<Kind>& model, const char* kind,
 
 // Every pair of materials that can meet must be in the pair table; a pair
 // table entry that the chosen models would ignore is a mistake worth naming.
-void check_pairs(const Scene& scene, const SimulationOptions& opt, const models::ModelEntry<models::RollingKind>& rolling) {
+void check_pairs(const Scene& scene, const SimulationOptions& opt,
+                 const models::ModelEntry<models::RollingKind>& rolling) {
   const int nm = static_cast<int>(scene.materials().size());
   std::vector<char> sphere_mat(nm, 0), wall_mat(nm, 0);
   for (const auto& s : scene.spheres()) sphere_mat[s.material] = 1;
   for (const auto& w : scene.walls()) wall_mat[w.material] = 1;
   for (int a = 0; a < nm; ++a)
     for (int b = a; b < nm; ++b) {
-      const bool meet = (sphere_mat[a] && sphere_mat[b]) || (sphere_mat[a] && wall_mat[b]) || (wall_mat[a] && sphere_mat[b]);
+      const bool meet =
+          (sphere_mat[a] && sphere_mat[b]) || (sphere_mat[a] && wall_mat[b]) || (wall_mat[a] && sphere_mat[b]);
       if (!meet) continue;
       const auto p = scene.pair(a, b);
       const std::string name = "('" + scene.materials()[a].name + "', '" + scene.materials()[b].name + "')";
-      if (!p) throw CoreError("core.scene.120", "pair " + name + " has no pair properties; call Scene::set_pair for it");
+      if (!p)
+        throw CoreError("core.scene.120", "pair " + name + " has no pair properties; call Scene::set_pair for it");
       if (p->rolling_friction > 0.0 && !rolling.needs.pair_rolling_friction)
         throw CoreError("core.model.204", "pair " + name + " sets rolling_friction = " + num(p->rolling_friction) +
                                               " but rolling model '" + opt.rolling_model +
@@ -74,7 +77,8 @@ void setup_stores(State& s) {
   const int n = scene.sphere_count();
   sp.x.resize(n), sp.v.resize(n), sp.w.resize(n), sp.body_offset.assign(n, Vec3::Zero());
   sp.f.assign(n, Vec3::Zero()), sp.t.assign(n, Vec3::Zero()), sp.f_ext.assign(n, Vec3::Zero());
-  sp.r.resize(n), sp.mass.resize(n), sp.contact_mass.resize(n), sp.inv_mass.resize(n), sp.inv_inertia.resize(n), sp.power.assign(n, 0.0);
+  sp.r.resize(n), sp.mass.resize(n), sp.contact_mass.resize(n), sp.inv_mass.resize(n), sp.inv_inertia.resize(n),
+      sp.power.assign(n, 0.0);
   sp.material.resize(n), sp.clump.resize(n), sp.fixed.resize(n);
   for (int i = 0; i < n; ++i) {
     const auto& src = scene.spheres()[i];
@@ -113,9 +117,9 @@ void setup_stores(State& s) {
     const auto& pr = src.parameters;
     const double rb = pr.radius_m > 0.0 ? pr.radius_m : pr.disk_scale * std::min(sp.r[src.i], sp.r[src.j]);
     b.i.push_back(src.i), b.j.push_back(src.j);
-    b.section.push_back(models::make_parallel_bond_section(rb, pr.normal_stiffness_pa_per_m, pr.shear_stiffness_pa_per_m,
-                                                           pr.critical_normal_stress_pa, pr.critical_shear_stress_pa,
-                                                           pr.unbreakable));
+    b.section.push_back(models::make_parallel_bond_section(rb, pr.normal_stiffness_pa_per_m,
+                                                           pr.shear_stiffness_pa_per_m, pr.critical_normal_stress_pa,
+                                                           pr.critical_shear_stress_pa, pr.unbreakable));
     models::ParallelBondState st;
     st.axis = (sp.x[src.j] - sp.x[src.i]).normalized();
     b.state.push_back(st);
@@ -189,11 +193,13 @@ Simulation::Simulation(Scene scene, const SimulationOptions& options) : s_(std::
                               "; use time_step_s <= " + num(s.estimate.stable_s) +
                               " (or 0 for automatic), or set allow_unstable_time_step";
       if (!options.allow_unstable_time_step) throw CoreError("core.timestep.301", msg);
-      std::fprintf(stderr, "\n*** WARNING [core.timestep.302] running with an UNSTABLE time step: %s ***\n\n", msg.c_str());
+      std::fprintf(stderr, "\n*** WARNING [core.timestep.302] running with an UNSTABLE time step: %s ***\n\n",
+                   msg.c_str());
     }
   } else {
     if (!std::isfinite(s.estimate.stable_s))
-      throw CoreError("core.timestep.303", "the scene has no spheres or bonds to derive a time step from; set time_step_s");
+      throw CoreError("core.timestep.303",
+                      "the scene has no spheres or bonds to derive a time step from; set time_step_s");
     s.dt = options.auto_step_fraction * s.estimate.stable_s;
   }
   setup_stores(s);
@@ -215,13 +221,13 @@ Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 // One velocity-Verlet step: neighbours -> contacts -> bonds -> body forces -> integrate.
 void Simulation::step() {
   State& s = *s_;
-  detail::integrate_first_half(s);        // kick with last forces, drift positions and walls
-  detail::update_neighbours(s, false);    // rebuild the Verlet lists only if something moved far enough
-  detail::compute_bonds(s);               // parallel bonds, stored per bond; failures
-  detail::compute_contacts(s, true);      // sphere-sphere and sphere-wall laws, stored per pair; spheres finished
-                                          // (fixed-order sums, gravity, damping, kick) where their pairs are done
-  detail::apply_body_forces(s, true);     // the other spheres finished; clumps, walls, hinges, dissipation
-  detail::integrate_second_half(s, true); // kick clumps and hinged bodies with the new forces
+  detail::integrate_first_half(s);         // kick with last forces, drift positions and walls
+  detail::update_neighbours(s, false);     // rebuild the Verlet lists only if something moved far enough
+  detail::compute_bonds(s);                // parallel bonds, stored per bond; failures
+  detail::compute_contacts(s, true);       // sphere-sphere and sphere-wall laws, stored per pair; spheres finished
+                                           // (fixed-order sums, gravity, damping, kick) where their pairs are done
+  detail::apply_body_forces(s, true);      // the other spheres finished; clumps, walls, hinges, dissipation
+  detail::integrate_second_half(s, true);  // kick clumps and hinged bodies with the new forces
 }
 
 void Simulation::run_steps(long n) {
@@ -230,9 +236,7 @@ void Simulation::run_steps(long n) {
   s_->wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void Simulation::run_for(double duration_s) {
-  run_steps(static_cast<long>(std::ceil(duration_s / s_->dt - 1e-9)));
-}
+void Simulation::run_for(double duration_s) { run_steps(static_cast<long>(std::ceil(duration_s / s_->dt - 1e-9))); }
 
 double Simulation::time() const { return s_->t; }
 double Simulation::time_step() const { return s_->dt; }

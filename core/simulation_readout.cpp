@@ -24,8 +24,10 @@ std::vector<std::string> SimulationOptions::validate() const {
     m.push_back(s.str());
   };
   if (!gravity.allFinite()) m.push_back("gravity must be finite");
-  if (!(time_step_s >= 0.0) || !std::isfinite(time_step_s)) say("time_step_s", time_step_s, "must be >= 0 (0 = automatic)");
-  if (!(auto_step_fraction > 0.0 && auto_step_fraction <= 1.0)) say("auto_step_fraction", auto_step_fraction, "must be in (0, 1]");
+  if (!(time_step_s >= 0.0) || !std::isfinite(time_step_s))
+    say("time_step_s", time_step_s, "must be >= 0 (0 = automatic)");
+  if (!(auto_step_fraction > 0.0 && auto_step_fraction <= 1.0))
+    say("auto_step_fraction", auto_step_fraction, "must be in (0, 1]");
   if (!(max_rayleigh_fraction > 0.0 && max_rayleigh_fraction <= 1.0))
     say("max_rayleigh_fraction", max_rayleigh_fraction, "must be in (0, 1]");
   if (!(local_damping >= 0.0 && local_damping < 1.0)) say("local_damping", local_damping, "must be in [0, 1)");
@@ -62,14 +64,38 @@ SphereMotion sphere_motion(const detail::State& st, SphereId s) {
 }
 }  // namespace
 
-Vec3 Simulation::position(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return sphere_motion(*s_, s).x; }
-Vec3 Simulation::velocity(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return sphere_motion(*s_, s).v; }
-Vec3 Simulation::angular_velocity(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return sphere_motion(*s_, s).w; }
-Vec3 Simulation::force(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.f[s]; }
-Vec3 Simulation::torque(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.t[s]; }
-double Simulation::radius(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.r[s]; }
-double Simulation::mass(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.mass[s]; }
-ClumpId Simulation::clump_of(SphereId s) const { check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size()); return s_->sp.clump[s]; }
+Vec3 Simulation::position(SphereId s) const {
+  check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size());
+  return sphere_motion(*s_, s).x;
+}
+Vec3 Simulation::velocity(SphereId s) const {
+  check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size());
+  return sphere_motion(*s_, s).v;
+}
+Vec3 Simulation::angular_velocity(SphereId s) const {
+  check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size());
+  return sphere_motion(*s_, s).w;
+}
+Vec3 Simulation::force(SphereId s) const {
+  check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size());
+  return s_->sp.f[s];
+}
+Vec3 Simulation::torque(SphereId s) const {
+  check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size());
+  return s_->sp.t[s];
+}
+double Simulation::radius(SphereId s) const {
+  check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size());
+  return s_->sp.r[s];
+}
+double Simulation::mass(SphereId s) const {
+  check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size());
+  return s_->sp.mass[s];
+}
+ClumpId Simulation::clump_of(SphereId s) const {
+  check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size());
+  return s_->sp.clump[s];
+}
 void Simulation::set_external_force(SphereId s, const Vec3& force) {
   check(s >= 0 && s < s_->sp.size(), "sphere", s, s_->sp.size());
   s_->sp.f_ext[s] = force;
@@ -77,12 +103,30 @@ void Simulation::set_external_force(SphereId s, const Vec3& force) {
 }
 
 int Simulation::clump_count() const { return s_->cl.size(); }
-Vec3 Simulation::clump_position(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.x[c]; }
-Quat Simulation::clump_orientation(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.q[c]; }
-Vec3 Simulation::clump_velocity(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.v[c]; }
-Vec3 Simulation::clump_angular_momentum(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.L[c]; }
-Vec3 Simulation::clump_force(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.f[c]; }
-Vec3 Simulation::clump_torque(ClumpId c) const { check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size()); return s_->cl.t[c]; }
+Vec3 Simulation::clump_position(ClumpId c) const {
+  check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size());
+  return s_->cl.x[c];
+}
+Quat Simulation::clump_orientation(ClumpId c) const {
+  check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size());
+  return s_->cl.q[c];
+}
+Vec3 Simulation::clump_velocity(ClumpId c) const {
+  check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size());
+  return s_->cl.v[c];
+}
+Vec3 Simulation::clump_angular_momentum(ClumpId c) const {
+  check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size());
+  return s_->cl.L[c];
+}
+Vec3 Simulation::clump_force(ClumpId c) const {
+  check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size());
+  return s_->cl.f[c];
+}
+Vec3 Simulation::clump_torque(ClumpId c) const {
+  check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size());
+  return s_->cl.t[c];
+}
 Vec3 Simulation::clump_angular_velocity(ClumpId c) const {
   check(c >= 0 && c < s_->cl.size(), "clump", c, s_->cl.size());
   const Mat3 rot = s_->cl.q[c].toRotationMatrix();
@@ -113,9 +157,18 @@ int Simulation::intact_bond_count() const {
 }
 
 int Simulation::wall_count() const { return static_cast<int>(s_->walls.size()); }
-Vec3 Simulation::wall_force(WallId w) const { check(w >= 0 && w < wall_count(), "wall", w, wall_count()); return s_->walls[w].force; }
-Vec3 Simulation::wall_torque(WallId w) const { check(w >= 0 && w < wall_count(), "wall", w, wall_count()); return s_->walls[w].torque; }
-Vec3 Simulation::wall_displacement(WallId w) const { check(w >= 0 && w < wall_count(), "wall", w, wall_count()); return s_->walls[w].displacement; }
+Vec3 Simulation::wall_force(WallId w) const {
+  check(w >= 0 && w < wall_count(), "wall", w, wall_count());
+  return s_->walls[w].force;
+}
+Vec3 Simulation::wall_torque(WallId w) const {
+  check(w >= 0 && w < wall_count(), "wall", w, wall_count());
+  return s_->walls[w].torque;
+}
+Vec3 Simulation::wall_displacement(WallId w) const {
+  check(w >= 0 && w < wall_count(), "wall", w, wall_count());
+  return s_->walls[w].displacement;
+}
 WallShape Simulation::wall_shape(WallId w) const {
   check(w >= 0 && w < wall_count(), "wall", w, wall_count());
   const auto& wall = s_->walls[w];
@@ -129,7 +182,8 @@ WallShape Simulation::wall_shape(WallId w) const {
 void Simulation::set_wall_velocity(WallId w, const Vec3& velocity) {
   check(w >= 0 && w < wall_count(), "wall", w, wall_count());
   auto& wall = s_->walls[w];
-  if (wall.owner >= 0) throw CoreError("core.read.151", "wall " + std::to_string(w) + " belongs to a hinged body; its motion is dynamic");
+  if (wall.owner >= 0)
+    throw CoreError("core.read.151", "wall " + std::to_string(w) + " belongs to a hinged body; its motion is dynamic");
   wall.overridden = true;
   wall.override_t0 = s_->t;
   wall.override_d0 = wall.displacement;
@@ -138,9 +192,18 @@ void Simulation::set_wall_velocity(WallId w, const Vec3& velocity) {
 }
 
 int Simulation::hinged_body_count() const { return static_cast<int>(s_->hinged.size()); }
-double Simulation::hinged_angle(HingedBodyId h) const { check(h >= 0 && h < hinged_body_count(), "hinged body", h, hinged_body_count()); return s_->hinged[h].theta; }
-double Simulation::hinged_angular_velocity(HingedBodyId h) const { check(h >= 0 && h < hinged_body_count(), "hinged body", h, hinged_body_count()); return s_->hinged[h].theta_dot; }
-double Simulation::hinged_contact_torque(HingedBodyId h) const { check(h >= 0 && h < hinged_body_count(), "hinged body", h, hinged_body_count()); return s_->hinged[h].contact_torque; }
+double Simulation::hinged_angle(HingedBodyId h) const {
+  check(h >= 0 && h < hinged_body_count(), "hinged body", h, hinged_body_count());
+  return s_->hinged[h].theta;
+}
+double Simulation::hinged_angular_velocity(HingedBodyId h) const {
+  check(h >= 0 && h < hinged_body_count(), "hinged body", h, hinged_body_count());
+  return s_->hinged[h].theta_dot;
+}
+double Simulation::hinged_contact_torque(HingedBodyId h) const {
+  check(h >= 0 && h < hinged_body_count(), "hinged body", h, hinged_body_count());
+  return s_->hinged[h].contact_torque;
+}
 
 Energies Simulation::energies() const {
   const auto& s = *s_;
@@ -154,12 +217,14 @@ Energies Simulation::energies() const {
   }
   for (int c = 0; c < s.cl.size(); ++c) {
     const Vec3 pi = s.cl.q[c].conjugate() * s.cl.L[c];
-    e.kinetic += 0.5 * s.cl.m[c] * s.cl.v[c].squaredNorm() + 0.5 * pi.cwiseProduct(pi).cwiseQuotient(s.cl.inertia[c]).sum();
+    e.kinetic +=
+        0.5 * s.cl.m[c] * s.cl.v[c].squaredNorm() + 0.5 * pi.cwiseProduct(pi).cwiseQuotient(s.cl.inertia[c]).sum();
     e.gravitational -= s.cl.m[c] * g.dot(s.cl.x[c]);
   }
   for (const auto& h : s.hinged) {
     e.kinetic += 0.5 * h.inertia * h.theta_dot * h.theta_dot;
-    const Vec3 x = h.body.hinge_point + Eigen::AngleAxisd(h.theta, h.body.axis) * (h.body.centre_of_mass - h.body.hinge_point);
+    const Vec3 x =
+        h.body.hinge_point + Eigen::AngleAxisd(h.theta, h.body.axis) * (h.body.centre_of_mass - h.body.hinge_point);
     e.gravitational -= h.body.mass_kg * g.dot(x);
   }
   e.elastic = detail::elastic_energy(s);
@@ -193,17 +258,17 @@ std::size_t Simulation::bytes_per_sphere() const {
   const auto& s = *s_;
   const std::size_t v3 = sizeof(Vec3);
   const std::size_t n = s.sp.size();
-  std::size_t bytes = n * (9 * v3 + 6 * sizeof(double) + 4 * sizeof(int) + 2);  // sphere store (+ active list and flag, first reverse owner)
+  std::size_t bytes = n * (9 * v3 + 6 * sizeof(double) + 4 * sizeof(int) +
+                           2);  // sphere store (+ active list and flag, first reverse owner)
   bytes += s.grid.sorted.size() * sizeof(int) * 2 + s.grid.cell_start.size() * sizeof(int);
   const auto& p = s.pairs;
   bytes += p.partner.size() * (sizeof(int) * 3 + 3 * v3 + 2 * sizeof(double) + 1) + p.rolling.size() * v3 +
            (p.offsets.size() + p.rev_offsets.size()) * sizeof(int);
   const auto& w = s.wc;
-  bytes += w.wall_part.size() * (sizeof(int) + 3 * v3 + 1) + w.rolling.size() * v3 +
-           w.offsets.size() * sizeof(int);
+  bytes += w.wall_part.size() * (sizeof(int) + 3 * v3 + 1) + w.rolling.size() * v3 + w.offsets.size() * sizeof(int);
   const auto& b = s.bonds;
-  bytes += b.i.size() * (2 * sizeof(int) + sizeof(models::ParallelBondSection) + sizeof(models::ParallelBondState) +
-                         1 + sizeof(double) + 3 * v3 + 2 * sizeof(int)) +
+  bytes += b.i.size() * (2 * sizeof(int) + sizeof(models::ParallelBondSection) + sizeof(models::ParallelBondState) + 1 +
+                         sizeof(double) + 3 * v3 + 2 * sizeof(int)) +
            b.sphere_offsets.size() * sizeof(int);
   bytes += s.cl.x.size() * (7 * v3 + sizeof(Quat) + sizeof(double) + 2 * sizeof(int));
   return n > 0 ? bytes / n : 0;

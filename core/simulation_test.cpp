@@ -24,7 +24,8 @@ double bouncing_energy_drift(double auto_step_fraction) {
   const double r = 1e-3;
   for (int k = 0; k < 6; ++k)
     scene.add_sphere({0.5e-3 * k, 0.3e-3 * (k % 2), 3e-3 + 2.5e-3 * k}, r, m, {0.02 * (k % 3), 0.01, 0});
-  scene.add_wall({.name = "box", .shape = Box{.centre = {0, 0, 0.01}, .half_extents_m = {0.004, 0.004, 0.01}, .inside = true},
+  scene.add_wall({.name = "box",
+                  .shape = Box{.centre = {0, 0, 0.01}, .half_extents_m = {0.004, 0.004, 0.01}, .inside = true},
                   .material = m});
   Simulation sim(std::move(scene), {.auto_step_fraction = auto_step_fraction});
   auto total = [&] {
@@ -130,9 +131,11 @@ TEST_CASE("A kinematic wall follows its velocity schedule and reports the force 
   const WallId floor = scene.add_wall({.name = "floor", .shape = Plane{}, .material = m});
   // a probe 0.25 mm above the sphere descends 0.5 mm, then retracts
   WallMotion probe_motion{{{0.0, {0, 0, -0.01}}, {0.05, {0, 0, 0.01}}, {0.1, {0, 0, 0}}}};
-  const WallId probe = scene.add_wall({.name = "probe",
-                                       .shape = Cylinder{.base = {0, -2e-3, 2.75e-3}, .axis = {0, 1, 0}, .length_m = 4e-3, .radius_m = 0.5e-3},
-                                       .material = m, .motion = probe_motion});
+  const WallId probe = scene.add_wall(
+      {.name = "probe",
+       .shape = Cylinder{.base = {0, -2e-3, 2.75e-3}, .axis = {0, 1, 0}, .length_m = 4e-3, .radius_m = 0.5e-3},
+       .material = m,
+       .motion = probe_motion});
   Simulation sim(std::move(scene), {});
   sim.run_for(0.03);
   CHECK(sim.wall_displacement(probe).z() == Approx(-0.01 * sim.time()).epsilon(1e-9));
@@ -156,7 +159,8 @@ Scene busy_scene() {
   std::mt19937_64 rng(7);
   auto uniform = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   const double r = 1e-3;
-  const ClumpTemplate grain = make_clump_template({{{-1e-3, 0, 0}, 0.8e-3}, {{0, 0, 0}, 1e-3}, {{1e-3, 0, 0}, 0.8e-3}}, 1000);
+  const ClumpTemplate grain =
+      make_clump_template({{{-1e-3, 0, 0}, 0.8e-3}, {{0, 0, 0}, 1e-3}, {{1e-3, 0, 0}, 0.8e-3}}, 1000);
   for (int ix = 0; ix < 10; ++ix)
     for (int iy = 0; iy < 10; ++iy)
       for (int iz = 0; iz < 20; ++iz) {
@@ -167,22 +171,28 @@ Scene busy_scene() {
         else if (ix % 2 == 0 || (ix + iy + iz) % 7 != 0)
           scene.add_sphere(x, r * (0.8 + 0.2 * uniform()), m, v);
       }
-  scene.add_bonds_by_proximity(2e-4, {.normal_stiffness_pa_per_m = 1e10, .shear_stiffness_pa_per_m = 1e10,
-                                      .critical_normal_stress_pa = 2e4, .critical_shear_stress_pa = 2e4},
+  scene.add_bonds_by_proximity(2e-4,
+                               {.normal_stiffness_pa_per_m = 1e10,
+                                .shear_stiffness_pa_per_m = 1e10,
+                                .critical_normal_stress_pa = 2e4,
+                                .critical_shear_stress_pa = 2e4},
                                {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20});
-  scene.add_wall({.name = "box", .shape = Box{.centre = {0, 0, 0.03}, .half_extents_m = {0.011, 0.011, 0.03}, .inside = true},
+  scene.add_wall({.name = "box",
+                  .shape = Box{.centre = {0, 0, 0.03}, .half_extents_m = {0.011, 0.011, 0.03}, .inside = true},
                   .material = m});
   return scene;
 }
 
 std::vector<double> run_busy(int threads, bool packed = true, double skin_m = 0.0, int* rebuilds = nullptr) {
-  Simulation sim(busy_scene(), {.rolling_model = "cdt", .skin_m = skin_m, .threads = threads, .packed_contacts = packed});
+  Simulation sim(busy_scene(),
+                 {.rolling_model = "cdt", .skin_m = skin_m, .threads = threads, .packed_contacts = packed});
   sim.run_steps(1500);
   REQUIRE(sim.contact_count() > 100);
   if (rebuilds) *rebuilds = sim.summary().neighbour_rebuilds;
   std::vector<double> out;
   for (int i = 0; i < sim.sphere_count(); ++i)
-    for (const Vec3& v : {sim.position(i), sim.velocity(i), sim.angular_velocity(i)}) out.insert(out.end(), v.data(), v.data() + 3);
+    for (const Vec3& v : {sim.position(i), sim.velocity(i), sim.angular_velocity(i)})
+      out.insert(out.end(), v.data(), v.data() + 3);
   out.push_back(sim.energies().dissipated);
   out.push_back(sim.intact_bond_count());
   return out;

@@ -32,8 +32,8 @@ TimeStepEstimate estimate_time_step(const Scene& scene, double max_rayleigh_frac
   };
   for (const auto& s : spheres) {
     const Material& m = mats[s.material];
-    const double rayleigh = pi * s.radius_m * std::sqrt(m.density_kg_m3 / m.shear_modulus_pa()) /
-                            (0.1631 * m.poisson_ratio + 0.8766);
+    const double rayleigh =
+        pi * s.radius_m * std::sqrt(m.density_kg_m3 / m.shear_modulus_pa()) / (0.1631 * m.poisson_ratio + 0.8766);
     double scale = 1.0;
     if (s.clump >= 0) {  // effective mass of the rigid clump at this sphere's surface
       const auto& c = clumps[s.clump];
@@ -47,8 +47,12 @@ TimeStepEstimate estimate_time_step(const Scene& scene, double max_rayleigh_frac
   // bonds: sum the stiffnesses acting on each body (free sphere or clump)
   const int bodies = static_cast<int>(spheres.size() + clumps.size());
   std::vector<double> k_sum(bodies, 0.0), kr_sum(bodies, 0.0);
-  auto body_of = [&](SphereId s) { return spheres[s].clump >= 0 ? static_cast<int>(spheres.size()) + spheres[s].clump : s; };
-  auto centre_of = [&](SphereId s) { return spheres[s].clump >= 0 ? clumps[spheres[s].clump].position : spheres[s].position; };
+  auto body_of = [&](SphereId s) {
+    return spheres[s].clump >= 0 ? static_cast<int>(spheres.size()) + spheres[s].clump : s;
+  };
+  auto centre_of = [&](SphereId s) {
+    return spheres[s].clump >= 0 ? clumps[spheres[s].clump].position : spheres[s].position;
+  };
   for (const auto& b : scene.bonds()) {
     const auto& si = spheres[b.i];
     const auto& sj = spheres[b.j];
@@ -56,7 +60,8 @@ TimeStepEstimate estimate_time_step(const Scene& scene, double max_rayleigh_frac
                                                   : b.parameters.disk_scale * std::min(si.radius_m, sj.radius_m);
     const double area = pi * rb * rb, inertia = 0.25 * pi * std::pow(rb, 4), polar = 2.0 * inertia;
     const double k = std::max(b.parameters.normal_stiffness_pa_per_m, b.parameters.shear_stiffness_pa_per_m) * area;
-    const double kr = std::max(b.parameters.normal_stiffness_pa_per_m * inertia, b.parameters.shear_stiffness_pa_per_m * polar);
+    const double kr =
+        std::max(b.parameters.normal_stiffness_pa_per_m * inertia, b.parameters.shear_stiffness_pa_per_m * polar);
     const Vec3 d = sj.position - si.position;
     const double gap = d.norm() - si.radius_m - sj.radius_m;
     const Vec3 centre = si.position + (si.radius_m + 0.5 * gap) * d.normalized();
@@ -81,8 +86,9 @@ TimeStepEstimate estimate_time_step(const Scene& scene, double max_rayleigh_frac
     e.bond_limit_s = std::min({e.bond_limit_s, std::sqrt(m / k_sum[body]), std::sqrt(inertia / kr_sum[body])});
   }
   e.stable_s = std::min(e.contact_limit_s, e.bond_limit_s);
-  e.limited_by = !std::isfinite(e.stable_s) ? "none"
-                 : e.bond_limit_s < e.contact_limit_s ? "bonds (sqrt(m/k))" : "contacts (Rayleigh)";
+  e.limited_by = !std::isfinite(e.stable_s)           ? "none"
+                 : e.bond_limit_s < e.contact_limit_s ? "bonds (sqrt(m/k))"
+                                                      : "contacts (Rayleigh)";
   return e;
 }
 

@@ -13,7 +13,7 @@ using Quat = Eigen::Quaterniond;  // body-to-world rotation, kept normalised
 // Ids are indices in the order objects were added to the Scene (0, 1, 2, ...).
 using MaterialId = int;
 using SphereId = int;
-using ClumpId = int;   // -1: a free sphere that belongs to no clump
+using ClumpId = int;  // -1: a free sphere that belongs to no clump
 using BondId = int;
 using WallId = int;
 using HingedBodyId = int;

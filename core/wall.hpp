@@ -16,7 +16,7 @@ namespace ricecal::core {
 // An infinite plane; spheres live on the side the normal points to.
 struct Plane {
   Vec3 point = Vec3::Zero();
-  Vec3 normal = Vec3::UnitZ();   // normalised at setup
+  Vec3 normal = Vec3::UnitZ();  // normalised at setup
 };
 
 // A finite solid cylinder (probe, support): axis from `base` along `axis` for
@@ -24,7 +24,7 @@ struct Plane {
 // the lateral surface (the two ends are open).
 struct Cylinder {
   Vec3 base = Vec3::Zero();
-  Vec3 axis = Vec3::UnitY();     // normalised at setup
+  Vec3 axis = Vec3::UnitY();  // normalised at setup
   double length_m = 0.01;
   double radius_m = 0.001;
   bool inside = false;
@@ -51,14 +51,14 @@ struct VelocitySegment {
 struct WallMotion {
   std::vector<VelocitySegment> segments = {};  // sorted by start_time_s
   Vec3 velocity_at(double t) const;
-  Vec3 displacement_at(double t) const;    // integral of velocity_at from 0 to t
+  Vec3 displacement_at(double t) const;  // integral of velocity_at from 0 to t
 };
 
 struct Wall {
   std::string name = "wall";
   WallShape shape = Plane{};
   MaterialId material = 0;
-  WallMotion motion = {};                  // ignored for walls of a hinged body
+  WallMotion motion = {};  // ignored for walls of a hinged body
 };
 
 }  // namespace ricecal::core

@@ -81,8 +81,9 @@ AnovaTable anova(const Fit& fit, SumOfSquaresType type) {
   for (std::size_t j = 1; j < fit.model.size(); ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
     // Type III for a 1-df term: b_j² / [(XᵀX)⁻¹]_jj = SS_res(without j) − SS_res (doe_anchors §1.1).
-    const double ss = type == SumOfSquaresType::sequential_type_i ? sequential(jj)
-                                                                  : fit.beta(jj) * fit.beta(jj) / fit.xtx_inverse(jj, jj);
+    const double ss = type == SumOfSquaresType::sequential_type_i
+                          ? sequential(jj)
+                          : fit.beta(jj) * fit.beta(jj) / fit.xtx_inverse(jj, jj);
     AnovaRow r = make_row(fit.model.terms[j].label(), ss, 1.0);
     test_against(r, mse, df_res);
     t.rows.push_back(r);

@@ -29,12 +29,13 @@ Design box_behnken(std::vector<Coding> factors, std::size_t centre_points) {
   const auto blocks = box_behnken_blocks(k);
   const std::size_t m = blocks.front().size();
   const Eigen::MatrixXd corner = detail::yates_full_factorial(m);  // first listed factor fastest
-  Eigen::MatrixXd pts = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(blocks.size()) * corner.rows(),
-                                              static_cast<Eigen::Index>(k));
+  Eigen::MatrixXd pts =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(blocks.size()) * corner.rows(), static_cast<Eigen::Index>(k));
   Eigen::Index row = 0;
   for (const auto& block : blocks)
     for (Eigen::Index r = 0; r < corner.rows(); ++r, ++row)
-      for (std::size_t j = 0; j < m; ++j) pts(row, static_cast<Eigen::Index>(block[j])) = corner(r, static_cast<Eigen::Index>(j));
+      for (std::size_t j = 0; j < m; ++j)
+        pts(row, static_cast<Eigen::Index>(block[j])) = corner(r, static_cast<Eigen::Index>(j));
   return detail::assemble("box_behnken", std::move(factors), pts, centre_points);
 }
 

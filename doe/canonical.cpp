@@ -24,10 +24,14 @@ CanonicalAnalysis canonical_analysis(const Fit& fit) {
     std::vector<Eigen::Index> idx;
     for (Eigen::Index j = 0; j < k; ++j)
       for (int p = 0; p < term.powers[static_cast<std::size_t>(j)]; ++p) idx.push_back(j);
-    if (idx.empty()) b0 = v;
-    else if (idx.size() == 1) c.b(idx[0]) = v;
-    else if (idx[0] == idx[1]) c.B(idx[0], idx[0]) = v;
-    else c.B(idx[0], idx[1]) = c.B(idx[1], idx[0]) = 0.5 * v;
+    if (idx.empty())
+      b0 = v;
+    else if (idx.size() == 1)
+      c.b(idx[0]) = v;
+    else if (idx[0] == idx[1])
+      c.B(idx[0], idx[0]) = v;
+    else
+      c.B(idx[0], idx[1]) = c.B(idx[1], idx[0]) = 0.5 * v;
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(c.B);
   c.eigenvalues = eig.eigenvalues();
@@ -41,8 +45,8 @@ CanonicalAnalysis canonical_analysis(const Fit& fit) {
     c.nature = "ridge (singular B)";
     c.predicted = std::numeric_limits<double>::quiet_NaN();
   } else {
-    c.stationary_coded = -0.5 * eig.eigenvectors() * (eig.eigenvalues().cwiseInverse().asDiagonal() *
-                                                       (eig.eigenvectors().transpose() * c.b));
+    c.stationary_coded = -0.5 * eig.eigenvectors() *
+                         (eig.eigenvalues().cwiseInverse().asDiagonal() * (eig.eigenvectors().transpose() * c.b));
     c.nature = c.eigenvalues.maxCoeff() < 0.0 ? "maximum" : (c.eigenvalues.minCoeff() > 0.0 ? "minimum" : "saddle");
     c.predicted = b0 + 0.5 * c.b.dot(c.stationary_coded);  // ŷ_s = b0 + ½ x_sᵀ b
     c.inside_region = c.stationary_coded.cwiseAbs().maxCoeff() <= 1.0;

@@ -28,7 +28,8 @@ Fit fit_of(double (*f)(double, double)) {
 
 TEST_CASE("Canonical analysis finds the maximum of a bowl and its value", "[doe]") {
   // f = 10 − (a − 0.3)² − 2(b + 0.4)² − 0.5ab: stationary point solves ∇f = 0 analytically.
-  const Fit f = fit_of([](double a, double b) { return 10 - (a - 0.3) * (a - 0.3) - 2 * (b + 0.4) * (b + 0.4) - 0.5 * a * b; });
+  const Fit f =
+      fit_of([](double a, double b) { return 10 - (a - 0.3) * (a - 0.3) - 2 * (b + 0.4) * (b + 0.4) - 0.5 * a * b; });
   const CanonicalAnalysis c = canonical_analysis(f);
   // ∇f = 0: −2a − 0.5b = −0.6 and −0.5a − 4b = 1.6, solved here directly:
   Eigen::Matrix2d H;

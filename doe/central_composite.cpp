@@ -34,11 +34,12 @@ double ccd_alpha(CcdAlpha rule, std::size_t k, std::size_t nf, std::size_t n0, d
 Design central_composite(std::vector<Coding> factors, const CentralCompositeOptions& options) {
   const std::size_t k = factors.size();
   if (k < 2 || k > 12) {
-    throw Error("doe.design.114", "factors", "a central composite design takes 2..12 factors, got " + std::to_string(k));
+    throw Error("doe.design.114", "factors",
+                "a central composite design takes 2..12 factors, got " + std::to_string(k));
   }
   if (auto msgs = options.validate(); !msgs.empty()) throw Error("doe.design.115", "options", msgs.front());
-  const Design core = options.generators.empty() ? full_factorial(factors, 0)
-                                                 : fractional_factorial(factors, options.generators, 0);
+  const Design core =
+      options.generators.empty() ? full_factorial(factors, 0) : fractional_factorial(factors, options.generators, 0);
   const std::size_t nf = core.runs();
   const double a = ccd_alpha(options.alpha, k, nf, options.centre_points, options.custom_alpha);
   Eigen::MatrixXd pts = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(nf + 2 * k), static_cast<Eigen::Index>(k));

@@ -28,8 +28,8 @@ std::string Coding::asymmetry_note() const {
   if (!stated_centre) return "";
   std::ostringstream os;
   os.precision(12);
-  os << "factor " << name << ": stated centre level " << *stated_centre << " is not the midpoint "
-     << centre << " of low " << low() << " and high " << high()
+  os << "factor " << name << ": stated centre level " << *stated_centre << " is not the midpoint " << centre
+     << " of low " << low() << " and high " << high()
      << "; coded 0 is the midpoint (coded value of the stated centre: " << to_coded(*stated_centre) << ")";
   return os.str();
 }

@@ -25,7 +25,8 @@ std::vector<std::string> ResponseGoal::validate() const {
   }
   for (double w : {weight_lower, weight_upper})
     if (!(w >= 0.1 && w <= 10.0)) m.push_back(who + ": weight " + std::to_string(w) + " must be in [0.1, 10]");
-  if (importance < 1 || importance > 5) m.push_back(who + ": importance " + std::to_string(importance) + " must be 1..5");
+  if (importance < 1 || importance > 5)
+    m.push_back(who + ": importance " + std::to_string(importance) + " must be 1..5");
   return m;
 }
 

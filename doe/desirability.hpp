@@ -15,14 +15,14 @@ namespace ricecal::doe {
 enum class Goal { none, maximize, minimize, target, in_range };
 
 struct ResponseGoal {
-  std::string response;     // name, for messages and reports
+  std::string response;  // name, for messages and reports
   Goal goal = Goal::none;
-  double lower = 0.0;       // L
-  double upper = 1.0;       // U, > L
-  double target = 0.0;      // T, L <= T <= U (target goal only)
-  double weight_lower = 1.0;  // w (maximise/minimise) or w_lower (target), in [0.1, 10]
-  double weight_upper = 1.0;  // w_upper (target goal), in [0.1, 10]
-  int importance = 3;       // r, 1..5 (Design-Expert's + to +++++)
+  double lower = 0.0;                         // L
+  double upper = 1.0;                         // U, > L
+  double target = 0.0;                        // T, L <= T <= U (target goal only)
+  double weight_lower = 1.0;                  // w (maximise/minimise) or w_lower (target), in [0.1, 10]
+  double weight_upper = 1.0;                  // w_upper (target goal), in [0.1, 10]
+  int importance = 3;                         // r, 1..5 (Design-Expert's + to +++++)
   std::vector<std::string> validate() const;  // messages; empty when valid
 };
 

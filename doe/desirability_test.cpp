@@ -50,7 +50,7 @@ TEST_CASE("Overall desirability is the importance-weighted geometric mean and in
         Approx(std::pow(0.5 * 0.8 * 0.8 * std::pow(0.9, 4), 1.0 / 7.0)).epsilon(1e-14));
   std::vector<ResponseGoal> h = {goal(Goal::maximize, 0, 1), goal(Goal::maximize, 0, 1), goal(Goal::in_range, 0, 1)};
   CHECK(overall_desirability(h, {0.25, 1.0, 0.5}) == Approx(0.5).epsilon(1e-14));  // (0.25·1)^(1/2), not ^(1/3)
-  CHECK(overall_desirability(h, {0.25, 1.0, 1.5}) == 0.0);                        // out of range → 0
+  CHECK(overall_desirability(h, {0.25, 1.0, 1.5}) == 0.0);                         // out of range → 0
   h[2].goal = Goal::none;
   CHECK(overall_desirability(h, {0.25, 1.0, 99.0}) == Approx(0.5));
 }

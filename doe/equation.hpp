@@ -16,8 +16,8 @@ namespace ricecal::doe {
 struct Fit;
 
 struct Polynomial {
-  std::vector<Term> terms;           // monomials; the intercept first when present
-  std::vector<double> coefficients;  // one per term
+  std::vector<Term> terms;                          // monomials; the intercept first when present
+  std::vector<double> coefficients;                 // one per term
   double evaluate(const Eigen::VectorXd& x) const;  // long-double accumulation
   // Coefficient of `t` (0 when absent).
   double coefficient(const Term& t) const;

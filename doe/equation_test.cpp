@@ -12,7 +12,8 @@ using namespace ricecal::doe::testing;
 namespace {
 // Reduced model of Eqs 15-17 refitted to Table 8, expanded to actual units with the coding of
 // Table 7 (centre = midpoint of low/high, as Design-Expert codes).
-Polynomial reduced_actual(const Eigen::VectorXd& y, const std::vector<Coding>& coding, const std::vector<std::string>& terms) {
+Polynomial reduced_actual(const Eigen::VectorXd& y, const std::vector<Coding>& coding,
+                          const std::vector<std::string>& terms) {
   std::vector<std::string> names;
   for (const auto& c : coding) names.push_back(c.name);
   const Fit f = fit_model(Model::parse(terms, names), table8_coded(), y, coding);
@@ -96,7 +97,8 @@ TEST_CASE("Actual-unit expansion is exact for a one-factor quadratic around 1e12
 }
 
 TEST_CASE("Actual-unit expansion of a cubic three-factor polynomial with 1e12 factors matches the coded one", "[doe]") {
-  const std::vector<Coding> c = {coding_from_range("kn", "N/m3", 6e11, 1e12), coding_from_range("ks", "N/m3", 2.1e12, 3.6e12),
+  const std::vector<Coding> c = {coding_from_range("kn", "N/m3", 6e11, 1e12),
+                                 coding_from_range("ks", "N/m3", 2.1e12, 3.6e12),
                                  coding_from_range("r", "mm", 1.875, 5.0)};
   Polynomial coded;
   const std::vector<std::string> n = {"kn", "ks", "r"};

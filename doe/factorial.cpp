@@ -33,8 +33,9 @@ Design fractional_factorial(std::vector<Coding> factors, const std::vector<std::
   const std::size_t p = generators.size();
   check_count(k, 30);
   if (p >= k) {
-    throw Error("doe.design.113", "generators",
-                std::to_string(p) + " generators for " + std::to_string(k) + " factors; need fewer generators than factors");
+    throw Error(
+        "doe.design.113", "generators",
+        std::to_string(p) + " generators for " + std::to_string(k) + " factors; need fewer generators than factors");
   }
   const std::size_t base = k - p;
   if (base > 20) throw Error("doe.design.114", "generators", "more than 20 base factors (2^20 runs)");
@@ -57,8 +58,9 @@ Design fractional_factorial(std::vector<Coding> factors, const std::vector<std::
     std::string rhs = trim(text.substr(eq + 1));
     if (lhs != names[target] && lhs != factor_letter(target)) {
       throw Error("doe.design.113", where,
-                  "'" + text + "' defines '" + lhs + "' but generator " + std::to_string(g + 1) + " must define factor " +
-                      names[target] + " (" + factor_letter(target) + "); generators define the last factors in order");
+                  "'" + text + "' defines '" + lhs + "' but generator " + std::to_string(g + 1) +
+                      " must define factor " + names[target] + " (" + factor_letter(target) +
+                      "); generators define the last factors in order");
     }
     double sign = 1.0;
     if (!rhs.empty() && (rhs[0] == '-' || rhs[0] == '+')) {
@@ -75,8 +77,9 @@ Design fractional_factorial(std::vector<Coding> factors, const std::vector<std::
     for (std::size_t j = 0; j < k; ++j) {
       if (word.powers[j] == 0) continue;
       if (word.powers[j] != 1 || j >= target) {
-        throw Error("doe.design.113", where,
-                    "'" + text + "': the right side must be a product of distinct factors listed before " + names[target]);
+        throw Error(
+            "doe.design.113", where,
+            "'" + text + "': the right side must be a product of distinct factors listed before " + names[target]);
       }
       col = col.cwiseProduct(m.col(static_cast<Eigen::Index>(j)));
     }

@@ -85,7 +85,8 @@ std::string describe(const Term& t, const std::vector<std::string>& names) {
 
 std::vector<std::string> FitOptions::validate() const {
   std::vector<std::string> m;
-  if (!(confidence > 0.0 && confidence < 1.0)) m.push_back("confidence = " + std::to_string(confidence) + " must be in (0, 1)");
+  if (!(confidence > 0.0 && confidence < 1.0))
+    m.push_back("confidence = " + std::to_string(confidence) + " must be in (0, 1)");
   if (!(replicate_tolerance >= 0.0)) m.push_back("replicate_tolerance must be >= 0");
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) m.push_back("rank_tolerance must be in (0, 1)");
   return m;
@@ -176,7 +177,8 @@ Fit fit_model(const Model& model, const Eigen::MatrixXd& coded, const Eigen::Vec
   st.adj_r2 = 1.0 - (ss_res / dfr) / (ss_cor / static_cast<double>(n - 1));
   st.press = press;
   st.pred_r2 = 1.0 - press / ss_cor;
-  st.adeq_precision = (d.fitted.maxCoeff() - d.fitted.minCoeff()) / std::sqrt(static_cast<double>(p) * f.ms_residual / static_cast<double>(n));
+  st.adeq_precision = (d.fitted.maxCoeff() - d.fitted.minCoeff()) /
+                      std::sqrt(static_cast<double>(p) * f.ms_residual / static_cast<double>(n));
 
   // VIF: diagonal of the inverse correlation matrix of the non-intercept columns.
   Eigen::VectorXd vif = Eigen::VectorXd::Ones(p);
@@ -206,8 +208,9 @@ Fit fit_model(const Model& model, const Eigen::MatrixXd& coded, const Eigen::Vec
   }
   f.anova = anova(f, options.ss_type);
   if (options.require_lack_of_fit && !f.anova.lack_of_fit_note.empty())
-    throw Error("doe.fit.205", "lack_of_fit", "lack of fit was requested but is " + f.anova.lack_of_fit_note +
-                                                  "; add replicated runs (e.g. centre points) or do not require it");
+    throw Error("doe.fit.205", "lack_of_fit",
+                "lack of fit was requested but is " + f.anova.lack_of_fit_note +
+                    "; add replicated runs (e.g. centre points) or do not require it");
   return f;
 }
 

@@ -23,10 +23,10 @@ namespace ricecal::doe {
 
 struct FitOptions {
   SumOfSquaresType ss_type = SumOfSquaresType::partial_type_iii;  // per-term SS in the ANOVA
-  double confidence = 0.95;            // two-sided level of coefficient CIs, in (0, 1)
-  double replicate_tolerance = 1e-6;   // max coded |Δ| per factor for runs to count as replicates
-  bool require_lack_of_fit = false;    // true: doe.fit.205 when there are no replicated points
-  double rank_tolerance = 1e-10;       // column i aliased when |R_ii| <= tol·max|R_jj| (scaled columns)
+  double confidence = 0.95;                                       // two-sided level of coefficient CIs, in (0, 1)
+  double replicate_tolerance = 1e-6;  // max coded |Δ| per factor for runs to count as replicates
+  bool require_lack_of_fit = false;   // true: doe.fit.205 when there are no replicated points
+  double rank_tolerance = 1e-10;      // column i aliased when |R_ii| <= tol·max|R_jj| (scaled columns)
   std::vector<std::string> validate() const;
 };
 
@@ -36,8 +36,8 @@ struct Coefficient {
   double estimate = 0.0;  // coded-unit coefficient
   double std_error = 0.0;
   double t = 0.0;
-  double p = 0.0;         // two-sided
-  double vif = 1.0;       // 1 for the intercept
+  double p = 0.0;    // two-sided
+  double vif = 1.0;  // 1 for the intercept
   double ci_low = 0.0;
   double ci_high = 0.0;
 };
@@ -54,30 +54,30 @@ struct FitStatistics {
 };
 
 struct Diagnostics {
-  Eigen::VectorXd fitted;                  // ŷ_i
-  Eigen::VectorXd residual;                // e_i = y_i − ŷ_i
-  Eigen::VectorXd leverage;                // h_ii
-  Eigen::VectorXd studentized_internal;    // e_i / (s·√(1 − h_ii))
-  Eigen::VectorXd studentized_external;    // e_i / (s_(i)·√(1 − h_ii)), s_(i) without run i
-  Eigen::VectorXd cooks_distance;          // r_i² h_ii / (p (1 − h_ii))
+  Eigen::VectorXd fitted;                // ŷ_i
+  Eigen::VectorXd residual;              // e_i = y_i − ŷ_i
+  Eigen::VectorXd leverage;              // h_ii
+  Eigen::VectorXd studentized_internal;  // e_i / (s·√(1 − h_ii))
+  Eigen::VectorXd studentized_external;  // e_i / (s_(i)·√(1 − h_ii)), s_(i) without run i
+  Eigen::VectorXd cooks_distance;        // r_i² h_ii / (p (1 − h_ii))
 };
 
 struct Prediction {
-  double mean = 0.0;       // ŷ(x0)
-  double se_mean = 0.0;    // s·√(x0ᵀ(XᵀX)⁻¹x0)
-  double se_pred = 0.0;    // s·√(1 + x0ᵀ(XᵀX)⁻¹x0)
+  double mean = 0.0;                   // ŷ(x0)
+  double se_mean = 0.0;                // s·√(x0ᵀ(XᵀX)⁻¹x0)
+  double se_pred = 0.0;                // s·√(1 + x0ᵀ(XᵀX)⁻¹x0)
   double ci_low = 0.0, ci_high = 0.0;  // ŷ ± t·se_mean
   double pi_low = 0.0, pi_high = 0.0;  // ŷ ± t·se_pred (prediction interval)
 };
 
 struct Fit {
   Model model;
-  std::vector<Coding> coding;        // one per factor (default_coding(k) when not given)
-  Eigen::MatrixXd coded;             // runs × factors used in the fit
-  Eigen::VectorXd y;                 // response per run
-  Eigen::VectorXd beta;              // coded coefficients, in model.terms order
-  Eigen::MatrixXd xtx_inverse;       // (XᵀX)⁻¹, terms × terms
-  double ms_residual = 0.0;          // s²
+  std::vector<Coding> coding;   // one per factor (default_coding(k) when not given)
+  Eigen::MatrixXd coded;        // runs × factors used in the fit
+  Eigen::VectorXd y;            // response per run
+  Eigen::VectorXd beta;         // coded coefficients, in model.terms order
+  Eigen::MatrixXd xtx_inverse;  // (XᵀX)⁻¹, terms × terms
+  double ms_residual = 0.0;     // s²
   std::size_t df_residual = 0;
   FitOptions options;
   std::vector<Coefficient> coefficients;  // same order as model.terms

@@ -30,7 +30,7 @@ struct SequentialRow {
 struct OrderSummary {
   std::string order;  // "Linear", "2FI", "Quadratic", "Cubic"
   bool aliased = false;
-  FitStatistics statistics;         // when not aliased
+  FitStatistics statistics;             // when not aliased
   std::optional<double> lack_of_fit_p;  // when computable
 };
 

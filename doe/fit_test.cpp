@@ -22,7 +22,8 @@ void check_rel(double value, double certified, double rel) {
 //   smf.ols('y ~ A + B + A:B + I(A**2) + I(B**2)', df).fit(); anova_lm(m, typ=1) / anova_lm(m, typ=3);
 //   m.params, m.bse, m.pvalues, m.conf_int(0.05), get_influence() (hat, studentized, Cook),
 //   variance_inflation_factor(exog, i), get_prediction({A: 0.3, B: -0.2}).summary_frame(0.05).
-const double pts[12][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {0, 0}, {1, 0}, {0, 1}, {1, 1}, {0, 0}, {0, 0}, {1, 1}, {0.5, -0.5}};
+const double pts[12][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {0, 0}, {1, 0},
+                           {0, 1},   {1, 1},  {0, 0},  {0, 0},  {1, 1}, {0.5, -0.5}};
 const double resp[12] = {12.1, 13.9, 16.2, 13.0, 15.8, 17.9, 15.1, 19.6, 15.3, 16.1, 20.2, 16.4};
 
 Fit nonorthogonal_fit(SumOfSquaresType t) {
@@ -58,9 +59,9 @@ TEST_CASE("NIST StRD Longley: certified coefficients, standard errors and ANOVA 
   }
   // The raw values are used as the "coded" settings (default coding: centre 0, half-range 1).
   const Fit f = fit_model(Model::linear(6), x, y);
-  const double b[7] = {-3482258.63459582, 15.0618722713733, -0.358191792925910E-01, -2.02022980381683,
+  const double b[7] = {-3482258.63459582, 15.0618722713733,       -0.358191792925910E-01, -2.02022980381683,
                        -1.03322686717359, -0.511041056535807E-01, 1829.15146461355};
-  const double se[7] = {890420.383607373, 84.9149257747669, 0.334910077722432E-01, 0.488399681651699,
+  const double se[7] = {890420.383607373,  84.9149257747669,  0.334910077722432E-01, 0.488399681651699,
                         0.214274163161675, 0.226073200069370, 455.478499142212};
   for (int j = 0; j < 7; ++j) {
     check_rel(f.beta(j), b[j], 1e-8);
@@ -78,13 +79,14 @@ TEST_CASE("NIST StRD Longley: certified coefficients, standard errors and ANOVA 
 
 TEST_CASE("NIST StRD Norris: certified simple regression to 9 digits", "[doe]") {
   // https://www.itl.nist.gov/div898/strd/lls/data/Norris.shtml
-  const double xs[36] = {0.2,   337.4, 118.2, 884.6, 10.1,  226.5, 666.3, 996.3, 448.6, 777.0, 558.2, 0.4,
-                         0.6,   775.5, 666.9, 338.0, 447.5, 11.6,  556.0, 228.1, 995.8, 887.6, 120.2, 0.3,
-                         0.3,   556.8, 339.1, 887.2, 999.0, 779.0, 11.1,  118.3, 229.2, 669.1, 448.9, 0.5};
-  const double ys[36] = {0.1,   338.8, 118.1, 888.0, 9.2,   228.1, 668.5, 998.5, 449.1, 778.9, 559.2, 0.3,
-                         0.1,   778.1, 668.8, 339.3, 448.9, 10.8,  557.7, 228.3, 998.0, 888.8, 119.6, 0.3,
-                         0.6,   557.6, 339.3, 888.0, 998.5, 778.9, 10.2,  117.6, 228.9, 668.4, 449.2, 0.2};
-  const Fit f = fit_model(Model::linear(1), Eigen::Map<const Eigen::VectorXd>(xs, 36), Eigen::Map<const Eigen::VectorXd>(ys, 36));
+  const double xs[36] = {0.2, 337.4, 118.2, 884.6, 10.1,  226.5, 666.3, 996.3, 448.6, 777.0, 558.2, 0.4,
+                         0.6, 775.5, 666.9, 338.0, 447.5, 11.6,  556.0, 228.1, 995.8, 887.6, 120.2, 0.3,
+                         0.3, 556.8, 339.1, 887.2, 999.0, 779.0, 11.1,  118.3, 229.2, 669.1, 448.9, 0.5};
+  const double ys[36] = {0.1, 338.8, 118.1, 888.0, 9.2,   228.1, 668.5, 998.5, 449.1, 778.9, 559.2, 0.3,
+                         0.1, 778.1, 668.8, 339.3, 448.9, 10.8,  557.7, 228.3, 998.0, 888.8, 119.6, 0.3,
+                         0.6, 557.6, 339.3, 888.0, 998.5, 778.9, 10.2,  117.6, 228.9, 668.4, 449.2, 0.2};
+  const Fit f =
+      fit_model(Model::linear(1), Eigen::Map<const Eigen::VectorXd>(xs, 36), Eigen::Map<const Eigen::VectorXd>(ys, 36));
   check_rel(f.beta(0), -0.262323073774029, 1e-9);
   check_rel(f.beta(1), 1.00211681802045, 1e-12);
   check_rel(f.coefficients[0].std_error, 0.232818234301152, 1e-9);
@@ -102,10 +104,13 @@ TEST_CASE("Type III and Type I sums of squares agree with statsmodels on a non-o
   const Fit f3 = nonorthogonal_fit(SumOfSquaresType::partial_type_iii);
   const Fit f1 = nonorthogonal_fit(SumOfSquaresType::sequential_type_i);
   const char* terms[5] = {"A", "B", "AB", "A^2", "B^2"};
-  const double ss3[5] = {33.038437409857103, 2.146945470323550, 2.344610488008585, 0.033878643703472, 1.492344552794362};
+  const double ss3[5] = {33.038437409857103, 2.146945470323550, 2.344610488008585, 0.033878643703472,
+                         1.492344552794362};
   const double p3[5] = {0.000030534377672, 0.029165594438265, 0.024676612974392, 0.732555161325004, 0.055032393547177};
-  const double ss1[5] = {50.939393939393845, 8.592098308668080, 1.752653498102561, 0.004717890199062, 1.492344552794383};
-  const double f1v[5] = {192.774751260992900, 32.515887727956674, 6.632731880269614, 0.017854356702455, 5.647620195538945};
+  const double ss1[5] = {50.939393939393845, 8.592098308668080, 1.752653498102561, 0.004717890199062,
+                         1.492344552794383};
+  const double f1v[5] = {192.774751260992900, 32.515887727956674, 6.632731880269614, 0.017854356702455,
+                         5.647620195538945};
   for (int j = 0; j < 5; ++j) {
     INFO(terms[j]);
     check_rel(f3.anova.row(terms[j])->ss, ss3[j], 1e-11);
@@ -127,10 +132,14 @@ TEST_CASE("Type III and Type I sums of squares agree with statsmodels on a non-o
 
 TEST_CASE("Coefficients, intervals, VIF and residual diagnostics agree with statsmodels", "[doe]") {
   const Fit f = nonorthogonal_fit(SumOfSquaresType::partial_type_iii);
-  const double b[6] = {15.595674740484432, 2.9275951557093456, 0.7651384083044954, 1.0846020761245674, 0.1243944636678231, -0.8256055363321755};
-  const double se[6] = {0.2529891580409679, 0.2618201585898106, 0.2684301581171787, 0.364113591822864, 0.3474080322163114, 0.3474080322163114};
-  const double lo[6] = {14.976632572058156, 2.286944307403421, 0.1083134738345465, 0.193648213987104, -0.7256823667276712, -1.6756823667276697};
-  const double vif[5] = {1.4862572888632575, 1.698591487248494, 1.9102328431372548, 1.2822231833910034, 1.2822231833910034};
+  const double b[6] = {15.595674740484432, 2.9275951557093456, 0.7651384083044954,
+                       1.0846020761245674, 0.1243944636678231, -0.8256055363321755};
+  const double se[6] = {0.2529891580409679, 0.2618201585898106, 0.2684301581171787,
+                        0.364113591822864,  0.3474080322163114, 0.3474080322163114};
+  const double lo[6] = {14.976632572058156, 2.286944307403421,   0.1083134738345465,
+                        0.193648213987104,  -0.7256823667276712, -1.6756823667276697};
+  const double vif[5] = {1.4862572888632575, 1.698591487248494, 1.9102328431372548, 1.2822231833910034,
+                         1.2822231833910034};
   for (int j = 0; j < 6; ++j) {
     check_rel(f.coefficients[j].estimate, b[j], 1e-12);
     check_rel(f.coefficients[j].std_error, se[j], 1e-12);

@@ -79,8 +79,9 @@ std::vector<std::string> Model::labels(const std::vector<std::string>& names) co
 
 Eigen::MatrixXd Model::matrix(const Eigen::MatrixXd& coded) const {
   if (static_cast<std::size_t>(coded.cols()) != factors) {
-    throw Error("doe.fit.204", "coded settings",
-                std::to_string(coded.cols()) + " factor columns, but the model has " + std::to_string(factors) + " factors");
+    throw Error(
+        "doe.fit.204", "coded settings",
+        std::to_string(coded.cols()) + " factor columns, but the model has " + std::to_string(factors) + " factors");
   }
   Eigen::MatrixXd x(coded.rows(), static_cast<Eigen::Index>(terms.size()));
   for (Eigen::Index i = 0; i < coded.rows(); ++i) x.row(i) = row(coded.row(i).transpose()).transpose();

@@ -26,8 +26,8 @@ struct Model {
   std::size_t size() const { return terms.size(); }
   // Index of `t` in terms, or size() when absent.
   std::size_t index_of(const Term& t) const;
-  Model without(std::size_t index) const;  // copy with terms[index] removed (index > 0)
-  std::vector<std::string> labels() const;                                  // DX letters
+  Model without(std::size_t index) const;   // copy with terms[index] removed (index > 0)
+  std::vector<std::string> labels() const;  // DX letters
   std::vector<std::string> labels(const std::vector<std::string>& names) const;  // with names
   // Runs × terms model matrix X for coded settings (runs × factors); doe.fit.204 on a mismatch.
   Eigen::MatrixXd matrix(const Eigen::MatrixXd& coded) const;

@@ -97,14 +97,16 @@ double soft(const ResponseGoal& g, double y) {
 
 }  // namespace
 
-std::vector<LocalOptimum> multistart_maximize(const Objective& f, std::size_t dims, const std::vector<Eigen::VectorXd>& starts,
+std::vector<LocalOptimum> multistart_maximize(const Objective& f, std::size_t dims,
+                                              const std::vector<Eigen::VectorXd>& starts,
                                               const OptimizeOptions& options) {
   if (auto m = options.validate(); !m.empty()) throw Error("doe.optimize.302", "options", m.front());
   if (dims < 1) throw Error("doe.optimize.302", "dimensions", "need at least one factor");
   std::vector<LocalOptimum> all;
   for (const auto& s : starts) {
     if (static_cast<std::size_t>(s.size()) != dims)
-      throw Error("doe.optimize.302", "starts", "start point has " + std::to_string(s.size()) + " coordinates, expected " + std::to_string(dims));
+      throw Error("doe.optimize.302", "starts",
+                  "start point has " + std::to_string(s.size()) + " coordinates, expected " + std::to_string(dims));
     all.push_back(local_search(f, dims, s, options));
   }
   std::mt19937_64 engine(options.seed);
@@ -119,15 +121,18 @@ std::vector<LocalOptimum> multistart_maximize(const Objective& f, std::size_t di
   return distinct(std::move(all), options);
 }
 
-std::vector<Solution> optimize(const std::vector<Fit>& fits, const std::vector<ResponseGoal>& goals, const OptimizeOptions& options) {
+std::vector<Solution> optimize(const std::vector<Fit>& fits, const std::vector<ResponseGoal>& goals,
+                               const OptimizeOptions& options) {
   if (fits.empty()) throw Error("doe.optimize.302", "fits", "no fitted responses to optimise");
   if (fits.size() != goals.size())
-    throw Error("doe.optimize.302", "goals", std::to_string(goals.size()) + " goals for " + std::to_string(fits.size()) + " responses");
+    throw Error("doe.optimize.302", "goals",
+                std::to_string(goals.size()) + " goals for " + std::to_string(fits.size()) + " responses");
   const std::size_t k = fits.front().model.factors;
   for (std::size_t i = 0; i < fits.size(); ++i) {
     if (fits[i].model.factors != k)
       throw Error("doe.optimize.302", "fits/" + std::to_string(i), "response fits use different numbers of factors");
-    if (auto m = goals[i].validate(); !m.empty()) throw Error("doe.optimize.301", "goals/" + std::to_string(i), m.front());
+    if (auto m = goals[i].validate(); !m.empty())
+      throw Error("doe.optimize.301", "goals/" + std::to_string(i), m.front());
   }
   auto predictions = [&](const Eigen::VectorXd& x) {
     std::vector<double> y;
@@ -165,7 +170,8 @@ std::vector<Solution> optimize(const std::vector<Fit>& fits, const std::vector<R
     Solution s;
     s.coded = r.x;
     s.actual.resize(r.x.size());
-    for (Eigen::Index j = 0; j < r.x.size(); ++j) s.actual(j) = fits.front().coding[static_cast<std::size_t>(j)].to_actual(r.x(j));
+    for (Eigen::Index j = 0; j < r.x.size(); ++j)
+      s.actual(j) = fits.front().coding[static_cast<std::size_t>(j)].to_actual(r.x(j));
     std::vector<double> y;
     for (const auto& f : fits) {
       s.responses.push_back(f.predict_interval(r.x, options.confidence));

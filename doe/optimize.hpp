@@ -22,15 +22,15 @@ namespace ricecal::doe {
 enum class Region { cuboidal, spherical };
 
 struct OptimizeOptions {
-  std::uint64_t seed = 20240101;     // seed of the random starting points (mt19937_64)
-  std::size_t random_starts = 30;    // random starts in addition to every design point
-  Region region = Region::cuboidal;  // cuboidal: |x_i| <= radius; spherical: ‖x‖ <= radius
-  double radius = 1.0;               // coded half-width of the cube or radius of the sphere (e.g. α of a CCD)
+  std::uint64_t seed = 20240101;       // seed of the random starting points (mt19937_64)
+  std::size_t random_starts = 30;      // random starts in addition to every design point
+  Region region = Region::cuboidal;    // cuboidal: |x_i| <= radius; spherical: ‖x‖ <= radius
+  double radius = 1.0;                 // coded half-width of the cube or radius of the sphere (e.g. α of a CCD)
   std::size_t max_evaluations = 4000;  // per local search
-  double xtol = 1e-9;                // NLopt absolute tolerance on coded x
-  double duplicate_distance = 0.05;  // coded Euclidean distance under which solutions are the same
-  std::size_t max_solutions = 10;    // solutions returned, best first
-  double confidence = 0.95;          // level of the prediction intervals
+  double xtol = 1e-9;                  // NLopt absolute tolerance on coded x
+  double duplicate_distance = 0.05;    // coded Euclidean distance under which solutions are the same
+  std::size_t max_solutions = 10;      // solutions returned, best first
+  double confidence = 0.95;            // level of the prediction intervals
   std::vector<std::string> validate() const;
 };
 

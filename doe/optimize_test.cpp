@@ -95,7 +95,8 @@ TEST_CASE("Starting on D's zero plateau still reaches the desirable region", "[d
 TEST_CASE("Multi-start search finds the global maximum of a multimodal function", "[doe]") {
   // f = cos(3π x1)·cos(3π x2)·exp(−(x1−0.66)²−(x2+0.66)²): global max 1·e^{-small} near (2/3, −2/3)
   const auto f = [](const Eigen::VectorXd& x) {
-    return std::cos(3 * std::numbers::pi * x(0)) * std::cos(3 * std::numbers::pi * x(1)) * std::exp(-(x(0) - 0.66) * (x(0) - 0.66) - (x(1) + 0.66) * (x(1) + 0.66));
+    return std::cos(3 * std::numbers::pi * x(0)) * std::cos(3 * std::numbers::pi * x(1)) *
+           std::exp(-(x(0) - 0.66) * (x(0) - 0.66) - (x(1) + 0.66) * (x(1) + 0.66));
   };
   OptimizeOptions o;
   o.random_starts = 200;  // the global basin is ~3% of the square

@@ -37,7 +37,8 @@ Design plackett_burman(std::vector<Coding> factors, std::size_t runs, std::size_
       full(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(j)) = g[(j + m - r % m) % m];
   full.row(static_cast<Eigen::Index>(m)).setConstant(-1.0);
   return detail::assemble("plackett_burman", std::move(factors), full.leftCols(static_cast<Eigen::Index>(k)),
-                          centre_points, {"Plackett-Burman N=" + std::to_string(runs) + ", first " + std::to_string(k) + " columns"});
+                          centre_points,
+                          {"Plackett-Burman N=" + std::to_string(runs) + ", first " + std::to_string(k) + " columns"});
 }
 
 }  // namespace ricecal::doe

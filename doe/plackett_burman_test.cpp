@@ -36,7 +36,7 @@ TEST_CASE("Plackett-Burman designs with N = 12, 20, 24 are balanced and orthogon
 
 TEST_CASE("Plackett-Burman with 5 factors takes the first 5 columns (the article's Table 10 order)", "[doe]") {
   // Table 10 (threshing PB screening), coded settings as printed.
-  const double table10[12][5] = {{1, 1, -1, 1, 1},  {-1, 1, 1, -1, 1},  {1, -1, 1, 1, -1},  {-1, 1, -1, 1, 1},
+  const double table10[12][5] = {{1, 1, -1, 1, 1},   {-1, 1, 1, -1, 1},   {1, -1, 1, 1, -1},  {-1, 1, -1, 1, 1},
                                  {-1, -1, 1, -1, 1}, {-1, -1, -1, 1, -1}, {1, -1, -1, -1, 1}, {1, 1, -1, -1, -1},
                                  {1, 1, 1, -1, -1},  {-1, 1, 1, 1, -1},   {1, -1, 1, 1, 1},   {-1, -1, -1, -1, -1}};
   const Design d = plackett_burman(default_coding(5), 12, 0);

@@ -68,20 +68,24 @@ std::string format_anova(const Fit& fit, const std::string& title) {
 std::string format_fit_statistics(const Fit& fit) {
   const auto& s = fit.statistics;
   std::ostringstream os;
-  os << pad("Std. Dev.", 16, true) << pad(format_number(s.std_dev), 12) << "    " << pad("R²", 19, true) << format_number(s.r2) << "\n"
-     << pad("Mean", 16, true) << pad(format_number(s.mean), 12) << "    " << pad("Adjusted R²", 19, true) << format_number(s.adj_r2) << "\n"
-     << pad("C.V. %", 16, true) << pad(format_number(s.cv_pct), 12) << "    " << pad("Predicted R²", 19, true) << format_number(s.pred_r2) << "\n"
-     << pad("PRESS", 16, true) << pad(format_number(s.press), 12) << "    " << pad("Adeq Precision", 19, true) << format_number(s.adeq_precision) << "\n";
+  os << pad("Std. Dev.", 16, true) << pad(format_number(s.std_dev), 12) << "    " << pad("R²", 19, true)
+     << format_number(s.r2) << "\n"
+     << pad("Mean", 16, true) << pad(format_number(s.mean), 12) << "    " << pad("Adjusted R²", 19, true)
+     << format_number(s.adj_r2) << "\n"
+     << pad("C.V. %", 16, true) << pad(format_number(s.cv_pct), 12) << "    " << pad("Predicted R²", 19, true)
+     << format_number(s.pred_r2) << "\n"
+     << pad("PRESS", 16, true) << pad(format_number(s.press), 12) << "    " << pad("Adeq Precision", 19, true)
+     << format_number(s.adeq_precision) << "\n";
   return os.str();
 }
 
 std::string format_coefficients(const Fit& fit) {
   std::ostringstream os;
-  os << pad("Factor", 14, true) << pad("Coefficient", 14) << pad("df", 4) << pad("Std Error", 12) << pad("95% CI Low", 12)
-     << pad("95% CI High", 12) << pad("VIF", 8) << "\n";
+  os << pad("Factor", 14, true) << pad("Coefficient", 14) << pad("df", 4) << pad("Std Error", 12)
+     << pad("95% CI Low", 12) << pad("95% CI High", 12) << pad("VIF", 8) << "\n";
   for (const auto& c : fit.coefficients) {
-    os << pad(c.term, 14, true) << pad(format_number(c.estimate), 14) << pad("1", 4) << pad(format_number(c.std_error), 12)
-       << pad(format_number(c.ci_low), 12) << pad(format_number(c.ci_high), 12)
+    os << pad(c.term, 14, true) << pad(format_number(c.estimate), 14) << pad("1", 4)
+       << pad(format_number(c.std_error), 12) << pad(format_number(c.ci_low), 12) << pad(format_number(c.ci_high), 12)
        << pad(c.term == "Intercept" ? "" : format_number(c.vif), 8) << "\n";
   }
   return os.str();
@@ -131,8 +135,8 @@ std::string format_solutions(const std::vector<Solution>& sols, const std::vecto
 std::string format_fit_summary(const FitSummary& s) {
   std::ostringstream os;
   os << "Sequential Model Sum of Squares [Type I]\n"
-     << pad("Source", 20, true) << pad("Sum of Squares", 16) << pad("df", 5) << pad("Mean Square", 14) << pad("F-value", 11)
-     << pad("p-value", 11) << "\n";
+     << pad("Source", 20, true) << pad("Sum of Squares", 16) << pad("df", 5) << pad("Mean Square", 14)
+     << pad("F-value", 11) << pad("p-value", 11) << "\n";
   for (const auto& r : s.sequential) {
     os << pad(r.source, 20, true);
     if (r.aliased) {
@@ -143,8 +147,8 @@ std::string format_fit_summary(const FitSummary& s) {
        << pad(r.f ? format_number(*r.f) : "", 11) << pad(r.p ? p_text(*r.p) : "", 11) << "\n";
   }
   os << "\nModel Summary Statistics\n"
-     << pad("Source", 12, true) << pad("Std. Dev.", 12) << pad("R²", 10) << pad("Adjusted R²", 14) << pad("Predicted R²", 15)
-     << pad("PRESS", 12) << pad("LoF p", 10) << "\n";
+     << pad("Source", 12, true) << pad("Std. Dev.", 12) << pad("R²", 10) << pad("Adjusted R²", 14)
+     << pad("Predicted R²", 15) << pad("PRESS", 12) << pad("LoF p", 10) << "\n";
   for (const auto& o : s.orders) {
     os << pad(o.order, 12, true);
     if (o.aliased) {

@@ -20,7 +20,8 @@ TEST_CASE("The ANOVA page lists every source in Design-Expert's layout", "[doe]"
 
 TEST_CASE("The fit summary page names the suggested order", "[doe]") {
   const std::string s = format_fit_summary(fit_summary(table8_coded(), table8_y1()));
-  CHECK_THAT(s, Catch::Contains("Quadratic vs 2FI") && Catch::Contains("Aliased") && Catch::Contains("Suggested: Quadratic"));
+  CHECK_THAT(
+      s, Catch::Contains("Quadratic vs 2FI") && Catch::Contains("Aliased") && Catch::Contains("Suggested: Quadratic"));
 }
 
 TEST_CASE("Numbers print with 4 significant digits like Design-Expert", "[doe]") {

@@ -69,8 +69,8 @@ Design corner_path(const Eigen::VectorXd& from, const Eigen::VectorXd& to, std::
                    std::size_t steps) {
   if (from.size() != to.size() || static_cast<std::size_t>(from.size()) != coding.size()) {
     throw Error("doe.design.117", "corner_path",
-                "from/to/coding sizes differ: " + std::to_string(from.size()) + ", " + std::to_string(to.size()) + ", " +
-                    std::to_string(coding.size()));
+                "from/to/coding sizes differ: " + std::to_string(from.size()) + ", " + std::to_string(to.size()) +
+                    ", " + std::to_string(coding.size()));
   }
   if (steps < 1) throw Error("doe.design.116", "steps", "steps = 0: ask for at least one step");
   Eigen::MatrixXd pts(static_cast<Eigen::Index>(steps + 1), from.size());

@@ -12,13 +12,13 @@ namespace ricecal::doe {
 struct Term {
   std::vector<int> powers;  // exponent per factor (size = number of factors), each >= 0
 
-  int degree() const;                       // Σ p_i
-  bool is_intercept() const;                // degree() == 0
+  int degree() const;         // Σ p_i
+  bool is_intercept() const;  // degree() == 0
   // True when this term divides `other` (every power <=): this is a parent of `other`
   // in the hierarchy sense (A and B are parents of AB; A of A^2).
   bool divides(const Term& other) const;
-  double evaluate(const Eigen::VectorXd& x) const;  // Π x_i^p_i
-  std::string label() const;                        // letters; "Intercept" for the intercept
+  double evaluate(const Eigen::VectorXd& x) const;                 // Π x_i^p_i
+  std::string label() const;                                       // letters; "Intercept" for the intercept
   std::string label(const std::vector<std::string>& names) const;  // "x1*x2^2"; "Intercept"
   friend bool operator==(const Term&, const Term&) = default;
 };

@@ -62,19 +62,23 @@ ProbeProfile probe_profile(const BendingOptions& o) {
   return p;
 }
 
-double three_point_stiffness(const RingBeam& beam, double span) { return 1.0 / (std::pow(span, 3) / (48 * beam.EI_N_m2) + span / (4 * beam.GA_N)); }
+double three_point_stiffness(const RingBeam& beam, double span) {
+  return 1.0 / (std::pow(span, 3) / (48 * beam.EI_N_m2) + span / (4 * beam.GA_N));
+}
 
 nlohmann::json BendingResult::responses() const {
   return {{"peak_force_N", peak_force_N},
           {"displacement_at_peak_m", displacement_at_peak_m},
           {"beam_stiffness_N_m", beam_stiffness_N_m},
-          {"quasi_static", {{"kinetic_over_elastic_at_peak", kinetic_over_elastic_at_peak},
-                            {"force_imbalance_at_peak", force_imbalance_at_peak},
-                            {"loading_time_over_first_period", loading_time_over_period}}},
+          {"quasi_static",
+           {{"kinetic_over_elastic_at_peak", kinetic_over_elastic_at_peak},
+            {"force_imbalance_at_peak", force_imbalance_at_peak},
+            {"loading_time_over_first_period", loading_time_over_period}}},
           {"mode", mode},
-          {"relaxed", {{"increments", mode == "relaxed" ? static_cast<int>(curve.size()) : 0},
-                       {"unconverged_increments", unconverged_increments},
-                       {"hold_periods", hold_periods}}},
+          {"relaxed",
+           {{"increments", mode == "relaxed" ? static_cast<int>(curve.size()) : 0},
+            {"unconverged_increments", unconverged_increments},
+            {"hold_periods", hold_periods}}},
           {"bonds", bonds},
           {"bonds_broken", bonds_broken},
           {"time_step_s", time_step_s},
@@ -85,13 +89,15 @@ nlohmann::json BendingResult::responses() const {
           {"cpu_seconds", cpu_seconds}};
 }
 
-BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, const BondTable& bonds, const MaterialSet& materials, const RunOptions& run) {
+BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, const BondTable& bonds,
+                          const MaterialSet& materials, const RunOptions& run) {
   const std::clock_t cpu_start = std::clock();
   throw_if_any(o.validate(plant));
   throw_if_any(run.validate());
   throw_if_any(bonds.validate());
   if (o.mode == "relaxed" && run.damping != "local")
-    throw SimsError("sims.settings.216", "/run/damping", "the relaxed bending mode settles each increment by local damping; set run.damping to \"local\"");
+    throw SimsError("sims.settings.216", "/run/damping",
+                    "the relaxed bending mode settles each increment by local damping; set run.damping to \"local\"");
   const StalkOptions& stalk = plant.stalk(o.stalk);
   const BondClass cls = detail::stalk_bond_class(o.stalk);
   const int rings = o.rings(plant);
@@ -103,9 +109,10 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   // order (ring k is body k / m), ring bonds across bodies get S / m, and a
   // body's mass properties are the sum of its rings' (no grid integration of
   // the long union, which took seconds per run).
-  const CoarsePlant coarse = coarsen_stalks(
-      build_stalk_segment(stalk, rings, cls, detail::stalk_part(o.stalk), Eigen::Vector3d(x0, 0, 0), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()),
-      CoarseStalkOptions{m, 0, false});
+  const CoarsePlant coarse =
+      coarsen_stalks(build_stalk_segment(stalk, rings, cls, detail::stalk_part(o.stalk), Eigen::Vector3d(x0, 0, 0),
+                                         Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()),
+                     CoarseStalkOptions{m, 0, false});
   const PlantGeometry& g = coarse.geometry;
   core::Scene scene;
   const SceneMaterials mats = add_materials(scene, materials, run.density_scale);
@@ -114,14 +121,16 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   // Supports touch the lowest sphere surfaces, the probe starts the gap above the highest
   // (rings of an odd sphere count are not symmetric top to bottom).
   double z_low = 0, z_high = 0;
-  for (const auto& s : g.spheres) z_low = std::min(z_low, s.centre.z() - s.radius_m), z_high = std::max(z_high, s.centre.z() + s.radius_m);
+  for (const auto& s : g.spheres)
+    z_low = std::min(z_low, s.centre.z() - s.radius_m), z_high = std::max(z_high, s.centre.z() + s.radius_m);
   const double ro = 0.5 * stalk.outer_diameter_m();
   const double width = 2 * ro + 2 * std::max(o.probe_radius_m, o.support_radius_m);
   std::vector<core::WallId> supports;
   for (double side : {-1.0, 1.0}) {
     core::Wall w;
     w.name = side < 0 ? "support_left" : "support_right";
-    w.shape = core::Cylinder{core::Vec3(side * 0.5 * o.span_m, -0.5 * width, z_low - o.support_radius_m), core::Vec3::UnitY(), width, o.support_radius_m, false};
+    w.shape = core::Cylinder{core::Vec3(side * 0.5 * o.span_m, -0.5 * width, z_low - o.support_radius_m),
+                             core::Vec3::UnitY(), width, o.support_radius_m, false};
     w.material = mats.steel;
     supports.push_back(scene.add_wall(w));
   }
@@ -132,7 +141,8 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   const double t_end = t_hold + (o.retract ? o.descent_m / o.retract_speed_m_s : 0.0);  // explicit mode
   core::Wall probe;
   probe.name = "probe";
-  probe.shape = core::Cylinder{core::Vec3(0, -0.5 * width, z_high + o.probe_start_gap_m + o.probe_radius_m), core::Vec3::UnitY(), width, o.probe_radius_m, false};
+  probe.shape = core::Cylinder{core::Vec3(0, -0.5 * width, z_high + o.probe_start_gap_m + o.probe_radius_m),
+                               core::Vec3::UnitY(), width, o.probe_radius_m, false};
   probe.material = mats.steel;
   const bool relaxed = o.mode == "relaxed";  // the relaxed mode drives the probe itself (set_wall_velocity)
   if (relaxed) {
@@ -177,18 +187,23 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   const RingBeam beam = ring_beam(stalk, bonds[cls], ring_mass);
   r.beam_stiffness_N_m = three_point_stiffness(beam, o.span_m);
   const double omega1 = std::pow(kPi / o.span_m, 2) * std::sqrt(beam.EI_N_m2 / beam.mass_per_length_kg_m);
-  r.loading_time_over_period = (relaxed ? o.descent_m / o.loading_speed_m_s : t_turn - profile.time_at(o.probe_start_gap_m)) / (2 * kPi / omega1);
+  r.loading_time_over_period =
+      (relaxed ? o.descent_m / o.loading_speed_m_s : t_turn - profile.time_at(o.probe_start_gap_m)) /
+      (2 * kPi / omega1);
 
   // Cost check before any output is written.
   const double T1 = 2 * kPi / omega1;
   const long per_check = std::max(1L, static_cast<long>(std::lround(T1 / 50 / sim.time_step())));
-  const long hold_budget = std::max(per_check, static_cast<long>(std::ceil(o.relax_max_periods * T1 / sim.time_step())));
+  const long hold_budget =
+      std::max(per_check, static_cast<long>(std::ceil(o.relax_max_periods * T1 / sim.time_step())));
   const long total = static_cast<long>(std::ceil(t_end / sim.time_step()));
   if (relaxed)
     detail::check_budget(sim, static_cast<long>(std::ceil(t_turn / sim.time_step())) + o.increments * hold_budget, run,
                          "use fewer increments or a smaller relax_max_periods");
   else
-    detail::check_budget(sim, total, run, "raise run.density_scale (quasi-static only; check the indicators), raise the loading speed, or shorten the descent");
+    detail::check_budget(sim, total, run,
+                         "raise run.density_scale (quasi-static only; check the indicators), raise the loading speed, "
+                         "or shorten the descent");
   std::ofstream csv;
   if (!run.csv_path.empty()) {
     csv.open(run.csv_path);
@@ -207,16 +222,21 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
     p.kinetic_J = e.kinetic;
     p.elastic_J = e.elastic;
     if (!std::isfinite(p.force_N))
-      throw SimsError("sims.run.302", "/run/time_step_s", "the run diverged (force is not finite) at t = " + std::to_string(p.time_s) + " s; use a smaller step");
+      throw SimsError(
+          "sims.run.302", "/run/time_step_s",
+          "the run diverged (force is not finite) at t = " + std::to_string(p.time_s) + " s; use a smaller step");
     return p;
   };
   auto keep = [&](const CurvePoint& p) {
     r.curve.push_back(p);
-    if (csv) csv << p.time_s << ',' << p.probe_travel_m << ',' << p.displacement_m << ',' << p.deflection_m << ',' << p.force_N << ',' << p.support_force_N
-                 << ',' << p.kinetic_J << ',' << p.elastic_J << '\n';
+    if (csv)
+      csv << p.time_s << ',' << p.probe_travel_m << ',' << p.displacement_m << ',' << p.deflection_m << ',' << p.force_N
+          << ',' << p.support_force_N << ',' << p.kinetic_J << ',' << p.elastic_J << '\n';
   };
   // Residual of the equilibrium: the supports carry the probe force plus the weight.
-  auto imbalance = [&](const CurvePoint& p) { return std::abs(p.force_N + weight - p.support_force_N) / std::max(p.force_N, 1e-12); };
+  auto imbalance = [&](const CurvePoint& p) {
+    return std::abs(p.force_N + weight - p.support_force_N) / std::max(p.force_N, 1e-12);
+  };
   auto kinetic_ratio = [](const CurvePoint& p) { return p.elastic_J > 0 ? p.kinetic_J / p.elastic_J : 1.0; };
   const int frames = run.vtk_frames;
   int frame = 0;
@@ -228,7 +248,8 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
     const double step_travel = o.loading_speed_m_s * sim.time_step();
     for (int i = 1; i <= o.increments; ++i) {
       const double target = o.probe_start_gap_m + o.descent_m * i / o.increments;
-      const long move = std::max(0L, static_cast<long>(std::lround((target + sim.wall_displacement(probe_id).z()) / step_travel)));
+      const long move =
+          std::max(0L, static_cast<long>(std::lround((target + sim.wall_displacement(probe_id).z()) / step_travel)));
       sim.set_wall_velocity(probe_id, core::Vec3(0, 0, -o.loading_speed_m_s));
       sim.run_steps(move);
       sim.set_wall_velocity(probe_id, core::Vec3::Zero());
@@ -244,17 +265,22 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
       keep(p);
       if (frames > 0 && !run.vtk_prefix.empty()) core::write_vtk(sim, run.vtk_prefix, frame++);
     }
-    if (o.retract || o.hold_s > 0) r.warnings.push_back("relaxed mode: bending.retract and bending.hold_s are ignored (the curve ends at the last equilibrium)");
+    if (o.retract || o.hold_s > 0)
+      r.warnings.push_back(
+          "relaxed mode: bending.retract and bending.hold_s are ignored (the curve ends at the last equilibrium)");
     if (r.unconverged_increments > 0)
       r.warnings.push_back(std::to_string(r.unconverged_increments) + " of " + std::to_string(o.increments) +
-                           " increments did not reach relax_tolerance within relax_max_periods; raise /bending/relax_max_periods or local damping");
+                           " increments did not reach relax_tolerance within relax_max_periods; raise "
+                           "/bending/relax_max_periods or local damping");
   } else {
     const double interval = o.record_interval_m > 0 ? o.record_interval_m : o.descent_m / 200;
-    const long per_record = std::max(1L, static_cast<long>(std::lround(interval / o.loading_speed_m_s / sim.time_step())));
+    const long per_record =
+        std::max(1L, static_cast<long>(std::lround(interval / o.loading_speed_m_s / sim.time_step())));
     while (sim.step_count() < total) {
       sim.run_steps(std::min(per_record, total - sim.step_count()));
       keep(record());
-      if (frames > 0 && !run.vtk_prefix.empty() && sim.step_count() >= (frame * total) / frames) core::write_vtk(sim, run.vtk_prefix, frame++);
+      if (frames > 0 && !run.vtk_prefix.empty() && sim.step_count() >= (frame * total) / frames)
+        core::write_vtk(sim, run.vtk_prefix, frame++);
     }
   }
   for (const auto& p : r.curve)

@@ -61,11 +61,11 @@ ProbeProfile probe_profile(const BendingOptions& options);
 
 struct CurvePoint {
   double time_s = 0;
-  double probe_travel_m = 0;    // probe displacement from its start
-  double displacement_m = 0;    // probe travel after contact (the article's abscissa)
-  double deflection_m = 0;      // midspan ring centre below the mean of the rings over the supports
-  double force_N = 0;           // probe force (up = resisting)
-  double support_force_N = 0;   // sum of the supports' vertical forces (down = positive)
+  double probe_travel_m = 0;   // probe displacement from its start
+  double displacement_m = 0;   // probe travel after contact (the article's abscissa)
+  double deflection_m = 0;     // midspan ring centre below the mean of the rings over the supports
+  double force_N = 0;          // probe force (up = resisting)
+  double support_force_N = 0;  // sum of the supports' vertical forces (down = positive)
   double kinetic_J = 0, elastic_J = 0;
 };
 
@@ -76,22 +76,22 @@ struct BendingResult {
   double kinetic_over_elastic_at_peak = 0;
   double force_imbalance_at_peak = 0;
   double loading_time_over_period = 0;
-  double beam_stiffness_N_m = 0;       // three_point_stiffness of the sample (theory)
+  double beam_stiffness_N_m = 0;  // three_point_stiffness of the sample (theory)
   double time_step_s = 0;
-  double physical_stable_step_s = 0;   // stable step of the unscaled model
+  double physical_stable_step_s = 0;  // stable step of the unscaled model
   std::string time_step_limited_by;
-  std::vector<std::string> warnings;   // e.g. the article's step is unstable for this model
+  std::vector<std::string> warnings;  // e.g. the article's step is unstable for this model
   int bonds = 0, bonds_broken = 0;
-  std::string mode;                    // "explicit" or "relaxed" (BendingOptions::mode)
-  int unconverged_increments = 0;      // relaxed: increments that hit relax_max_periods
-  double hold_periods = 0;             // relaxed: total hold time in first bending periods
+  std::string mode;                // "explicit" or "relaxed" (BendingOptions::mode)
+  int unconverged_increments = 0;  // relaxed: increments that hit relax_max_periods
+  double hold_periods = 0;         // relaxed: total hold time in first bending periods
   long steps = 0;
-  double wall_seconds = 0;             // of the time stepping (core's summary)
-  double cpu_seconds = 0;              // process CPU time of the whole run, set-up included
-  nlohmann::json responses() const;    // peak_force_N, quasi-static indicators, ...
+  double wall_seconds = 0;           // of the time stepping (core's summary)
+  double cpu_seconds = 0;            // process CPU time of the whole run, set-up included
+  nlohmann::json responses() const;  // peak_force_N, quasi-static indicators, ...
 };
 
-BendingResult run_bending(const BendingOptions& options, const PlantOptions& plant, const BondTable& bonds, const MaterialSet& materials,
-                          const RunOptions& run);
+BendingResult run_bending(const BendingOptions& options, const PlantOptions& plant, const BondTable& bonds,
+                          const MaterialSet& materials, const RunOptions& run);
 
 }  // namespace ricecal::sims

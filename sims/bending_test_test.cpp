@@ -37,17 +37,20 @@ BendingResult small_deflection(double stiffness_factor) {
 }
 }  // namespace
 
-TEST_CASE("Ring-bond beam: EI = p S_n n (A_B R_c^2/2 + I_B) and the three-point stiffness 48EI/L^3 with shear", "[sims]") {
+TEST_CASE("Ring-bond beam: EI = p S_n n (A_B R_c^2/2 + I_B) and the three-point stiffness 48EI/L^3 with shear",
+          "[sims]") {
   const StalkOptions s = PlantOptions::article().primary_stalk;
   BondParameters b;
   b.kn_N_m3 = 1e12, b.ks_N_m3 = 4e11, b.radius_m = 0.5e-3;
   const RingBeam beam = ring_beam(s, b, 1e-7);
   const double A = M_PI * 0.25e-6, I = M_PI * std::pow(0.5e-3, 4) / 4;
   CHECK(beam.EI_N_m2 == Approx(0.4e-3 * 1e12 * 13 * (A * 0.64e-6 / 2 + I)).epsilon(1e-12));
-  CHECK(three_point_stiffness(beam, 0.13) == Approx(1 / (std::pow(0.13, 3) / (48 * beam.EI_N_m2) + 0.13 / (4 * beam.GA_N))).epsilon(1e-12));
+  CHECK(three_point_stiffness(beam, 0.13) ==
+        Approx(1 / (std::pow(0.13, 3) / (48 * beam.EI_N_m2) + 0.13 / (4 * beam.GA_N))).epsilon(1e-12));
 }
 
-TEST_CASE("At small deflection the bending force equals the ring-bond beam formula and is linear in bond stiffness", "[sims]") {
+TEST_CASE("At small deflection the bending force equals the ring-bond beam formula and is linear in bond stiffness",
+          "[sims]") {
   const BendingResult r1 = small_deflection(1.0);
   const BendingResult r2 = small_deflection(2.0);
   const CurvePoint& p1 = r1.curve.back();
@@ -80,7 +83,8 @@ RunOptions cheap_run() {
   return run;
 }
 BendingResult cheap_variant(double speed) {
-  return run_bending(cheap_sample(speed), PlantOptions::article(), BondTable::article(), MaterialSet::article(), cheap_run());
+  return run_bending(cheap_sample(speed), PlantOptions::article(), BondTable::article(), MaterialSet::article(),
+                     cheap_run());
 }
 }  // namespace
 
@@ -98,7 +102,8 @@ TEST_CASE("Cheap bending variant: halving the loading speed changes the peak for
   CHECK(b.loading_time_over_period > 20);
 }
 
-TEST_CASE("The article's 2e-6 s step is reported as unstable for the bonded stalk and the run uses a stable step", "[sims]") {
+TEST_CASE("The article's 2e-6 s step is reported as unstable for the bonded stalk and the run uses a stable step",
+          "[sims]") {
   BendingOptions o = BendingOptions::article();
   o.sample_length_m = 0.004;  // 10 rings, a few steps
   o.span_m = 0.003;
@@ -112,7 +117,6 @@ TEST_CASE("The article's 2e-6 s step is reported as unstable for the bonded stal
   CHECK(r.physical_stable_step_s < 2e-6 / 10);
   CHECK(r.time_step_s <= r.physical_stable_step_s);
 }
-
 
 namespace {
 // 45 primary rings (18 mm) on a 12 mm span: mid-span and support rings are
@@ -130,7 +134,8 @@ double small_deflection_stiffness(int rings_per_body) {
 }
 }  // namespace
 
-TEST_CASE("Coarse stalk: rigid bodies of 3 and 5 rings with S/m bonds keep the bending stiffness (within 2 % and 4 %)", "[sims]") {
+TEST_CASE("Coarse stalk: rigid bodies of 3 and 5 rings with S/m bonds keep the bending stiffness (within 2 % and 4 %)",
+          "[sims]") {
   const double fine = small_deflection_stiffness(1);
   const double c3 = small_deflection_stiffness(3);
   const double c5 = small_deflection_stiffness(5);
@@ -153,11 +158,15 @@ BendingResult fast_variant(double speed, double step_fraction, double skin_m = 0
 }
 }  // namespace
 
-TEST_CASE("Fast bending settings: time-step fraction 0.9 gives the peak of fraction 0.5 within 0.5 % and halving the speed moves it by less than 2 %", "[sims]") {
+TEST_CASE(
+    "Fast bending settings: time-step fraction 0.9 gives the peak of fraction 0.5 within 0.5 % and halving the speed "
+    "moves it by less than 2 %",
+    "[sims]") {
   const BendingResult reference = fast_variant(1.25e-3, 0.5);
   const BendingResult fast = fast_variant(1.25e-3, 0.9);
   const BendingResult half = fast_variant(0.625e-3, 0.9);
-  INFO("peaks reference " << reference.peak_force_N << " fast " << fast.peak_force_N << " half speed " << half.peak_force_N);
+  INFO("peaks reference " << reference.peak_force_N << " fast " << fast.peak_force_N << " half speed "
+                          << half.peak_force_N);
   REQUIRE(reference.peak_force_N > 0);
   CHECK(fast.time_step_s == Approx(reference.time_step_s * 0.9 / 0.5).epsilon(1e-9));
   CHECK(fast.peak_force_N == Approx(reference.peak_force_N).epsilon(0.005));
@@ -198,10 +207,12 @@ BendingResult frictionless_variant(const std::string& mode) {
 }
 }  // namespace
 
-TEST_CASE("Relaxed bending mode: on frictionless supports its equilibrium peak equals the explicit run's within 2 %", "[sims]") {
+TEST_CASE("Relaxed bending mode: on frictionless supports its equilibrium peak equals the explicit run's within 2 %",
+          "[sims]") {
   const BendingResult explicit_run = frictionless_variant("explicit");
   const BendingResult relaxed = frictionless_variant("relaxed");
-  INFO("peaks explicit " << explicit_run.peak_force_N << " relaxed " << relaxed.peak_force_N << " at " << relaxed.displacement_at_peak_m);
+  INFO("peaks explicit " << explicit_run.peak_force_N << " relaxed " << relaxed.peak_force_N << " at "
+                         << relaxed.displacement_at_peak_m);
   REQUIRE(relaxed.curve.size() == 4);  // one equilibrium point per increment
   CHECK(relaxed.unconverged_increments == 0);
   CHECK(relaxed.force_imbalance_at_peak < 2e-3);
@@ -213,11 +224,13 @@ TEST_CASE("Relaxed bending mode: on frictionless supports its equilibrium peak e
   // the explicit curve's force interpolated at its displacement.
   const CurvePoint& first = relaxed.curve[1];
   const auto& c = explicit_run.curve;
-  auto above = std::find_if(c.begin(), c.end(), [&](const CurvePoint& p) { return p.displacement_m >= first.displacement_m; });
+  auto above =
+      std::find_if(c.begin(), c.end(), [&](const CurvePoint& p) { return p.displacement_m >= first.displacement_m; });
   REQUIRE(above != c.begin());
   REQUIRE(above != c.end());
   const CurvePoint& lo = *(above - 1);
-  const double f = lo.force_N + (above->force_N - lo.force_N) * (first.displacement_m - lo.displacement_m) / (above->displacement_m - lo.displacement_m);
+  const double f = lo.force_N + (above->force_N - lo.force_N) * (first.displacement_m - lo.displacement_m) /
+                                    (above->displacement_m - lo.displacement_m);
   INFO("halfway point " << first.displacement_m << " m: relaxed " << first.force_N << " N, explicit " << f << " N");
   CHECK(first.force_N == Approx(f).epsilon(0.03));
 }
@@ -235,8 +248,9 @@ TEST_CASE("Bending mode and relaxation settings are checked", "[sims]") {
   relaxed.mode = "relaxed";
   RunOptions undamped;
   undamped.damping = "none";
-  CHECK_THROWS_WITH(run_bending(relaxed, PlantOptions::article(), BondTable::article(), MaterialSet::article(), undamped),
-                    Catch::Contains("/run/damping") && Catch::Contains("local"));
+  CHECK_THROWS_WITH(
+      run_bending(relaxed, PlantOptions::article(), BondTable::article(), MaterialSet::article(), undamped),
+      Catch::Contains("/run/damping") && Catch::Contains("local"));
 }
 
 TEST_CASE("Probe profile: a ramp over ramp_m in 10 steps, then the loading speed, covering gap + descent", "[sims]") {

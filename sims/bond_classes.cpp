@@ -6,11 +6,16 @@
 
 namespace ricecal::sims {
 namespace {
-constexpr std::array<const char*, kBondClassCount> kNames{
-    "grain_stalk",          "primary_branches",        "rachis",
-    "primary_stalks",       "secondary_stalks",        "tertiary_stalks",
-    "primary_branches-rachis", "rachis-primary_stalk", "primary_stalks-secondary_stalks",
-    "secondary_stalks-tertiary_stalks"};
+constexpr std::array<const char*, kBondClassCount> kNames{"grain_stalk",
+                                                          "primary_branches",
+                                                          "rachis",
+                                                          "primary_stalks",
+                                                          "secondary_stalks",
+                                                          "tertiary_stalks",
+                                                          "primary_branches-rachis",
+                                                          "rachis-primary_stalk",
+                                                          "primary_stalks-secondary_stalks",
+                                                          "secondary_stalks-tertiary_stalks"};
 
 const std::array<detail::Field<BondParameters>, 5> kFields{{
     {"kn_N_m3", &BondParameters::kn_N_m3, "normal stiffness per unit area (N/m^3)"},
@@ -40,8 +45,10 @@ std::vector<Problem> BondParameters::validate(const std::string& path) const {
   detail::require_positive(out, path + "/kn_N_m3", kn_N_m3);
   detail::require_positive(out, path + "/ks_N_m3", ks_N_m3);
   // Zero strength is allowed (a bond that breaks at once); negative is not.
-  detail::require_non_negative(out, path + "/sigma_c_Pa", sigma_c_Pa, "give a strength >= 0 (a very large value makes the bond unbreakable)");
-  detail::require_non_negative(out, path + "/tau_c_Pa", tau_c_Pa, "give a strength >= 0 (a very large value makes the bond unbreakable)");
+  detail::require_non_negative(out, path + "/sigma_c_Pa", sigma_c_Pa,
+                               "give a strength >= 0 (a very large value makes the bond unbreakable)");
+  detail::require_non_negative(out, path + "/tau_c_Pa", tau_c_Pa,
+                               "give a strength >= 0 (a very large value makes the bond unbreakable)");
   detail::require_positive(out, path + "/radius_m", radius_m);
   return out;
 }

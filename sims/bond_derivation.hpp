@@ -23,10 +23,10 @@
 namespace ricecal::sims {
 
 // --- the laws (pure functions) -------------------------------------------
-double shear_to_normal_ratio(double poisson_ratio);                                           // Eq 3: 1 / (2(1+mu))
-double chain_stiffness(double kn_N_m3, double model_area_m2, int particles);                  // Eq 5
-double normal_stiffness_per_area(double measured_N_m, double model_area_m2, int particles);   // Eq 8
-double critical_stress(double max_force_N, double real_area_m2);                              // Eqs 9, 10
+double shear_to_normal_ratio(double poisson_ratio);                                          // Eq 3: 1 / (2(1+mu))
+double chain_stiffness(double kn_N_m3, double model_area_m2, int particles);                 // Eq 5
+double normal_stiffness_per_area(double measured_N_m, double model_area_m2, int particles);  // Eq 8
+double critical_stress(double max_force_N, double real_area_m2);                             // Eqs 9, 10
 
 // The cross-section of one model member (a stalk, the rachis, a branch, a grain stalk).
 struct MemberSection {
@@ -46,17 +46,17 @@ struct Range {
 
 // One quantity of one row: derived beside printed, with a verdict.
 struct Comparison {
-  Range derived;     // from Eqs 1-10 and Tables A1, A4-A6 (min..max of the measurements)
-  Range printed;     // Table A7
-  bool agrees = false;   // both bounds within the tolerance
-  double ratio = 0;      // printed.mid / derived.mid
-  std::string implied;   // what the printed numbers imply where they disagree
+  Range derived;        // from Eqs 1-10 and Tables A1, A4-A6 (min..max of the measurements)
+  Range printed;        // Table A7
+  bool agrees = false;  // both bounds within the tolerance
+  double ratio = 0;     // printed.mid / derived.mid
+  std::string implied;  // what the printed numbers imply where they disagree
 };
 
 struct DerivationRow {
-  std::string structure;   // Table A7 row
-  std::string member;      // model member whose section is used
-  int particles = 0;       // N in the tested sample
+  std::string structure;  // Table A7 row
+  std::string member;     // model member whose section is used
+  int particles = 0;      // N in the tested sample
   double model_area_m2 = 0, real_area_m2 = 0;
   Comparison kn, ks, sigma_c, tau_c;
   double printed_kn_ks_ratio_lo = 0, printed_kn_ks_ratio_hi = 0;  // Table A7's own kn/ks vs 2(1+mu)

@@ -40,7 +40,8 @@ TEST_CASE("Chain structures: Eqs 9-10 over the measured disk reproduce Table A7'
   CHECK(row(d, "primary_branches").tau_c.agrees);
 }
 
-TEST_CASE("Hollow stalks: Table A7's strengths are about 1.5-1.7 x what Eqs 9-10 give over the measured annulus", "[sims]") {
+TEST_CASE("Hollow stalks: Table A7's strengths are about 1.5-1.7 x what Eqs 9-10 give over the measured annulus",
+          "[sims]") {
   const Derivation d = derive_bond_parameters();
   for (const char* s : {"primary_stalks", "secondary_stalks", "tertiary_stalks"}) {
     const auto& r = row(d, s);
@@ -52,7 +53,8 @@ TEST_CASE("Hollow stalks: Table A7's strengths are about 1.5-1.7 x what Eqs 9-10
   }
 }
 
-TEST_CASE("Table A7's primary-branch stiffness is Eq 8 with the whole 64-sphere branch, not the 40 mm sample", "[sims]") {
+TEST_CASE("Table A7's primary-branch stiffness is Eq 8 with the whole 64-sphere branch, not the 40 mm sample",
+          "[sims]") {
   const Derivation d = derive_bond_parameters();
   const auto& r = row(d, "primary_branches");
   CHECK_FALSE(r.kn.agrees);

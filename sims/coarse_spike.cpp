@@ -15,11 +15,14 @@ bool is_spike_chain(Part p) { return is_chain(p) || p == Part::grain_stalk; }
 std::vector<Problem> CoarseSpikeOptions::validate(const std::string& path) const {
   std::vector<Problem> out;
   if (branch_spheres_per_body < 1)
-    out.push_back({"sims.settings.270", path + "/branch_spheres_per_body", std::to_string(branch_spheres_per_body) + " must be at least 1 (1 = resolved chain)"});
+    out.push_back({"sims.settings.270", path + "/branch_spheres_per_body",
+                   std::to_string(branch_spheres_per_body) + " must be at least 1 (1 = resolved chain)"});
   if (rachis_spheres_per_body < 1)
-    out.push_back({"sims.settings.271", path + "/rachis_spheres_per_body", std::to_string(rachis_spheres_per_body) + " must be at least 1 (1 = resolved chain)"});
+    out.push_back({"sims.settings.271", path + "/rachis_spheres_per_body",
+                   std::to_string(rachis_spheres_per_body) + " must be at least 1 (1 = resolved chain)"});
   if (!(twist_inertia_scale >= 1) || !std::isfinite(twist_inertia_scale))
-    out.push_back({"sims.settings.272", path + "/twist_inertia_scale", detail::num(twist_inertia_scale) + " must be a finite number >= 1 (1 = physical inertia)"});
+    out.push_back({"sims.settings.272", path + "/twist_inertia_scale",
+                   detail::num(twist_inertia_scale) + " must be a finite number >= 1 (1 = physical inertia)"});
   return out;
 }
 
@@ -35,8 +38,10 @@ CoarsePlant coarsen_spike(const CoarsePlant& in, const CoarseSpikeOptions& o) {
   for (const GeometryBond& bond : g0.bonds) {
     if (bond.bond_class != BondClass::grain_stalk) continue;
     const int a = g0.spheres[bond.i].body, b = g0.spheres[bond.j].body;
-    if (g0.bodies[a].part == Part::grain_stalk && g0.bodies[b].part == Part::primary_branch) branch_of_grain_stalk[a] = b;
-    if (g0.bodies[b].part == Part::grain_stalk && g0.bodies[a].part == Part::primary_branch) branch_of_grain_stalk[b] = a;
+    if (g0.bodies[a].part == Part::grain_stalk && g0.bodies[b].part == Part::primary_branch)
+      branch_of_grain_stalk[a] = b;
+    if (g0.bodies[b].part == Part::grain_stalk && g0.bodies[a].part == Part::primary_branch)
+      branch_of_grain_stalk[b] = a;
   }
 
   // Groups of old bodies (first-encounter order): chain segments, grain stalks with their branch segment, the rest alone.
@@ -59,7 +64,8 @@ CoarsePlant coarsen_spike(const CoarsePlant& in, const CoarseSpikeOptions& o) {
   }
   for (int b = 0; b < nb; ++b) {
     if (group[b] >= 0) continue;
-    if (o.grain_stalk_on_branch && g0.bodies[b].part == Part::grain_stalk && single(b) && branch_of_grain_stalk[b] >= 0) {
+    if (o.grain_stalk_on_branch && g0.bodies[b].part == Part::grain_stalk && single(b) &&
+        branch_of_grain_stalk[b] >= 0) {
       group[b] = group[branch_of_grain_stalk[b]];
       members[group[b]].push_back(b);
       continue;
@@ -115,8 +121,10 @@ CoarsePlant coarsen_spike(const CoarsePlant& in, const CoarseSpikeOptions& o) {
       body.shape = static_cast<int>(g.shapes.size());
       body.origin = origin;
       body.rotation = Eigen::Matrix3d::Identity();
-      body.index_in_part = is_chain(lead.part) ? lead.index_in_part / (lead.part == Part::rachis ? o.rachis_spheres_per_body : o.branch_spheres_per_body)
-                                               : lead.index_in_part;
+      body.index_in_part =
+          is_chain(lead.part)
+              ? lead.index_in_part / (lead.part == Part::rachis ? o.rachis_spheres_per_body : o.branch_spheres_per_body)
+              : lead.index_in_part;
       g.shapes.push_back(std::move(sh));
       c.shape_parts.push_back(std::move(parts));
     }
@@ -138,7 +146,9 @@ CoarsePlant coarsen_spike(const CoarsePlant& in, const CoarseSpikeOptions& o) {
     chain_spheres.push_back(chain);
     // Composite bodies (segments here, coarse stalk bodies from coarsen_stalks) get the twist scale.
     const bool composite = clump || (lead.shape >= 0 && m.size() == 1 && !in.shape_parts[lead.shape].empty());
-    c.body_inertia_scale.push_back(composite ? o.twist_inertia_scale : in.body_inertia_scale.empty() ? 1.0 : in.body_inertia_scale[m.front()]);
+    c.body_inertia_scale.push_back(composite                       ? o.twist_inertia_scale
+                                   : in.body_inertia_scale.empty() ? 1.0
+                                                                   : in.body_inertia_scale[m.front()]);
   }
 
   // Bonds: dropped inside a body; chain bonds between segments softened by the layers they replace;
@@ -151,16 +161,19 @@ CoarsePlant coarsen_spike(const CoarsePlant& in, const CoarseSpikeOptions& o) {
     double divisor = in.bond_stiffness_divisor.empty() ? 1.0 : in.bond_stiffness_divisor[k];
     const Part pi = g0.part_of_sphere(fb.i), pj = g0.part_of_sphere(fb.j);
     if (pi == pj && is_chain(pi)) divisor *= 0.5 * (chain_spheres[bi] + chain_spheres[bj]);
-    if (o.grain_stalk_on_branch && fb.bond_class == BondClass::grain_stalk && (pi == Part::grain_stalk || pj == Part::grain_stalk) &&
+    if (o.grain_stalk_on_branch && fb.bond_class == BondClass::grain_stalk &&
+        (pi == Part::grain_stalk || pj == Part::grain_stalk) &&
         g.bodies[pi == Part::grain_stalk ? bi : bj].part == Part::primary_branch)
       divisor *= 2.0;
     g.bonds.push_back({std::min(i, j), std::max(i, j), fb.bond_class});
     c.bond_stiffness_divisor.push_back(divisor);
   }
   c.body_of_fine_body.resize(in.body_of_fine_body.size());
-  for (std::size_t f = 0; f < in.body_of_fine_body.size(); ++f) c.body_of_fine_body[f] = new_body[in.body_of_fine_body[f]];
+  for (std::size_t f = 0; f < in.body_of_fine_body.size(); ++f)
+    c.body_of_fine_body[f] = new_body[in.body_of_fine_body[f]];
   c.sphere_of_fine_sphere.resize(in.sphere_of_fine_sphere.size());
-  for (std::size_t f = 0; f < in.sphere_of_fine_sphere.size(); ++f) c.sphere_of_fine_sphere[f] = new_sphere[in.sphere_of_fine_sphere[f]];
+  for (std::size_t f = 0; f < in.sphere_of_fine_sphere.size(); ++f)
+    c.sphere_of_fine_sphere[f] = new_sphere[in.sphere_of_fine_sphere[f]];
   return c;
 }
 

@@ -43,11 +43,16 @@
 namespace ricecal::sims {
 
 struct CoarseSpikeOptions {
-  int branch_spheres_per_body = 1;     // primary-branch spheres per rigid segment (1 = resolved chain)
-  int rachis_spheres_per_body = 1;     // rachis spheres per rigid segment (1 = resolved chain)
-  bool grain_stalk_on_branch = false;  // grain-stalk sphere rigid on its branch body; the grain-stalk - grain bond (S / 2) is kept
-  double twist_inertia_scale = 1;      // smallest principal moment of elongated bodies x this, capped at the middle one (>= 1; 1 = physical)
-  bool active() const { return branch_spheres_per_body > 1 || rachis_spheres_per_body > 1 || grain_stalk_on_branch || twist_inertia_scale != 1; }
+  int branch_spheres_per_body = 1;  // primary-branch spheres per rigid segment (1 = resolved chain)
+  int rachis_spheres_per_body = 1;  // rachis spheres per rigid segment (1 = resolved chain)
+  bool grain_stalk_on_branch =
+      false;  // grain-stalk sphere rigid on its branch body; the grain-stalk - grain bond (S / 2) is kept
+  double twist_inertia_scale =
+      1;  // smallest principal moment of elongated bodies x this, capped at the middle one (>= 1; 1 = physical)
+  bool active() const {
+    return branch_spheres_per_body > 1 || rachis_spheres_per_body > 1 || grain_stalk_on_branch ||
+           twist_inertia_scale != 1;
+  }
   std::vector<Problem> validate(const std::string& path) const;
 };
 

@@ -77,12 +77,14 @@ TEST_CASE("The coarse spike makes rigid branch and rachis segments and puts each
   CHECK(g.bond_count(BondClass::primary_branches) == 70);
   CHECK(g.bond_count(BondClass::rachis) == 5);
   CHECK(g.bond_count(BondClass::grain_stalk) == 68);
-  for (BondClass k : {BondClass::primary_branches_rachis, BondClass::rachis_primary_stalk, BondClass::primary_stalks, BondClass::secondary_stalks,
-                      BondClass::tertiary_stalks, BondClass::primary_stalks_secondary_stalks, BondClass::secondary_stalks_tertiary_stalks})
+  for (BondClass k : {BondClass::primary_branches_rachis, BondClass::rachis_primary_stalk, BondClass::primary_stalks,
+                      BondClass::secondary_stalks, BondClass::tertiary_stalks,
+                      BondClass::primary_stalks_secondary_stalks, BondClass::secondary_stalks_tertiary_stalks})
     CHECK(g.bond_count(k) == in.geometry.bond_count(k));
   // Stiffness divisors: k bond layers in series per joint, 2 for the grain bond, the coarse stalk's unchanged.
   std::map<BondClass, std::vector<double>> divisors;
-  for (std::size_t k = 0; k < g.bonds.size(); ++k) divisors[g.bonds[k].bond_class].push_back(c.bond_stiffness_divisor[k]);
+  for (std::size_t k = 0; k < g.bonds.size(); ++k)
+    divisors[g.bonds[k].bond_class].push_back(c.bond_stiffness_divisor[k]);
   for (double d : divisors[BondClass::primary_branches]) CHECK(d == 8.0);
   for (double d : divisors[BondClass::rachis]) CHECK(d == 7.0);
   for (double d : divisors[BondClass::grain_stalk]) CHECK(d == 2.0);
@@ -96,7 +98,8 @@ TEST_CASE("The coarse spike makes rigid branch and rachis segments and puts each
     }
 }
 
-TEST_CASE("The coarse spike keeps every part's mass and scales only the smallest moment of elongated bodies", "[sims]") {
+TEST_CASE("The coarse spike keeps every part's mass and scales only the smallest moment of elongated bodies",
+          "[sims]") {
   const CoarsePlant in = coarse_stalk_plant();
   CoarseSpikeOptions plain = fast_spike();
   plain.twist_inertia_scale = 1;
@@ -104,14 +107,16 @@ TEST_CASE("The coarse spike keeps every part's mass and scales only the smallest
   // Segments' masses come from one-sphere templates integrated on core's grid: within 0.5 % of the exact spheres.
   CHECK(b.total == Approx(a.total).epsilon(5e-3));
   CHECK(b.of.at(Part::rachis) == Approx(a.of.at(Part::rachis)).epsilon(5e-3));
-  CHECK(b.of.at(Part::primary_branch) == Approx(a.of.at(Part::primary_branch) + a.of.at(Part::grain_stalk)).epsilon(5e-3));
+  CHECK(b.of.at(Part::primary_branch) ==
+        Approx(a.of.at(Part::primary_branch) + a.of.at(Part::grain_stalk)).epsilon(5e-3));
   CHECK(b.of.at(Part::grain) == Approx(a.of.at(Part::grain)).epsilon(1e-12));
 
   // Twist scale: the smallest principal moment x 100 capped at the middle one; mass and the other two unchanged.
   const CoarsePlant p1 = coarsen_spike(in, plain), p100 = coarsen_spike(in, fast_spike());
   core::Scene s1, s100;
   const PlacedGeometry g1 = add_geometry(s1, p1, BondTable::article(), add_materials(s1, MaterialSet::article()));
-  const PlacedGeometry g100 = add_geometry(s100, p100, BondTable::article(), add_materials(s100, MaterialSet::article()));
+  const PlacedGeometry g100 =
+      add_geometry(s100, p100, BondTable::article(), add_materials(s100, MaterialSet::article()));
   int scaled = 0, capped = 0;
   for (std::size_t body = 0; body < p1.geometry.bodies.size(); ++body) {
     if (g1.clump[body] < 0) continue;
@@ -125,7 +130,8 @@ TEST_CASE("The coarse spike keeps every part's mass and scales only the smallest
       CHECK(c100.principal_inertia(0) == c1.principal_inertia(0));  // grains are not elongated bodies of the option
       continue;
     }
-    CHECK(c100.principal_inertia(0) == Approx(std::min(100 * c1.principal_inertia(0), c1.principal_inertia(1))).epsilon(1e-12));
+    CHECK(c100.principal_inertia(0) ==
+          Approx(std::min(100 * c1.principal_inertia(0), c1.principal_inertia(1))).epsilon(1e-12));
     scaled += c100.principal_inertia(0) > 1.5 * c1.principal_inertia(0) ? 1 : 0;
     capped += c100.principal_inertia(0) == c1.principal_inertia(1) ? 1 : 0;
   }
@@ -147,7 +153,8 @@ TEST_CASE("The per-body step limits name the parts and their smallest equals cor
     CoarsePlant plant = coarse_stalk_plant();
     if (spike) plant = coarsen_spike(plant, fast_spike());
     core::Scene scene;
-    const PlacedGeometry placed = add_geometry(scene, plant, BondTable::article(), add_materials(scene, MaterialSet::article()));
+    const PlacedGeometry placed =
+        add_geometry(scene, plant, BondTable::article(), add_materials(scene, MaterialSet::article()));
     const std::vector<BodyStepLimit> limits = body_step_limits(scene, plant.geometry, placed);
     REQUIRE(!limits.empty());
     CHECK(limits.front().limit_s == Approx(core::estimate_time_step(scene, 0.4).bond_limit_s).epsilon(1e-12));

@@ -9,8 +9,11 @@ bool is_stalk(Part p) { return p == Part::tertiary_stalk || p == Part::secondary
 
 std::vector<Problem> CoarseStalkOptions::validate(const std::string& path) const {
   std::vector<Problem> out;
-  if (rings_per_body < 1) out.push_back({"sims.settings.260", path + "/rings_per_body", std::to_string(rings_per_body) + " must be at least 1 (1 = ring-resolved)"});
-  if (base_rings < 0) out.push_back({"sims.settings.261", path + "/base_rings", std::to_string(base_rings) + " must be 0 or more"});
+  if (rings_per_body < 1)
+    out.push_back({"sims.settings.260", path + "/rings_per_body",
+                   std::to_string(rings_per_body) + " must be at least 1 (1 = ring-resolved)"});
+  if (base_rings < 0)
+    out.push_back({"sims.settings.261", path + "/base_rings", std::to_string(base_rings) + " must be 0 or more"});
   return out;
 }
 

@@ -26,9 +26,11 @@
 namespace ricecal::sims {
 
 struct CoarseStalkOptions {
-  int rings_per_body = 1;          // rings per rigid body (1 = ring-resolved, the geometry is unchanged)
-  int base_rings = 0;              // the lowest base_rings rings of the tertiary stalk form one body of their own (the clamped base); 0 = none
-  bool bonded_rings_only = false;  // true: only bonded spheres (body boundary rings) touch; mass and inertia of all rings kept
+  int rings_per_body = 1;  // rings per rigid body (1 = ring-resolved, the geometry is unchanged)
+  int base_rings =
+      0;  // the lowest base_rings rings of the tertiary stalk form one body of their own (the clamped base); 0 = none
+  bool bonded_rings_only =
+      false;  // true: only bonded spheres (body boundary rings) touch; mass and inertia of all rings kept
   std::vector<Problem> validate(const std::string& path) const;
 };
 
@@ -40,14 +42,17 @@ struct ShapePart {
 };
 
 struct CoarsePlant {
-  PlantGeometry geometry;                        // coarse bodies; every fine sphere is kept (same centres and radii)
-  std::vector<GeometryShape> fine_shapes;        // the fine geometry's shapes (for the rings' mass properties)
-  std::vector<std::vector<ShapePart>> shape_parts;  // per geometry shape: the fine rings it is made of; empty = a shape of the fine geometry
-  std::vector<double> bond_stiffness_divisor;    // per geometry bond: S_n, S_t of its class divided by this (1 outside the stalks)
-  std::vector<char> sphere_touches;              // per geometry sphere: 1 = takes part in contacts
-  std::vector<int> body_of_fine_body;            // fine body -> coarse body
-  std::vector<int> sphere_of_fine_sphere;        // fine sphere -> coarse geometry sphere
-  std::vector<double> body_inertia_scale;        // per geometry body: principal inertia x this (coarse_spike.hpp); empty = 1 for all
+  PlantGeometry geometry;                  // coarse bodies; every fine sphere is kept (same centres and radii)
+  std::vector<GeometryShape> fine_shapes;  // the fine geometry's shapes (for the rings' mass properties)
+  std::vector<std::vector<ShapePart>>
+      shape_parts;  // per geometry shape: the fine rings it is made of; empty = a shape of the fine geometry
+  std::vector<double>
+      bond_stiffness_divisor;        // per geometry bond: S_n, S_t of its class divided by this (1 outside the stalks)
+  std::vector<char> sphere_touches;  // per geometry sphere: 1 = takes part in contacts
+  std::vector<int> body_of_fine_body;      // fine body -> coarse body
+  std::vector<int> sphere_of_fine_sphere;  // fine sphere -> coarse geometry sphere
+  std::vector<double>
+      body_inertia_scale;  // per geometry body: principal inertia x this (coarse_spike.hpp); empty = 1 for all
 };
 
 // Coarsens the three hollow stalks of `fine` (bodies of Part::*_stalk that

@@ -13,10 +13,14 @@
 using namespace ricecal::sims;
 
 namespace {
-bool stalk_inner(BondClass c) { return c == BondClass::primary_stalks || c == BondClass::secondary_stalks || c == BondClass::tertiary_stalks; }
+bool stalk_inner(BondClass c) {
+  return c == BondClass::primary_stalks || c == BondClass::secondary_stalks || c == BondClass::tertiary_stalks;
+}
 }  // namespace
 
-TEST_CASE("The coarse-stalk plant keeps every sphere and the bond topology of grains, grain stalks, branches and rachis", "[sims]") {
+TEST_CASE(
+    "The coarse-stalk plant keeps every sphere and the bond topology of grains, grain stalks, branches and rachis",
+    "[sims]") {
   const PlantGeometry fine = build_plant();
   CoarseStalkOptions o;
   o.rings_per_body = 32;
@@ -44,7 +48,8 @@ TEST_CASE("The coarse-stalk plant keeps every sphere and the bond topology of gr
   CHECK(g.body_count(Part::primary_stalk) == 19);       // 18 x 32 + 31
   // Every bond outside the stalks' ring-to-ring classes is kept with its class, spheres and full stiffness.
   std::map<std::pair<int, int>, std::pair<BondClass, double>> coarse_bonds;
-  for (std::size_t k = 0; k < g.bonds.size(); ++k) coarse_bonds[{g.bonds[k].i, g.bonds[k].j}] = {g.bonds[k].bond_class, c.bond_stiffness_divisor[k]};
+  for (std::size_t k = 0; k < g.bonds.size(); ++k)
+    coarse_bonds[{g.bonds[k].i, g.bonds[k].j}] = {g.bonds[k].bond_class, c.bond_stiffness_divisor[k]};
   int kept = 0;
   for (const GeometryBond& b : fine.bonds) {
     if (stalk_inner(b.bond_class)) continue;
@@ -95,8 +100,10 @@ TEST_CASE("A coarse stalk body weighs what its rings weigh and has their union's
   REQUIRE(scene.clump_count() == 2);
   const auto& body = scene.clumps()[0];
   std::vector<ricecal::core::ClumpSphere> all;
-  for (int i = 0; i < 4 * s.spheres_per_ring; ++i) all.push_back({c.geometry.spheres[i].centre, c.geometry.spheres[i].radius_m});
-  const ricecal::core::MassProperties ref = ricecal::core::union_mass_properties(all, scene.materials()[m.stalk].density_kg_m3, {20});
+  for (int i = 0; i < 4 * s.spheres_per_ring; ++i)
+    all.push_back({c.geometry.spheres[i].centre, c.geometry.spheres[i].radius_m});
+  const ricecal::core::MassProperties ref =
+      ricecal::core::union_mass_properties(all, scene.materials()[m.stalk].density_kg_m3, {20});
   CHECK(body.shape.mass_kg == Approx(ref.mass_kg).epsilon(0.01));
   Eigen::Vector3d a = body.shape.principal_inertia, b = ref.principal_inertia;
   std::sort(a.data(), a.data() + 3);
@@ -104,7 +111,9 @@ TEST_CASE("A coarse stalk body weighs what its rings weigh and has their union's
   for (int k = 0; k < 3; ++k) CHECK(a[k] == Approx(b[k]).epsilon(0.02));
   CHECK((body.position - ref.centre_of_mass).norm() < 1e-6);
   // Ring bonds across the two bodies are softened by the 4 layers they stand for.
-  for (const auto& bond : scene.bonds()) CHECK(bond.parameters.normal_stiffness_pa_per_m == Approx(BondTable::article()[BondClass::primary_stalks].kn_N_m3 / 4));
+  for (const auto& bond : scene.bonds())
+    CHECK(bond.parameters.normal_stiffness_pa_per_m ==
+          Approx(BondTable::article()[BondClass::primary_stalks].kn_N_m3 / 4));
 }
 
 TEST_CASE("With bonded rings only, a coarse body keeps its mass but only its bonded spheres touch", "[sims]") {

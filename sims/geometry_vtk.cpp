@@ -6,7 +6,8 @@ namespace ricecal::sims {
 
 void write_geometry_vtk(const PlantGeometry& g, const std::string& path) {
   std::ofstream f(path);
-  if (!f) throw SimsError("sims.output.401", path, "cannot write the VTK file; check the folder exists and is writable");
+  if (!f)
+    throw SimsError("sims.output.401", path, "cannot write the VTK file; check the folder exists and is writable");
   f.precision(9);
   f << "# vtk DataFile Version 3.0\nricecal plant geometry\nASCII\nDATASET POLYDATA\n";
   f << "POINTS " << g.spheres.size() << " double\n";

@@ -28,7 +28,8 @@ std::string pair_key(const std::string& a, const std::string& b) {
 const ContactProps& MaterialSet::contact(const std::string& a, const std::string& b) const {
   auto it = contacts.find(pair_key(a, b));
   if (it == contacts.end())
-    throw SimsError("sims.settings.170", "/contacts/" + pair_key(a, b), "no contact properties for " + a + " with " + b + "; add them under /contacts");
+    throw SimsError("sims.settings.170", "/contacts/" + pair_key(a, b),
+                    "no contact properties for " + a + " with " + b + "; add them under /contacts");
   return it->second;
 }
 
@@ -49,12 +50,14 @@ std::vector<Problem> MaterialSet::validate(const std::string& path) const {
   return out;
 }
 
-MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohmann::json* contacts, const std::string& path, MaterialSet m) {
+MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohmann::json* contacts,
+                                   const std::string& path, MaterialSet m) {
   if (materials) {
     if (!materials->is_object()) throw SimsError("sims.settings.101", path + "/materials", "expected a JSON object");
     for (auto it = materials->begin(); it != materials->end(); ++it) {
       if (it.key() == "note") continue;
-      detail::read_fields<MaterialProps>(it.value(), path + "/materials/" + it.key(), kMaterialFields, m.materials[it.key()]);
+      detail::read_fields<MaterialProps>(it.value(), path + "/materials/" + it.key(), kMaterialFields,
+                                         m.materials[it.key()]);
     }
   }
   if (contacts) {
@@ -63,7 +66,8 @@ MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohma
       if (it.key() == "note") continue;
       const auto dash = it.key().find('-');
       if (dash == std::string::npos)
-        throw SimsError("sims.settings.171", path + "/contacts/" + it.key(), "a contact is named 'a-b' after two materials, e.g. 'grain-steel'");
+        throw SimsError("sims.settings.171", path + "/contacts/" + it.key(),
+                        "a contact is named 'a-b' after two materials, e.g. 'grain-steel'");
       const std::string key = pair_key(it.key().substr(0, dash), it.key().substr(dash + 1));
       detail::read_fields<ContactProps>(it.value(), path + "/contacts/" + it.key(), kContactFields, m.contacts[key]);
     }
@@ -72,7 +76,8 @@ MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohma
 }
 
 MaterialSet MaterialSet::article() {
-  static const MaterialSet m = material_set_from_json(&article_data().at("materials"), &article_data().at("contacts"), "", MaterialSet{});
+  static const MaterialSet m =
+      material_set_from_json(&article_data().at("materials"), &article_data().at("contacts"), "", MaterialSet{});
   return m;
 }
 

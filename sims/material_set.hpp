@@ -36,8 +36,8 @@ struct MaterialSet {
 };
 
 // Reads {"materials": {...}, "contacts": {...}} parts over `base`.
-MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohmann::json* contacts, const std::string& path,
-                                   MaterialSet base = MaterialSet::article());
+MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohmann::json* contacts,
+                                   const std::string& path, MaterialSet base = MaterialSet::article());
 nlohmann::json materials_to_json(const MaterialSet& m);
 nlohmann::json contacts_to_json(const MaterialSet& m);
 

@@ -37,10 +37,12 @@ class SphereGrid {
 
  private:
   std::array<long, 3> key(const Eigen::Vector3d& x) const {
-    return {static_cast<long>(std::floor(x.x() / cell_)), static_cast<long>(std::floor(x.y() / cell_)), static_cast<long>(std::floor(x.z() / cell_))};
+    return {static_cast<long>(std::floor(x.x() / cell_)), static_cast<long>(std::floor(x.y() / cell_)),
+            static_cast<long>(std::floor(x.z() / cell_))};
   }
   static std::uint64_t hash(long i, long j, long k) {
-    return (static_cast<std::uint64_t>(i) * 73856093u) ^ (static_cast<std::uint64_t>(j) * 19349663u) ^ (static_cast<std::uint64_t>(k) * 83492791u);
+    return (static_cast<std::uint64_t>(i) * 73856093u) ^ (static_cast<std::uint64_t>(j) * 19349663u) ^
+           (static_cast<std::uint64_t>(k) * 83492791u);
   }
   double cell_;
   std::unordered_map<std::uint64_t, std::vector<int>> cells_;  // hash collisions only add candidates
@@ -58,7 +60,8 @@ double largest_radius(const std::vector<ParticleShape>& shapes) {
 // Kinds in a seeded random order: counts[k] copies of k, shuffled.
 std::vector<int> kind_order(const std::vector<int>& counts, std::mt19937_64& rng) {
   std::vector<int> order;
-  for (std::size_t k = 0; k < counts.size(); ++k) order.insert(order.end(), std::max(0, counts[k]), static_cast<int>(k));
+  for (std::size_t k = 0; k < counts.size(); ++k)
+    order.insert(order.end(), std::max(0, counts[k]), static_cast<int>(k));
   std::shuffle(order.begin(), order.end(), rng);
   return order;
 }
@@ -85,19 +88,24 @@ bool FillRegion::contains(const Eigen::Vector3d& x, double r) const {
 
 double FillRegion::volume_m3() const {
   const double h = hi.z() - lo.z();
-  return cylinder_radius_m > 0 ? M_PI * cylinder_radius_m * cylinder_radius_m * h : (hi.x() - lo.x()) * (hi.y() - lo.y()) * h;
+  return cylinder_radius_m > 0 ? M_PI * cylinder_radius_m * cylinder_radius_m * h
+                               : (hi.x() - lo.x()) * (hi.y() - lo.y()) * h;
 }
 
-std::vector<Placement> factory_fill(const std::vector<ParticleShape>& shapes, const std::vector<int>& counts, FillRegion region,
-                                    const FactoryOptions& o, FillRegion* used) {
+std::vector<Placement> factory_fill(const std::vector<ParticleShape>& shapes, const std::vector<int>& counts,
+                                    FillRegion region, const FactoryOptions& o, FillRegion* used) {
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> u(0, 1);
   const double rmax = largest_radius(shapes);
   SphereGrid grid(std::max(2 * rmax, 1e-9));
   // Candidate centres are drawn where the reference point can be: the region
   // shrunk by nothing (containment is checked sphere by sphere).
-  const Eigen::Vector3d lo = region.cylinder_radius_m > 0 ? Eigen::Vector3d(-region.cylinder_radius_m, -region.cylinder_radius_m, region.lo.z()) : region.lo;
-  Eigen::Vector3d hi = region.cylinder_radius_m > 0 ? Eigen::Vector3d(region.cylinder_radius_m, region.cylinder_radius_m, region.hi.z()) : region.hi;
+  const Eigen::Vector3d lo = region.cylinder_radius_m > 0
+                                 ? Eigen::Vector3d(-region.cylinder_radius_m, -region.cylinder_radius_m, region.lo.z())
+                                 : region.lo;
+  Eigen::Vector3d hi = region.cylinder_radius_m > 0
+                           ? Eigen::Vector3d(region.cylinder_radius_m, region.cylinder_radius_m, region.hi.z())
+                           : region.hi;
   int grown = 0;
   std::vector<Placement> out;
   const std::vector<int> order = kind_order(counts, rng);
@@ -133,23 +141,26 @@ std::vector<Placement> factory_fill(const std::vector<ParticleShape>& shapes, co
       placed = try_place(k, std::max(lo.z(), hi.z() - 2 * o.grow_m));
     }
     if (!placed)
-      throw SimsError("sims.run.392", o.path,
-                      "the factory could not place particle " + std::to_string(out.size() + 1) + " of " + std::to_string(order.size()) + " after " +
-                          std::to_string(o.attempts_per_particle) + " attempts: the factory region is too small or too full; use fewer particles or a larger region");
+      throw SimsError(
+          "sims.run.392", o.path,
+          "the factory could not place particle " + std::to_string(out.size() + 1) + " of " +
+              std::to_string(order.size()) + " after " + std::to_string(o.attempts_per_particle) +
+              " attempts: the factory region is too small or too full; use fewer particles or a larger region");
   }
   if (used) *used = region;
   return out;
 }
 
-std::vector<Placement> packed_fill(const std::vector<ParticleShape>& shapes, const std::vector<int>& counts, const FillRegion& region,
-                                   std::uint64_t seed, bool random_orient, const std::string& path, double spacing) {
+std::vector<Placement> packed_fill(const std::vector<ParticleShape>& shapes, const std::vector<int>& counts,
+                                   const FillRegion& region, std::uint64_t seed, bool random_orient,
+                                   const std::string& path, double spacing) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
   struct Cell {
     Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-    Eigen::Vector3d size = Eigen::Vector3d::Zero();  // cell edge lengths
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();    // cell edge lengths
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // reference point from the cell centre
-    std::vector<Eigen::Vector2d> sites;               // cell centres in the footprint
+    std::vector<Eigen::Vector2d> sites;                // cell centres in the footprint
   };
   std::vector<Cell> cells(shapes.size());
   for (std::size_t k = 0; k < shapes.size(); ++k) {
@@ -161,28 +172,37 @@ std::vector<Placement> packed_fill(const std::vector<ParticleShape>& shapes, con
       // Long axis of the body-frame extent along world y (elongated particles lie flat).
       Eigen::Vector3d blo = Eigen::Vector3d::Constant(1e300), bhi = -blo;
       for (std::size_t i = 0; i < s.centres.size(); ++i)
-        blo = blo.cwiseMin(s.centres[i] - Eigen::Vector3d::Constant(s.radii_m[i])), bhi = bhi.cwiseMax(s.centres[i] + Eigen::Vector3d::Constant(s.radii_m[i]));
+        blo = blo.cwiseMin(s.centres[i] - Eigen::Vector3d::Constant(s.radii_m[i])),
+        bhi = bhi.cwiseMax(s.centres[i] + Eigen::Vector3d::Constant(s.radii_m[i]));
       Eigen::Index a = 0;
       (bhi - blo).maxCoeff(&a);
       c.q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::Unit(a), Eigen::Vector3d::UnitY());
       Eigen::Vector3d wlo = Eigen::Vector3d::Constant(1e300), whi = -wlo;
       for (std::size_t i = 0; i < s.centres.size(); ++i) {
         const Eigen::Vector3d x = c.q * s.centres[i];
-        wlo = wlo.cwiseMin(x - Eigen::Vector3d::Constant(s.radii_m[i])), whi = whi.cwiseMax(x + Eigen::Vector3d::Constant(s.radii_m[i]));
+        wlo = wlo.cwiseMin(x - Eigen::Vector3d::Constant(s.radii_m[i])),
+        whi = whi.cwiseMax(x + Eigen::Vector3d::Constant(s.radii_m[i]));
       }
       c.size = (whi - wlo) * spacing;
       c.offset = -0.5 * (whi + wlo);
     }
-    const Eigen::Vector3d lo = region.cylinder_radius_m > 0 ? Eigen::Vector3d(-region.cylinder_radius_m, -region.cylinder_radius_m, 0) : region.lo;
-    const Eigen::Vector3d hi = region.cylinder_radius_m > 0 ? Eigen::Vector3d(region.cylinder_radius_m, region.cylinder_radius_m, 0) : region.hi;
+    const Eigen::Vector3d lo = region.cylinder_radius_m > 0
+                                   ? Eigen::Vector3d(-region.cylinder_radius_m, -region.cylinder_radius_m, 0)
+                                   : region.lo;
+    const Eigen::Vector3d hi = region.cylinder_radius_m > 0
+                                   ? Eigen::Vector3d(region.cylinder_radius_m, region.cylinder_radius_m, 0)
+                                   : region.hi;
     for (double x = lo.x() + 0.5 * c.size.x(); x + 0.5 * c.size.x() <= hi.x() * (1 + 1e-12) + 1e-15; x += c.size.x())
       for (double y = lo.y() + 0.5 * c.size.y(); y + 0.5 * c.size.y() <= hi.y() * (1 + 1e-12) + 1e-15; y += c.size.y())
         if (region.cylinder_radius_m <= 0 ||
-            (random_orient ? std::hypot(x, y) + s.bounding_radius_m() : std::hypot(std::abs(x) + 0.5 * c.size.x(), std::abs(y) + 0.5 * c.size.y())) <=
+            (random_orient ? std::hypot(x, y) + s.bounding_radius_m()
+                           : std::hypot(std::abs(x) + 0.5 * c.size.x(), std::abs(y) + 0.5 * c.size.y())) <=
                 region.cylinder_radius_m)
           c.sites.emplace_back(x, y);
     if (c.sites.empty() && counts[k] > 0)
-      throw SimsError("sims.run.393", path, "not one particle of kind " + std::to_string(k) + " fits the container's floor; make the container larger than a particle");
+      throw SimsError("sims.run.393", path,
+                      "not one particle of kind " + std::to_string(k) +
+                          " fits the container's floor; make the container larger than a particle");
   }
   std::vector<Placement> out;
   std::vector<int> left(counts.begin(), counts.end());
@@ -198,9 +218,11 @@ std::vector<Placement> packed_fill(const std::vector<ParticleShape>& shapes, con
       if (left[static_cast<std::size_t>(k)] == 0) break;
       Placement p;
       p.shape = k;
-      p.orientation = random_orient ? Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()) : c.q;
+      p.orientation =
+          random_orient ? Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()) : c.q;
       // Shift within the spare room of the cell (80 % of it, so neighbours never touch).
-      const Eigen::Vector3d jitter = 0.4 * (spacing - 1) / spacing * c.size.cwiseProduct(Eigen::Vector3d(u(rng), u(rng), 0));
+      const Eigen::Vector3d jitter =
+          0.4 * (spacing - 1) / spacing * c.size.cwiseProduct(Eigen::Vector3d(u(rng), u(rng), 0));
       p.position = Eigen::Vector3d(s.x(), s.y(), z + 0.5 * c.size.z()) + c.offset + jitter;
       out.push_back(p);
       --left[static_cast<std::size_t>(k)];
@@ -211,7 +233,8 @@ std::vector<Placement> packed_fill(const std::vector<ParticleShape>& shapes, con
   return out;
 }
 
-bool placements_overlap(const std::vector<ParticleShape>& shapes, const std::vector<Placement>& placements, double tol) {
+bool placements_overlap(const std::vector<ParticleShape>& shapes, const std::vector<Placement>& placements,
+                        double tol) {
   std::vector<Eigen::Vector3d> x;
   std::vector<double> r;
   std::vector<int> owner;

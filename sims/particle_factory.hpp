@@ -47,18 +47,18 @@ struct Placement {
 };
 
 struct FactoryOptions {
-  std::uint64_t seed = 1;              // the fill is a pure function of the seed
-  int attempts_per_particle = 2000;    // candidates drawn before giving up on one particle (or growing the region)
-  double grow_m = 0;                   // > 0: a column that grows upwards by this much, up to 200 times, when a particle does not fit
-  std::string path = "/stack/fill";    // JSON path named in errors
+  std::uint64_t seed = 1;            // the fill is a pure function of the seed
+  int attempts_per_particle = 2000;  // candidates drawn before giving up on one particle (or growing the region)
+  double grow_m = 0;  // > 0: a column that grows upwards by this much, up to 200 times, when a particle does not fit
+  std::string path = "/stack/fill";  // JSON path named in errors
 };
 
 // counts[k] particles of shapes[k], inserted in a seeded random order of
 // kinds. Throws SimsError sims.run.392 (naming options.path) when a particle
 // cannot be placed: the region is too small or too full. `used` (if given)
 // receives the region as finally used (grown if grow_m > 0).
-std::vector<Placement> factory_fill(const std::vector<ParticleShape>& shapes, const std::vector<int>& counts, FillRegion region,
-                                    const FactoryOptions& options, FillRegion* used = nullptr);
+std::vector<Placement> factory_fill(const std::vector<ParticleShape>& shapes, const std::vector<int>& counts,
+                                    FillRegion region, const FactoryOptions& options, FillRegion* used = nullptr);
 
 // Lattice fill of the region's footprint, layer over layer from region.lo.z
 // upwards (region.hi.z is ignored: the stack grows as high as it needs).
@@ -67,10 +67,12 @@ std::vector<Placement> factory_fill(const std::vector<ParticleShape>& shapes, co
 // `jitter` (fraction of the spare room) shifts each particle at random.
 // random_orientation = true: cubic cells of the bounding diameter, random
 // orientation. Throws sims.run.393 when not one particle fits the footprint.
-std::vector<Placement> packed_fill(const std::vector<ParticleShape>& shapes, const std::vector<int>& counts, const FillRegion& region,
-                                   std::uint64_t seed, bool random_orientation, const std::string& path, double spacing = 1.1);
+std::vector<Placement> packed_fill(const std::vector<ParticleShape>& shapes, const std::vector<int>& counts,
+                                   const FillRegion& region, std::uint64_t seed, bool random_orientation,
+                                   const std::string& path, double spacing = 1.1);
 
 // True when no two spheres of different placements overlap (by more than tolerance_m).
-bool placements_overlap(const std::vector<ParticleShape>& shapes, const std::vector<Placement>& placements, double tolerance_m = 0);
+bool placements_overlap(const std::vector<ParticleShape>& shapes, const std::vector<Placement>& placements,
+                        double tolerance_m = 0);
 
 }  // namespace ricecal::sims

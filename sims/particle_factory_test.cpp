@@ -10,7 +10,8 @@ namespace {
 // A sphere of 2 mm and a 3-sphere rod (1 mm spheres, 1 mm apart).
 std::vector<ParticleShape> shapes() {
   ParticleShape ball{{Eigen::Vector3d::Zero()}, {1e-3}};
-  ParticleShape rod{{Eigen::Vector3d(-1e-3, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d(1e-3, 0, 0)}, {0.5e-3, 0.5e-3, 0.5e-3}};
+  ParticleShape rod{{Eigen::Vector3d(-1e-3, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d(1e-3, 0, 0)},
+                    {0.5e-3, 0.5e-3, 0.5e-3}};
   return {ball, rod};
 }
 FillRegion box() {
@@ -22,7 +23,8 @@ FillRegion box() {
 bool inside(const std::vector<ParticleShape>& s, const std::vector<Placement>& p, const FillRegion& r) {
   for (const auto& q : p)
     for (std::size_t i = 0; i < s[q.shape].centres.size(); ++i)
-      if (!r.contains(q.position + q.orientation * s[q.shape].centres[i], s[q.shape].radii_m[i] * (1 - 1e-9))) return false;
+      if (!r.contains(q.position + q.orientation * s[q.shape].centres[i], s[q.shape].radii_m[i] * (1 - 1e-9)))
+        return false;
   return true;
 }
 }  // namespace
@@ -39,7 +41,8 @@ TEST_CASE("The particle factory places the requested particles inside the region
   CHECK_FALSE(placements_overlap(s, p));
   CHECK(inside(s, p, box()));
   // The overlap check itself can fail: two balls 1 mm apart overlap.
-  CHECK(placements_overlap(s, {{0, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()}, {0, Eigen::Vector3d(1e-3, 0, 0), Eigen::Quaterniond::Identity()}}));
+  CHECK(placements_overlap(s, {{0, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()},
+                               {0, Eigen::Vector3d(1e-3, 0, 0), Eigen::Quaterniond::Identity()}}));
   FillRegion tube;  // and the cylinder region
   tube.cylinder_radius_m = 0.006;
   tube.lo.z() = 0;
@@ -56,7 +59,9 @@ TEST_CASE("The particle factory is a pure function of its seed", "[sims]") {
   const auto p = factory_fill(s, {30, 30}, box(), a), q = factory_fill(s, {30, 30}, box(), b);
   REQUIRE(p.size() == q.size());
   bool same = true;
-  for (std::size_t i = 0; i < p.size(); ++i) same = same && p[i].shape == q[i].shape && p[i].position == q[i].position && p[i].orientation.coeffs() == q[i].orientation.coeffs();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    same = same && p[i].shape == q[i].shape && p[i].position == q[i].position &&
+           p[i].orientation.coeffs() == q[i].orientation.coeffs();
   CHECK(same);
   b.seed = 12;
   const auto r = factory_fill(s, {30, 30}, box(), b);

@@ -10,7 +10,8 @@ constexpr double kPi = 3.14159265358979323846;
 double rad(double deg) { return deg * kPi / 180.0; }
 
 // Appends one rigid body made of the given spheres; returns its index.
-int add_body(PlantGeometry& g, Part part, int index_in_part, int branch, const std::vector<Vec3>& centres, double radius) {
+int add_body(PlantGeometry& g, Part part, int index_in_part, int branch, const std::vector<Vec3>& centres,
+             double radius) {
   GeometryBody b;
   b.part = part;
   b.first_sphere = static_cast<int>(g.spheres.size());
@@ -24,7 +25,8 @@ int add_body(PlantGeometry& g, Part part, int index_in_part, int branch, const s
 }
 
 // Appends a body of a shared shape placed at origin with rotation.
-int add_shaped_body(PlantGeometry& g, Part part, int index_in_part, int branch, int shape, const Vec3& origin, const Eigen::Matrix3d& rotation) {
+int add_shaped_body(PlantGeometry& g, Part part, int index_in_part, int branch, int shape, const Vec3& origin,
+                    const Eigen::Matrix3d& rotation) {
   const GeometryShape& sh = g.shapes[shape];
   GeometryBody b;
   b.part = part;
@@ -36,7 +38,8 @@ int add_shaped_body(PlantGeometry& g, Part part, int index_in_part, int branch, 
   b.origin = origin;
   b.rotation = rotation;
   const int id = static_cast<int>(g.bodies.size());
-  for (std::size_t i = 0; i < sh.centres.size(); ++i) g.spheres.push_back({origin + rotation * sh.centres[i], sh.radii_m[i], id});
+  for (std::size_t i = 0; i < sh.centres.size(); ++i)
+    g.spheres.push_back({origin + rotation * sh.centres[i], sh.radii_m[i], id});
   g.bodies.push_back(b);
   return id;
 }
@@ -87,8 +90,8 @@ struct StalkPart {
 // One primary branch with its grain stalks and grains. `base` is the centre
 // of its first sphere, `dir` its direction, `side` the in-plane perpendicular
 // on which grain stalks alternate (`both_sides`) or sit (outer side only).
-void add_branch(PlantGeometry& g, const PlantOptions& p, int grain_shape, int branch_id, int rachis_sphere, const Vec3& base, const Vec3& dir, const Vec3& side,
-                bool both_sides, int grains, int first, int step) {
+void add_branch(PlantGeometry& g, const PlantOptions& p, int grain_shape, int branch_id, int rachis_sphere,
+                const Vec3& base, const Vec3& dir, const Vec3& side, bool both_sides, int grains, int first, int step) {
   const double dp = p.primary_branch.sphere_diameter_m, rp = 0.5 * dp;
   std::vector<int> spheres;
   for (int k = 0; k < p.primary_branch.spheres; ++k) {
@@ -121,7 +124,8 @@ void add_branch(PlantGeometry& g, const PlantOptions& p, int grain_shape, int br
     rot.col(0) = xg;
     rot.col(1) = u.cross(xg);
     rot.col(2) = u;
-    const int id = add_shaped_body(g, Part::grain, g.body_count(Part::grain), branch_id, grain_shape, first_centre, rot);
+    const int id =
+        add_shaped_body(g, Part::grain, g.body_count(Part::grain), branch_id, grain_shape, first_centre, rot);
     const GeometryBody& body = g.bodies[id];
     add_bond(g, gs, body.first_sphere, BondClass::grain_stalk);
   }
@@ -129,7 +133,8 @@ void add_branch(PlantGeometry& g, const PlantOptions& p, int grain_shape, int br
 }  // namespace
 
 const char* name(Part p) {
-  static const char* const names[] = {"tertiary_stalk", "secondary_stalk", "primary_stalk", "rachis", "primary_branch", "grain_stalk", "grain"};
+  static const char* const names[] = {"tertiary_stalk", "secondary_stalk", "primary_stalk", "rachis",
+                                      "primary_branch", "grain_stalk",     "grain"};
   return names[static_cast<int>(p)];
 }
 
@@ -144,7 +149,8 @@ const char* material_of(Part p) {
 }
 
 int PlantGeometry::body_count(Part p) const {
-  return static_cast<int>(std::count_if(bodies.begin(), bodies.end(), [p](const GeometryBody& b) { return b.part == p; }));
+  return static_cast<int>(
+      std::count_if(bodies.begin(), bodies.end(), [p](const GeometryBody& b) { return b.part == p; }));
 }
 int PlantGeometry::sphere_count(Part p) const {
   int n = 0;
@@ -153,7 +159,8 @@ int PlantGeometry::sphere_count(Part p) const {
   return n;
 }
 int PlantGeometry::bond_count(BondClass c) const {
-  return static_cast<int>(std::count_if(bonds.begin(), bonds.end(), [c](const GeometryBond& b) { return b.bond_class == c; }));
+  return static_cast<int>(
+      std::count_if(bonds.begin(), bonds.end(), [c](const GeometryBond& b) { return b.bond_class == c; }));
 }
 std::vector<int> PlantGeometry::bodies_of(Part p) const {
   std::vector<int> out;
@@ -163,7 +170,8 @@ std::vector<int> PlantGeometry::bodies_of(Part p) const {
 }
 
 void PlantGeometry::append(const PlantGeometry& o, const Eigen::Vector3d& offset) {
-  const int s0 = static_cast<int>(spheres.size()), b0 = static_cast<int>(bodies.size()), sh0 = static_cast<int>(shapes.size());
+  const int s0 = static_cast<int>(spheres.size()), b0 = static_cast<int>(bodies.size()),
+            sh0 = static_cast<int>(shapes.size());
   shapes.insert(shapes.end(), o.shapes.begin(), o.shapes.end());
   int branch0 = 0;
   for (const auto& b : bodies) branch0 = std::max(branch0, b.branch + 1);
@@ -186,14 +194,16 @@ void PlantGeometry::append(const PlantGeometry& o, const Eigen::Vector3d& offset
   }
 }
 
-PlantGeometry build_stalk_segment(const StalkOptions& s, int rings, BondClass c, Part part, const Eigen::Vector3d& origin, const Eigen::Vector3d& axis0,
+PlantGeometry build_stalk_segment(const StalkOptions& s, int rings, BondClass c, Part part,
+                                  const Eigen::Vector3d& origin, const Eigen::Vector3d& axis0,
                                   const Eigen::Vector3d& reference, double phase) {
   PlantGeometry g;
   const Vec3 axis = axis0.normalized();
   const Vec3 e1 = (reference - reference.dot(axis) * axis).normalized();
   const Vec3 e2 = axis.cross(e1);
   GeometryShape ring;
-  ring.centres = ring_centres(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.5 * s.ring_circle_diameter_m, s.spheres_per_ring, phase);
+  ring.centres = ring_centres(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.5 * s.ring_circle_diameter_m,
+                              s.spheres_per_ring, phase);
   ring.radii_m.assign(ring.centres.size(), 0.5 * s.sphere_diameter_m);
   g.shapes.push_back(ring);
   Eigen::Matrix3d rot;
@@ -204,23 +214,27 @@ PlantGeometry build_stalk_segment(const StalkOptions& s, int rings, BondClass c,
   for (int k = 0; k < rings; ++k) {
     const int b = add_shaped_body(g, part, k, -1, 0, origin + k * s.pitch_m() * axis, rot);
     if (previous >= 0)
-      for (int j = 0; j < s.spheres_per_ring; ++j) add_bond(g, g.bodies[previous].first_sphere + j, g.bodies[b].first_sphere + j, c);
+      for (int j = 0; j < s.spheres_per_ring; ++j)
+        add_bond(g, g.bodies[previous].first_sphere + j, g.bodies[b].first_sphere + j, c);
     previous = b;
   }
   return g;
 }
 
-PlantGeometry build_coarse_stalk_segment(const StalkOptions& s, int rings, int m, BondClass c, Part part, const Eigen::Vector3d& origin,
-                                         const Eigen::Vector3d& axis0, const Eigen::Vector3d& reference, double phase) {
+PlantGeometry build_coarse_stalk_segment(const StalkOptions& s, int rings, int m, BondClass c, Part part,
+                                         const Eigen::Vector3d& origin, const Eigen::Vector3d& axis0,
+                                         const Eigen::Vector3d& reference, double phase) {
   if (m < 1 || rings % m != 0)
-    throw SimsError("sims.settings.123", "rings_per_body", std::to_string(rings) + " rings do not split into bodies of " + std::to_string(m) +
-                                                               "; use a divisor of the ring count");
+    throw SimsError("sims.settings.123", "rings_per_body",
+                    std::to_string(rings) + " rings do not split into bodies of " + std::to_string(m) +
+                        "; use a divisor of the ring count");
   PlantGeometry g;
   const Vec3 axis = axis0.normalized();
   const Vec3 e1 = (reference - reference.dot(axis) * axis).normalized();
   const Vec3 e2 = axis.cross(e1);
   GeometryShape seg;
-  const std::vector<Vec3> ring = ring_centres(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.5 * s.ring_circle_diameter_m, s.spheres_per_ring, phase);
+  const std::vector<Vec3> ring = ring_centres(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(),
+                                              0.5 * s.ring_circle_diameter_m, s.spheres_per_ring, phase);
   for (int k = 0; k < m; ++k)
     for (const auto& x : ring) seg.centres.push_back(x + Vec3(0, 0, k * s.pitch_m()));
   seg.radii_m.assign(seg.centres.size(), 0.5 * s.sphere_diameter_m);
@@ -234,7 +248,8 @@ PlantGeometry build_coarse_stalk_segment(const StalkOptions& s, int rings, int m
   for (int b = 0; b < rings / m; ++b) {
     const int id = add_shaped_body(g, part, b, -1, 0, origin + (b * m) * s.pitch_m() * axis, rot);
     if (previous >= 0)
-      for (int j = 0; j < n; ++j) add_bond(g, g.bodies[previous].first_sphere + (m - 1) * n + j, g.bodies[id].first_sphere + j, c);
+      for (int j = 0; j < n; ++j)
+        add_bond(g, g.bodies[previous].first_sphere + (m - 1) * n + j, g.bodies[id].first_sphere + j, c);
     previous = id;
   }
   return g;
@@ -247,7 +262,8 @@ BondParameters coarse_bond(const BondParameters& fine, int m) {
   return b;
 }
 
-PlantGeometry build_chain(int count, double d, BondClass c, Part part, const Eigen::Vector3d& origin, const Eigen::Vector3d& axis0) {
+PlantGeometry build_chain(int count, double d, BondClass c, Part part, const Eigen::Vector3d& origin,
+                          const Eigen::Vector3d& axis0) {
   PlantGeometry g;
   const Vec3 axis = axis0.normalized();
   for (int k = 0; k < count; ++k) {
@@ -265,10 +281,11 @@ PlantGeometry build_plant(const PlantOptions& p) {
   // --- stalks, bottom to top (Eqs A1-A4) ------------------------------------
   const StalkPart stalks[] = {
       {&p.tertiary_stalk, Part::tertiary_stalk, BondClass::tertiary_stalks, BondClass::tertiary_stalks},
-      {&p.secondary_stalk, Part::secondary_stalk, BondClass::secondary_stalks, BondClass::secondary_stalks_tertiary_stalks},
+      {&p.secondary_stalk, Part::secondary_stalk, BondClass::secondary_stalks,
+       BondClass::secondary_stalks_tertiary_stalks},
       {&p.primary_stalk, Part::primary_stalk, BondClass::primary_stalks, BondClass::primary_stalks_secondary_stalks}};
-  double z = 0;                      // centre of the next part's first ring
-  int last_ring = -1;                // body of the ring below
+  double z = 0;        // centre of the next part's first ring
+  int last_ring = -1;  // body of the ring below
   const StalkOptions* below = nullptr;
   for (const auto& sp : stalks) {
     const StalkOptions& s = *sp.o;
@@ -276,8 +293,8 @@ PlantGeometry build_plant(const PlantOptions& p) {
       // Appendix A: the next stalk starts one pitch of the lower stalk above its
       // last ring; at least tangent.
       const double z_last = z - below->pitch_m();
-      z = std::max(z, z_last + tangent_offset(0.5 * below->ring_circle_diameter_m, 0.5 * below->sphere_diameter_m, 0.5 * s.ring_circle_diameter_m,
-                                              0.5 * s.sphere_diameter_m));
+      z = std::max(z, z_last + tangent_offset(0.5 * below->ring_circle_diameter_m, 0.5 * below->sphere_diameter_m,
+                                              0.5 * s.ring_circle_diameter_m, 0.5 * s.sphere_diameter_m));
     }
     PlantGeometry seg = build_stalk_segment(s, s.rings, sp.inner, sp.part, Vec3(0, 0, z), ez, ex);
     const int first_body = static_cast<int>(g.bodies.size());
@@ -292,7 +309,8 @@ PlantGeometry build_plant(const PlantOptions& p) {
   const double dr = p.rachis.sphere_diameter_m, rr = 0.5 * dr;
   {
     const double z_last = z - below->pitch_m();
-    z = std::max(z, z_last + tangent_offset(0.5 * below->ring_circle_diameter_m, 0.5 * below->sphere_diameter_m, 0.0, rr));
+    z = std::max(z,
+                 z_last + tangent_offset(0.5 * below->ring_circle_diameter_m, 0.5 * below->sphere_diameter_m, 0.0, rr));
   }
   std::vector<int> rachis;
   for (int k = 0; k < p.rachis.spheres; ++k) {
@@ -302,7 +320,8 @@ PlantGeometry build_plant(const PlantOptions& p) {
   }
   {
     const GeometryBody& top = g.bodies[last_ring];
-    for (int j = top.first_sphere; j < top.first_sphere + top.sphere_count; ++j) add_bond(g, j, rachis[0], BondClass::rachis_primary_stalk);
+    for (int j = top.first_sphere; j < top.first_sphere + top.sphere_count; ++j)
+      add_bond(g, j, rachis[0], BondClass::rachis_primary_stalk);
   }
 
   // --- side primary branches (Eqs A6-A9): pairs at +-alpha, pairs staggered --
@@ -327,8 +346,8 @@ PlantGeometry build_plant(const PlantOptions& p) {
       const Vec3 dir = std::cos(alpha) * ez + std::sin(alpha) * e;
       const Vec3 perp = -std::sin(alpha) * ez + std::cos(alpha) * e;
       const Vec3 base = g.spheres[rachis[m]].centre + (rr + rp) * e;
-      add_branch(g, p, grain_shape, branch_id++, rachis[m], base, dir, perp, true, p.grain.per_side_branch, p.grain.side_first_branch_sphere,
-                 p.grain.side_step_branch_spheres);
+      add_branch(g, p, grain_shape, branch_id++, rachis[m], base, dir, perp, true, p.grain.per_side_branch,
+                 p.grain.side_first_branch_sphere, p.grain.side_step_branch_spheres);
     }
   }
   // --- top primary branches (Eq A18): beside the top rachis sphere, along z ---
@@ -336,8 +355,8 @@ PlantGeometry build_plant(const PlantOptions& p) {
     const double phi = rad((br.side_branches / 2) * br.stagger_deg) + t * kPi;
     const Vec3 e = std::cos(phi) * ex + std::sin(phi) * ey;
     const Vec3 base = g.spheres[rachis.back()].centre + (rr + rp) * e;
-    add_branch(g, p, grain_shape, branch_id++, rachis.back(), base, ez, e, false, p.grain.per_top_branch, p.grain.top_first_branch_sphere,
-               p.grain.top_step_branch_spheres);
+    add_branch(g, p, grain_shape, branch_id++, rachis.back(), base, ez, e, false, p.grain.per_top_branch,
+               p.grain.top_first_branch_sphere, p.grain.top_step_branch_spheres);
   }
   return g;
 }

@@ -48,8 +48,8 @@ struct GeometryShape {
 
 // A rigid body: a ring of a stalk, a grain clump, or a single sphere.
 struct GeometryBody {
-  int shape = -1;                                        // index into PlantGeometry::shapes; -1 = a single sphere
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();      // design-frame origin in the world
+  int shape = -1;                                          // index into PlantGeometry::shapes; -1 = a single sphere
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();        // design-frame origin in the world
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // design frame to world: x = origin + rotation * design
   Part part = Part::rachis;
   int first_sphere = 0;  // spheres first_sphere .. first_sphere + sphere_count - 1
@@ -97,15 +97,17 @@ PlantGeometry build_stalk_segment(const StalkOptions& stalk, int rings, BondClas
 // ring-resolved stalk's (m bond layers in series become one of m times the
 // compliance); strengths are unchanged (the layer carries the same forces).
 // Time step grows ~m-fold and the bond count falls m-fold.
-PlantGeometry build_coarse_stalk_segment(const StalkOptions& stalk, int rings, int rings_per_body, BondClass bond_class, Part part,
-                                         const Eigen::Vector3d& origin = Eigen::Vector3d::Zero(),
+PlantGeometry build_coarse_stalk_segment(const StalkOptions& stalk, int rings, int rings_per_body, BondClass bond_class,
+                                         Part part, const Eigen::Vector3d& origin = Eigen::Vector3d::Zero(),
                                          const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ(),
-                                         const Eigen::Vector3d& reference = Eigen::Vector3d::UnitX(), double phase_rad = 0.0);
+                                         const Eigen::Vector3d& reference = Eigen::Vector3d::UnitX(),
+                                         double phase_rad = 0.0);
 BondParameters coarse_bond(const BondParameters& fine, int rings_per_body);
 
 // A straight chain of `count` spheres of diameter `d` (rachis, branch,
 // grain stalk samples for the tensile and shear tests).
-PlantGeometry build_chain(int count, double d, BondClass bond_class, Part part, const Eigen::Vector3d& origin = Eigen::Vector3d::Zero(),
+PlantGeometry build_chain(int count, double d, BondClass bond_class, Part part,
+                          const Eigen::Vector3d& origin = Eigen::Vector3d::Zero(),
                           const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ());
 
 }  // namespace ricecal::sims

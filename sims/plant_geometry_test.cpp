@@ -23,7 +23,8 @@ std::vector<std::pair<int, int>> overlaps(const PlantGeometry& g, double tol) {
   for (const auto& s : g.spheres) rmax = std::max(rmax, s.radius_m);
   const double cell = 2 * rmax;
   auto key = [&](const Vector3d& x) {
-    return std::array<long, 3>{std::lround(std::floor(x.x() / cell)), std::lround(std::floor(x.y() / cell)), std::lround(std::floor(x.z() / cell))};
+    return std::array<long, 3>{std::lround(std::floor(x.x() / cell)), std::lround(std::floor(x.y() / cell)),
+                               std::lround(std::floor(x.z() / cell))};
   };
   std::map<std::array<long, 3>, std::vector<int>> grid;
   for (int i = 0; i < static_cast<int>(g.spheres.size()); ++i) grid[key(g.spheres[i].centre)].push_back(i);
@@ -80,7 +81,8 @@ TEST_CASE("Ring spheres have the article's sizes and circles: 0.6 mm on 3.4 mm, 
 // x 6 = 68 (Section 2.4.1, Eq A19 puts the 12 top grains on the two top
 // branches' outer sides). The builder follows the per-branch counts; set
 // grain.per_top_branch = 12 for 80.
-TEST_CASE("The spike has a 42-sphere rachis, 10 branches and 8 x 7 + 2 x 6 five-sphere grains on grain stalks", "[sims]") {
+TEST_CASE("The spike has a 42-sphere rachis, 10 branches and 8 x 7 + 2 x 6 five-sphere grains on grain stalks",
+          "[sims]") {
   const auto& g = plant();
   CHECK(g.body_count(Part::rachis) == 42);
   CHECK(g.spheres[g.bodies[g.bodies_of(Part::rachis).front()].first_sphere].radius_m == Approx(1.0e-3));
@@ -103,7 +105,8 @@ TEST_CASE("The spike has a 42-sphere rachis, 10 branches and 8 x 7 + 2 x 6 five-
   // Grain clump: 2 x 2.5, 2 x 3.5 and 1 x 4 mm spheres.
   const auto& grain = g.bodies[g.bodies_of(Part::grain).front()];
   std::multiset<long> diam_um;
-  for (int s = grain.first_sphere; s < grain.first_sphere + 5; ++s) diam_um.insert(std::lround(2e6 * g.spheres[s].radius_m));
+  for (int s = grain.first_sphere; s < grain.first_sphere + 5; ++s)
+    diam_um.insert(std::lround(2e6 * g.spheres[s].radius_m));
   CHECK(diam_um == std::multiset<long>{2500, 2500, 3500, 3500, 4000});
 }
 
@@ -142,7 +145,8 @@ TEST_CASE("Each bond class of Table A7 joins the parts it names", "[sims]") {
 
 TEST_CASE("No two spheres of different bodies overlap in the article's plant", "[sims]") {
   const auto bad = overlaps(plant(), 1e-9);
-  INFO(bad.size() << " overlaps; first " << (bad.empty() ? -1 : bad[0].first) << "-" << (bad.empty() ? -1 : bad[0].second));
+  INFO(bad.size() << " overlaps; first " << (bad.empty() ? -1 : bad[0].first) << "-"
+                  << (bad.empty() ? -1 : bad[0].second));
   CHECK(bad.empty());
 }
 
@@ -184,7 +188,8 @@ TEST_CASE("Side branches leave the rachis at alpha and grains their branch at be
 
 TEST_CASE("A stalk segment of 375 primary rings is 150 mm long with 374 x 13 bonds", "[sims]") {
   const auto& s = PlantOptions::article().primary_stalk;
-  const PlantGeometry g = build_stalk_segment(s, 375, BondClass::primary_stalks, Part::primary_stalk, Vector3d::Zero(), Vector3d::UnitX(), Vector3d::UnitZ());
+  const PlantGeometry g = build_stalk_segment(s, 375, BondClass::primary_stalks, Part::primary_stalk, Vector3d::Zero(),
+                                              Vector3d::UnitX(), Vector3d::UnitZ());
   CHECK(g.bodies.size() == 375);
   CHECK(g.bonds.size() == 374 * 13);
   CHECK(375 * s.pitch_m() == Approx(0.150));
@@ -219,8 +224,9 @@ TEST_CASE("Plant settings from JSON change only the keys given and refuse unknow
   CHECK(o.primary_branch.alpha_deg == 35);
   CHECK(o.grain.beta_deg == 40);
   CHECK(o.primary_stalk.rings == 607);
-  CHECK_THROWS_WITH(plant_options_from_json(nlohmann::json::parse(R"({"rachis": {"spheres": 42, "colour": 1}})"), "/plant"),
-                    Catch::Contains("/plant/rachis/colour") && Catch::Contains("unknown key"));
+  CHECK_THROWS_WITH(
+      plant_options_from_json(nlohmann::json::parse(R"({"rachis": {"spheres": 42, "colour": 1}})"), "/plant"),
+      Catch::Contains("/plant/rachis/colour") && Catch::Contains("unknown key"));
   CHECK_THROWS_WITH(plant_options_from_json(nlohmann::json::parse(R"({"rachis": {"spheres": "many"}})"), "/plant"),
                     Catch::Contains("sims.settings.103") && Catch::Contains("/plant/rachis/spheres"));
   PlantOptions neg = PlantOptions::article();
@@ -254,12 +260,14 @@ TEST_CASE("A coarse stalk segment keeps the spheres and bonds only the ring pair
   const PlantGeometry fine = build_stalk_segment(s, 30, BondClass::primary_stalks, Part::primary_stalk);
   const PlantGeometry coarse = build_coarse_stalk_segment(s, 30, 5, BondClass::primary_stalks, Part::primary_stalk);
   REQUIRE(coarse.spheres.size() == fine.spheres.size());
-  for (std::size_t i = 0; i < fine.spheres.size(); ++i) CHECK((coarse.spheres[i].centre - fine.spheres[i].centre).norm() < 1e-15);
+  for (std::size_t i = 0; i < fine.spheres.size(); ++i)
+    CHECK((coarse.spheres[i].centre - fine.spheres[i].centre).norm() < 1e-15);
   CHECK(coarse.bodies.size() == 6);
   CHECK(coarse.bonds.size() == 5 * 13);
   BondParameters b;
   b.kn_N_m3 = 10, b.ks_N_m3 = 5, b.sigma_c_Pa = 3, b.radius_m = 1;
   CHECK(coarse_bond(b, 5).kn_N_m3 == 2);
   CHECK(coarse_bond(b, 5).sigma_c_Pa == 3);
-  CHECK_THROWS_WITH(build_coarse_stalk_segment(s, 30, 7, BondClass::primary_stalks, Part::primary_stalk), Catch::Contains("divisor"));
+  CHECK_THROWS_WITH(build_coarse_stalk_segment(s, 30, 7, BondClass::primary_stalks, Part::primary_stalk),
+                    Catch::Contains("divisor"));
 }

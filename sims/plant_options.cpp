@@ -61,22 +61,26 @@ std::vector<Problem> StalkOptions::validate(const std::string& path) const {
   if (!out.empty()) return out;
   if (ring_circle_diameter_m <= sphere_diameter_m)
     out.push_back({"sims.settings.120", path + "/ring_circle_diameter_m",
-                   num(ring_circle_diameter_m) + " m must exceed the sphere diameter " + num(sphere_diameter_m) + " m, or the stalk is not hollow"});
+                   num(ring_circle_diameter_m) + " m must exceed the sphere diameter " + num(sphere_diameter_m) +
+                       " m, or the stalk is not hollow"});
   // Eq A1: ring k sits at z = 2(k-1)R, so a stalk of n rings is n x 2R long.
   const double fitted = rings * pitch_m();
   if (std::abs(fitted - length_m) > 1e-3 * pitch_m()) {
     const long best = std::lround(length_m / pitch_m());
     out.push_back({"sims.settings.121", path + "/rings",
-                   std::to_string(rings) + " rings x pitch " + num(pitch_m()) + " m = " + num(fitted) + " m does not fit length_m " + num(length_m) +
-                       " m; set rings to " + std::to_string(best) + " and length_m to " + num(best * pitch_m()) + " (rings x sphere_diameter_m)"});
+                   std::to_string(rings) + " rings x pitch " + num(pitch_m()) + " m = " + num(fitted) +
+                       " m does not fit length_m " + num(length_m) + " m; set rings to " + std::to_string(best) +
+                       " and length_m to " + num(best * pitch_m()) + " (rings x sphere_diameter_m)"});
   }
   // The ring must be closed: neighbouring spheres on the circle touch or overlap.
   const double chord = ring_circle_diameter_m * std::sin(kPi / spheres_per_ring);
   if (chord > sphere_diameter_m * (1 + 1e-9))
-    out.push_back({"sims.settings.122", path + "/spheres_per_ring",
-                   std::to_string(spheres_per_ring) + " spheres leave gaps of " + num(chord - sphere_diameter_m) +
-                       " m on the ring circle; use at least " + std::to_string(static_cast<int>(std::ceil(kPi / std::asin(sphere_diameter_m / ring_circle_diameter_m)))) +
-                       " spheres"});
+    out.push_back(
+        {"sims.settings.122", path + "/spheres_per_ring",
+         std::to_string(spheres_per_ring) + " spheres leave gaps of " + num(chord - sphere_diameter_m) +
+             " m on the ring circle; use at least " +
+             std::to_string(static_cast<int>(std::ceil(kPi / std::asin(sphere_diameter_m / ring_circle_diameter_m)))) +
+             " spheres"});
   return out;
 }
 
@@ -91,9 +95,11 @@ std::vector<Problem> BranchOptions::validate(const std::string& path) const {
   std::vector<Problem> out;
   detail::require_count(out, path + "/side_branches", side_branches, 0, "side branch count");
   if (side_branches % 2 != 0)
-    out.push_back({"sims.settings.130", path + "/side_branches", std::to_string(side_branches) + " must be even (side branches come in opposite pairs)"});
+    out.push_back({"sims.settings.130", path + "/side_branches",
+                   std::to_string(side_branches) + " must be even (side branches come in opposite pairs)"});
   if (top_branches != 0 && top_branches != 2)
-    out.push_back({"sims.settings.131", path + "/top_branches", std::to_string(top_branches) + " must be 0 or 2 (one on each side of the rachis top)"});
+    out.push_back({"sims.settings.131", path + "/top_branches",
+                   std::to_string(top_branches) + " must be 0 or 2 (one on each side of the rachis top)"});
   detail::require_count(out, path + "/spheres", spheres, 2, "branch sphere count");
   detail::require_positive(out, path + "/sphere_diameter_m", sphere_diameter_m);
   detail::require_range(out, path + "/alpha_deg", alpha_deg, 0, 90, " deg");
@@ -111,14 +117,16 @@ std::vector<Problem> GrainStalkOptions::validate(const std::string& path) const 
 
 double GrainOptions::sphere_spacing_m() const {
   if (sphere_diameters_m.size() < 2) return 0;
-  return (length_m - 0.5 * sphere_diameters_m.front() - 0.5 * sphere_diameters_m.back()) / static_cast<double>(sphere_diameters_m.size() - 1);
+  return (length_m - 0.5 * sphere_diameters_m.front() - 0.5 * sphere_diameters_m.back()) /
+         static_cast<double>(sphere_diameters_m.size() - 1);
 }
 
 std::vector<Problem> GrainOptions::validate(const std::string& path) const {
   std::vector<Problem> out;
   detail::require_count(out, path + "/per_side_branch", per_side_branch, 0, "grain count");
   detail::require_count(out, path + "/per_top_branch", per_top_branch, 0, "grain count");
-  if (sphere_diameters_m.empty()) out.push_back({"sims.settings.140", path + "/sphere_diameters_m", "give at least one sphere diameter"});
+  if (sphere_diameters_m.empty())
+    out.push_back({"sims.settings.140", path + "/sphere_diameters_m", "give at least one sphere diameter"});
   for (std::size_t i = 0; i < sphere_diameters_m.size(); ++i)
     detail::require_positive(out, path + "/sphere_diameters_m/" + std::to_string(i), sphere_diameters_m[i]);
   detail::require_positive(out, path + "/length_m", length_m);
@@ -151,22 +159,26 @@ std::vector<Problem> PlantOptions::validate(const std::string& path) const {
     const int last = b.first_level_rachis_sphere + (b.side_branches / 2 - 1) * b.level_step_rachis_spheres;
     if (last >= rachis.spheres)
       out.push_back({"sims.settings.150", path + "/primary_branch/level_step_rachis_spheres",
-                     std::to_string(b.side_branches / 2) + " levels of side branches need rachis sphere " + std::to_string(last) + " but the rachis has " +
-                         std::to_string(rachis.spheres) + "; reduce level_step_rachis_spheres or first_level_rachis_sphere"});
+                     std::to_string(b.side_branches / 2) + " levels of side branches need rachis sphere " +
+                         std::to_string(last) + " but the rachis has " + std::to_string(rachis.spheres) +
+                         "; reduce level_step_rachis_spheres or first_level_rachis_sphere"});
   }
   if (grain.per_side_branch > 0 && b.side_branches > 0) {
-    const int last = grain.side_first_branch_sphere + ((grain.per_side_branch + 1) / 2 - 1) * grain.side_step_branch_spheres;
+    const int last =
+        grain.side_first_branch_sphere + ((grain.per_side_branch + 1) / 2 - 1) * grain.side_step_branch_spheres;
     if (last >= b.spheres)
       out.push_back({"sims.settings.151", path + "/grain/side_step_branch_spheres",
-                     std::to_string(grain.per_side_branch) + " grains need branch sphere " + std::to_string(last) + " but a branch has " +
-                         std::to_string(b.spheres) + "; reduce side_step_branch_spheres or side_first_branch_sphere"});
+                     std::to_string(grain.per_side_branch) + " grains need branch sphere " + std::to_string(last) +
+                         " but a branch has " + std::to_string(b.spheres) +
+                         "; reduce side_step_branch_spheres or side_first_branch_sphere"});
   }
   if (grain.per_top_branch > 0 && b.top_branches > 0) {
     const int last = grain.top_first_branch_sphere + (grain.per_top_branch - 1) * grain.top_step_branch_spheres;
     if (last >= b.spheres)
       out.push_back({"sims.settings.152", path + "/grain/top_step_branch_spheres",
-                     std::to_string(grain.per_top_branch) + " grains need top-branch sphere " + std::to_string(last) + " but a branch has " +
-                         std::to_string(b.spheres) + "; reduce top_step_branch_spheres or top_first_branch_sphere"});
+                     std::to_string(grain.per_top_branch) + " grains need top-branch sphere " + std::to_string(last) +
+                         " but a branch has " + std::to_string(b.spheres) +
+                         "; reduce top_step_branch_spheres or top_first_branch_sphere"});
   }
   return out;
 }
@@ -175,7 +187,8 @@ const StalkOptions& PlantOptions::stalk(const std::string& name) const {
   if (name == "primary_stalk") return primary_stalk;
   if (name == "secondary_stalk") return secondary_stalk;
   if (name == "tertiary_stalk") return tertiary_stalk;
-  throw SimsError("sims.settings.160", "stalk", "unknown stalk '" + name + "'; use primary_stalk, secondary_stalk or tertiary_stalk");
+  throw SimsError("sims.settings.160", "stalk",
+                  "unknown stalk '" + name + "'; use primary_stalk, secondary_stalk or tertiary_stalk");
 }
 
 StalkOptions stalk_options_from_json(const nlohmann::json& j, const std::string& path, StalkOptions base) {
@@ -184,14 +197,20 @@ StalkOptions stalk_options_from_json(const nlohmann::json& j, const std::string&
 }
 
 PlantOptions plant_options_from_json(const nlohmann::json& j, const std::string& path, PlantOptions p) {
-  const std::vector<std::string> parts{"tertiary_stalk", "secondary_stalk", "primary_stalk", "rachis", "primary_branch", "grain_stalk", "grain"};
+  const std::vector<std::string> parts{"tertiary_stalk", "secondary_stalk", "primary_stalk", "rachis",
+                                       "primary_branch", "grain_stalk",     "grain"};
   detail::check_keys(j, path, parts);
-  if (j.contains("tertiary_stalk")) p.tertiary_stalk = stalk_options_from_json(j["tertiary_stalk"], path + "/tertiary_stalk", p.tertiary_stalk);
-  if (j.contains("secondary_stalk")) p.secondary_stalk = stalk_options_from_json(j["secondary_stalk"], path + "/secondary_stalk", p.secondary_stalk);
-  if (j.contains("primary_stalk")) p.primary_stalk = stalk_options_from_json(j["primary_stalk"], path + "/primary_stalk", p.primary_stalk);
+  if (j.contains("tertiary_stalk"))
+    p.tertiary_stalk = stalk_options_from_json(j["tertiary_stalk"], path + "/tertiary_stalk", p.tertiary_stalk);
+  if (j.contains("secondary_stalk"))
+    p.secondary_stalk = stalk_options_from_json(j["secondary_stalk"], path + "/secondary_stalk", p.secondary_stalk);
+  if (j.contains("primary_stalk"))
+    p.primary_stalk = stalk_options_from_json(j["primary_stalk"], path + "/primary_stalk", p.primary_stalk);
   if (j.contains("rachis")) detail::read_fields<RachisOptions>(j["rachis"], path + "/rachis", kRachisFields, p.rachis);
-  if (j.contains("primary_branch")) detail::read_fields<BranchOptions>(j["primary_branch"], path + "/primary_branch", kBranchFields, p.primary_branch);
-  if (j.contains("grain_stalk")) detail::read_fields<GrainStalkOptions>(j["grain_stalk"], path + "/grain_stalk", kGrainStalkFields, p.grain_stalk);
+  if (j.contains("primary_branch"))
+    detail::read_fields<BranchOptions>(j["primary_branch"], path + "/primary_branch", kBranchFields, p.primary_branch);
+  if (j.contains("grain_stalk"))
+    detail::read_fields<GrainStalkOptions>(j["grain_stalk"], path + "/grain_stalk", kGrainStalkFields, p.grain_stalk);
   if (j.contains("grain")) detail::read_fields<GrainOptions>(j["grain"], path + "/grain", kGrainFields, p.grain);
   return p;
 }

@@ -15,11 +15,11 @@ namespace ricecal::sims {
 // A hollow stalk made of rigid rings stacked along its axis (Eq A1: ring
 // pitch = sphere diameter 2R).
 struct StalkOptions {
-  int rings = 0;                        // number of rigid rings (607 / 502 / 384 in the article)
-  int spheres_per_ring = 0;             // spheres evenly spaced on each ring's circle
-  double sphere_diameter_m = 0;         // ring sphere diameter = ring pitch along the axis (Eq A1)
-  double ring_circle_diameter_m = 0;    // diameter of the circle through the sphere centres
-  double length_m = 0;                  // stalk length; must equal rings x sphere_diameter_m
+  int rings = 0;                      // number of rigid rings (607 / 502 / 384 in the article)
+  int spheres_per_ring = 0;           // spheres evenly spaced on each ring's circle
+  double sphere_diameter_m = 0;       // ring sphere diameter = ring pitch along the axis (Eq A1)
+  double ring_circle_diameter_m = 0;  // diameter of the circle through the sphere centres
+  double length_m = 0;                // stalk length; must equal rings x sphere_diameter_m
   double pitch_m() const { return sphere_diameter_m; }
   double outer_diameter_m() const { return ring_circle_diameter_m + sphere_diameter_m; }
   double inner_diameter_m() const { return ring_circle_diameter_m - sphere_diameter_m; }
@@ -74,13 +74,16 @@ struct PlantOptions {
   GrainOptions grain;
 
   static PlantOptions article();  // the article's plant (data/article_defaults.json "plant")
-  int grains() const { return primary_branch.side_branches * grain.per_side_branch + primary_branch.top_branches * grain.per_top_branch; }
+  int grains() const {
+    return primary_branch.side_branches * grain.per_side_branch + primary_branch.top_branches * grain.per_top_branch;
+  }
   const StalkOptions& stalk(const std::string& name) const;  // "primary_stalk" | "secondary_stalk" | "tertiary_stalk"
   std::vector<Problem> validate(const std::string& path = "/plant") const;
 };
 
 // Reads a "plant" object over `base`: only the keys present are changed.
-PlantOptions plant_options_from_json(const nlohmann::json& j, const std::string& path, PlantOptions base = PlantOptions::article());
+PlantOptions plant_options_from_json(const nlohmann::json& j, const std::string& path,
+                                     PlantOptions base = PlantOptions::article());
 StalkOptions stalk_options_from_json(const nlohmann::json& j, const std::string& path, StalkOptions base);
 nlohmann::json to_json(const PlantOptions& p);
 nlohmann::json to_json(const StalkOptions& s);

@@ -16,20 +16,24 @@ core::MaterialId SceneMaterials::of(Part p) const {
   return m == "grain" ? grain : m == "stalk" ? stalk : branch;
 }
 
-SceneMaterials add_materials(core::Scene& scene, const MaterialSet& set, double density_scale, double grain_stalk_density_scale) {
+SceneMaterials add_materials(core::Scene& scene, const MaterialSet& set, double density_scale,
+                             double grain_stalk_density_scale) {
   SceneMaterials ids;
   auto add = [&](const char* name, bool plant, double extra = 1.0, const char* as = nullptr) {
     const MaterialProps& m = set.materials.at(name);
-    return scene.add_material({as ? as : name, m.youngs_modulus_Pa, m.poisson_ratio, m.density_kg_m3 * (plant ? density_scale : 1.0) * extra});
+    return scene.add_material({as ? as : name, m.youngs_modulus_Pa, m.poisson_ratio,
+                               m.density_kg_m3 * (plant ? density_scale : 1.0) * extra});
   };
   ids.grain = add("grain", true);
   ids.branch = add("branch", true);
   ids.stalk = add("stalk", true);
   ids.steel = add("steel", false);
   ids.acrylic = add("acrylic", false);
-  const std::pair<core::MaterialId, const char*> plant[] = {{ids.grain, "grain"}, {ids.branch, "branch"}, {ids.stalk, "stalk"}};
+  const std::pair<core::MaterialId, const char*> plant[] = {
+      {ids.grain, "grain"}, {ids.branch, "branch"}, {ids.stalk, "stalk"}};
   const std::pair<core::MaterialId, const char*> rigs[] = {{ids.steel, "steel"}, {ids.acrylic, "acrylic"}};
-  auto set_pair = [&](const std::pair<core::MaterialId, const char*>& a, const std::pair<core::MaterialId, const char*>& b) {
+  auto set_pair = [&](const std::pair<core::MaterialId, const char*>& a,
+                      const std::pair<core::MaterialId, const char*>& b) {
     const ContactProps& c = set.contact(a.second, b.second);
     scene.set_pair(a.first, b.first, {c.restitution, c.static_friction, c.rolling_friction});
   };
@@ -80,8 +84,10 @@ PlacedTemplate fine_template(const GeometryShape& sh, double density) {
 // A coarse body: the rings' masses, centres and inertia tensors summed
 // (parallel-axis theorem), principal frame from the summed tensor; only the
 // spheres with touches = 1 are kept as contact spheres.
-PlacedTemplate composite_template(const GeometryShape& sh, const std::vector<ShapePart>& parts, const std::vector<GeometryShape>& fine_shapes,
-                                  double density, const std::vector<char>& touches, double inertia_scale, std::map<int, PlacedTemplate>& fine_cache) {
+PlacedTemplate composite_template(const GeometryShape& sh, const std::vector<ShapePart>& parts,
+                                  const std::vector<GeometryShape>& fine_shapes, double density,
+                                  const std::vector<char>& touches, double inertia_scale,
+                                  std::map<int, PlacedTemplate>& fine_cache) {
   double mass = 0, volume = 0;
   Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
   struct Piece {
@@ -92,7 +98,8 @@ PlacedTemplate composite_template(const GeometryShape& sh, const std::vector<Sha
   std::vector<Piece> pieces;
   for (const ShapePart& part : parts) {
     auto it = fine_cache.find(part.fine_shape);
-    if (it == fine_cache.end()) it = fine_cache.emplace(part.fine_shape, fine_template(fine_shapes[part.fine_shape], density)).first;
+    if (it == fine_cache.end())
+      it = fine_cache.emplace(part.fine_shape, fine_template(fine_shapes[part.fine_shape], density)).first;
     const PlacedTemplate& f = it->second;
     const Eigen::Matrix3d b2d = f.design_to_body.conjugate().toRotationMatrix();  // body -> fine design
     const Eigen::Matrix3d to_coarse = part.rotation * b2d;
@@ -125,8 +132,8 @@ PlacedTemplate composite_template(const GeometryShape& sh, const std::vector<Sha
 }
 
 // Shared by both add_geometry overloads; `coarse` may be null.
-PlacedGeometry place(core::Scene& scene, const PlantGeometry& g, const CoarsePlant* coarse, const BondTable& bonds, const SceneMaterials& materials,
-                     const FixedBodies& fixed) {
+PlacedGeometry place(core::Scene& scene, const PlantGeometry& g, const CoarsePlant* coarse, const BondTable& bonds,
+                     const SceneMaterials& materials, const FixedBodies& fixed) {
   PlacedGeometry placed;
   placed.sphere.assign(g.spheres.size(), -1);
   placed.clump.assign(g.bodies.size(), -1);
@@ -155,7 +162,10 @@ PlacedGeometry place(core::Scene& scene, const PlantGeometry& g, const CoarsePla
         std::vector<char> t(sh.centres.size());
         for (int i = 0; i < body.sphere_count; ++i) t[i] = touches(body.first_sphere + i);
         const double scale = coarse->body_inertia_scale.empty() ? 1.0 : coarse->body_inertia_scale[b];
-        it = templates.emplace(key, composite_template(sh, coarse->shape_parts[body.shape], coarse->fine_shapes, density, t, scale, fine_cache[mat])).first;
+        it = templates
+                 .emplace(key, composite_template(sh, coarse->shape_parts[body.shape], coarse->fine_shapes, density, t,
+                                                  scale, fine_cache[mat]))
+                 .first;
       } else {
         it = templates.emplace(key, fine_template(sh, density)).first;
       }
@@ -164,7 +174,8 @@ PlacedGeometry place(core::Scene& scene, const PlantGeometry& g, const CoarsePla
     // world = origin + R design, body = d2b (design - com)  =>  q = R d2b^-1, position = origin + R com.
     const Eigen::Quaterniond q = Eigen::Quaterniond(body.rotation) * t.design_to_body.conjugate();
     const Eigen::Vector3d position = body.origin + body.rotation * t.com_design;
-    const core::ClumpId c = v ? scene.add_fixed_clump(t.shape, position, q, mat, *v) : scene.add_clump(t.shape, position, q, mat);
+    const core::ClumpId c =
+        v ? scene.add_fixed_clump(t.shape, position, q, mat, *v) : scene.add_clump(t.shape, position, q, mat);
     placed.clump[b] = c;
     core::SphereId next = scene.clumps()[c].first_sphere;
     for (int i = 0; i < body.sphere_count; ++i)
@@ -184,11 +195,13 @@ PlacedGeometry place(core::Scene& scene, const PlantGeometry& g, const CoarsePla
 
 }  // namespace
 
-PlacedGeometry add_geometry(core::Scene& scene, const PlantGeometry& g, const BondTable& bonds, const SceneMaterials& materials, const FixedBodies& fixed) {
+PlacedGeometry add_geometry(core::Scene& scene, const PlantGeometry& g, const BondTable& bonds,
+                            const SceneMaterials& materials, const FixedBodies& fixed) {
   return place(scene, g, nullptr, bonds, materials, fixed);
 }
 
-PlacedGeometry add_geometry(core::Scene& scene, const CoarsePlant& plant, const BondTable& bonds, const SceneMaterials& materials, const FixedBodies& fixed) {
+PlacedGeometry add_geometry(core::Scene& scene, const CoarsePlant& plant, const BondTable& bonds,
+                            const SceneMaterials& materials, const FixedBodies& fixed) {
   return place(scene, plant.geometry, &plant, bonds, materials, fixed);
 }
 

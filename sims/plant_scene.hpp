@@ -28,7 +28,8 @@ struct SceneMaterials {
 // pair among them that can touch (plant-plant and plant-rig).
 // grain_stalk_density_scale != 1 adds a sixth material, "grain_stalk": the
 // branch material with its density x that factor (and x density_scale).
-SceneMaterials add_materials(core::Scene& scene, const MaterialSet& materials, double density_scale = 1.0, double grain_stalk_density_scale = 1.0);
+SceneMaterials add_materials(core::Scene& scene, const MaterialSet& materials, double density_scale = 1.0,
+                             double grain_stalk_density_scale = 1.0);
 
 // The core parallel-bond parameters of a class. A strength of 0 (a bond that
 // fails under any load) becomes the smallest positive stress core accepts.
@@ -44,15 +45,15 @@ struct PlacedGeometry {
 // body moving at that velocity: the clamps of the tensile and shear tests.
 using FixedBodies = std::function<std::optional<Eigen::Vector3d>(int body)>;
 
-PlacedGeometry add_geometry(core::Scene& scene, const PlantGeometry& geometry, const BondTable& bonds, const SceneMaterials& materials,
-                            const FixedBodies& fixed = {});
+PlacedGeometry add_geometry(core::Scene& scene, const PlantGeometry& geometry, const BondTable& bonds,
+                            const SceneMaterials& materials, const FixedBodies& fixed = {});
 
 // The same for a plant with a coarse stalk: coarse bodies get the summed mass
 // and inertia of their rings (parallel-axis theorem over the rings' own union
 // mass properties, so a coarse body weighs exactly what its rings weigh),
 // spheres with sphere_touches = 0 are left out of the scene (sphere = -1),
 // and each bond's S_n, S_t are divided by its bond_stiffness_divisor.
-PlacedGeometry add_geometry(core::Scene& scene, const CoarsePlant& plant, const BondTable& bonds, const SceneMaterials& materials,
-                            const FixedBodies& fixed = {});
+PlacedGeometry add_geometry(core::Scene& scene, const CoarsePlant& plant, const BondTable& bonds,
+                            const SceneMaterials& materials, const FixedBodies& fixed = {});
 
 }  // namespace ricecal::sims

@@ -4,7 +4,8 @@
 
 using namespace ricecal::sims;
 
-TEST_CASE("The plant's scene has every sphere where the geometry puts it, clumps for rings and grains, and all bonds", "[sims]") {
+TEST_CASE("The plant's scene has every sphere where the geometry puts it, clumps for rings and grains, and all bonds",
+          "[sims]") {
   const PlantGeometry g = build_plant();
   ricecal::core::Scene scene;
   const SceneMaterials m = add_materials(scene, MaterialSet::article());

@@ -67,15 +67,23 @@ double loading_slope(const std::vector<double>& x, const std::vector<double>& y)
 }  // namespace
 
 nlohmann::json SampleTestResult::responses() const {
-  return {{"stiffness_N_m", stiffness_N_m},         {"failure_force_N", failure_force_N},   {"stiffness_eq5_N_m", stiffness_eq5_N_m},
-          {"stiffness_bonds_N_m", stiffness_bonds_N_m}, {"failure_eq_N", failure_eq_N},     {"failure_bonds_N", failure_bonds_N},
-          {"measured_stiffness_N_m", measured_stiffness_N_m}, {"measured_failure_N", measured_failure_N},
-          {"loading_time_over_first_period", loading_time_over_period}, {"rings", rings},                         {"bonds_broken", bonds_broken},         {"steps", steps},
+  return {{"stiffness_N_m", stiffness_N_m},
+          {"failure_force_N", failure_force_N},
+          {"stiffness_eq5_N_m", stiffness_eq5_N_m},
+          {"stiffness_bonds_N_m", stiffness_bonds_N_m},
+          {"failure_eq_N", failure_eq_N},
+          {"failure_bonds_N", failure_bonds_N},
+          {"measured_stiffness_N_m", measured_stiffness_N_m},
+          {"measured_failure_N", measured_failure_N},
+          {"loading_time_over_first_period", loading_time_over_period},
+          {"rings", rings},
+          {"bonds_broken", bonds_broken},
+          {"steps", steps},
           {"time_step_s", time_step_s}};
 }
 
-SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions& plant, const BondTable& bonds, const MaterialSet& materials,
-                                 const RunOptions& run) {
+SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions& plant, const BondTable& bonds,
+                                 const MaterialSet& materials, const RunOptions& run) {
   const std::string path = "/" + o.kind;
   throw_if_any(o.validate(plant, path));
   throw_if_any(run.validate());
@@ -85,11 +93,15 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
   const bool tensile = o.kind == "tensile";
   const int n = m.rings;
   // Shear: the rings under the blade (centred) move; all others are held.
-  const double pitch = n > 1 ? (g.spheres[g.bodies[1].first_sphere].centre - g.spheres[g.bodies[0].first_sphere].centre).norm() : 0;
+  const double pitch =
+      n > 1 ? (g.spheres[g.bodies[1].first_sphere].centre - g.spheres[g.bodies[0].first_sphere].centre).norm() : 0;
   const int blade_rings = std::max(1, static_cast<int>(std::lround(o.blade_thickness_m / pitch)));
   const int blade_first = (n - blade_rings) / 2;
-  auto moving = [&](int ring) { return tensile ? ring == n - 1 : (ring >= blade_first && ring < blade_first + blade_rings); };
-  const Eigen::Vector3d v = tensile ? Eigen::Vector3d(0, 0, o.speed_m_s) : Eigen::Vector3d(o.speed_m_s, 0, 0);  // shear: across the axis
+  auto moving = [&](int ring) {
+    return tensile ? ring == n - 1 : (ring >= blade_first && ring < blade_first + blade_rings);
+  };
+  const Eigen::Vector3d v =
+      tensile ? Eigen::Vector3d(0, 0, o.speed_m_s) : Eigen::Vector3d(o.speed_m_s, 0, 0);  // shear: across the axis
   core::Scene scene;
   const SceneMaterials mats = add_materials(scene, materials, run.density_scale);
   const PlacedGeometry placed = add_geometry(scene, g, bonds, mats, [&](int body) -> std::optional<Eigen::Vector3d> {
@@ -101,7 +113,8 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
   // The bonds that carry the load: into the moving rings.
   std::vector<int> load_bonds;
   for (std::size_t b = 0; b < g.bonds.size(); ++b) {
-    const bool a = moving(g.bodies[g.spheres[g.bonds[b].i].body].index_in_part), c = moving(g.bodies[g.spheres[g.bonds[b].j].body].index_in_part);
+    const bool a = moving(g.bodies[g.spheres[g.bonds[b].i].body].index_in_part),
+               c = moving(g.bodies[g.spheres[g.bonds[b].j].body].index_in_part);
     if (a != c) load_bonds.push_back(static_cast<int>(b));
   }
   core::SimulationOptions so = detail::core_options(run, 0.0);  // no gravity: forces are the clamp's
@@ -123,10 +136,12 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
     r.stiffness_bonds_N_m = chain_stiffness(bp.kn_N_m3, m.per_ring * a_b, n);
     r.failure_eq_N = bp.sigma_c_Pa * a_r;  // Eq 9 inverted
     r.failure_bonds_N = bp.sigma_c_Pa * m.per_ring * a_b;
-    r.measured_stiffness_N_m = meas.at("table_A4_normal_stiffness").at("rows").at(o.structure).at("mean").get<double>() * 1e3;
+    r.measured_stiffness_N_m =
+        meas.at("table_A4_normal_stiffness").at("rows").at(o.structure).at("mean").get<double>() * 1e3;
     r.measured_failure_N = meas.at("table_A5_max_tensile_force").at("rows").at(o.structure).at("mean").get<double>();
   } else {
-    r.stiffness_bonds_N_m = 2 * m.per_ring * a_b * bp.ks_N_m3;  // two planes, bond shear springs S_t A_B (per unit shear displacement)
+    r.stiffness_bonds_N_m =
+        2 * m.per_ring * a_b * bp.ks_N_m3;  // two planes, bond shear springs S_t A_B (per unit shear displacement)
     r.failure_eq_N = bp.tau_c_Pa * a_r;
     r.failure_bonds_N = 2 * bp.tau_c_Pa * m.per_ring * a_b;
     r.measured_failure_N = meas.at("table_A6_max_shear_force").at("rows").at(o.structure).at("mean").get<double>();
@@ -135,22 +150,28 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
   // Run until every load bond has broken or the clamp has travelled max_strain x length.
   const double max_travel = tensile ? o.max_strain * o.sample_length_m : 0.5 * o.sample_length_m;
   const long total = static_cast<long>(std::ceil(max_travel / o.speed_m_s / sim.time_step()));
-  detail::check_budget(sim, std::min(total, static_cast<long>(3 * fail_travel_estimate(o, bonds[cls], n) / o.speed_m_s / sim.time_step()) + 1), run,
-                       "raise run.density_scale or the speed");
+  detail::check_budget(
+      sim,
+      std::min(total,
+               static_cast<long>(3 * fail_travel_estimate(o, bonds[cls], n) / o.speed_m_s / sim.time_step()) + 1),
+      run, "raise run.density_scale or the speed");
   // Resolve the expected failure travel by ~200 points: a bond fails at a
   // normal displacement sigma_c/S_n (N-1 in series) or a shear one tau_c/S_t.
   const double fail_travel = tensile ? (n - 1) * bp.sigma_c_Pa / bp.kn_N_m3 : bp.tau_c_Pa / bp.ks_N_m3;
   if (tensile) {
     // First axial mode of a fixed-fixed chain of N-1 springs: T1 = 2 (N-1) sqrt(m/k).
     double ring_mass = 0;
-    for (int i = 0; i < g.bodies[1].sphere_count; ++i) ring_mass += sim.mass(placed.sphere[g.bodies[1].first_sphere + i]);
+    for (int i = 0; i < g.bodies[1].sphere_count; ++i)
+      ring_mass += sim.mass(placed.sphere[g.bodies[1].first_sphere + i]);
     const double k_pair = m.per_ring * a_b * bp.kn_N_m3;
     r.loading_time_over_period = (fail_travel / o.speed_m_s) / (2.0 * (n - 1) * std::sqrt(ring_mass / k_pair));
     if (r.loading_time_over_period < 20)
-      r.warnings.push_back("not quasi-static: the time to failure is only " + std::to_string(r.loading_time_over_period) +
+      r.warnings.push_back("not quasi-static: the time to failure is only " +
+                           std::to_string(r.loading_time_over_period) +
                            " first axial periods (want >= 20); lower run.density_scale or the speed");
   }
-  const long per_record = std::max(1L, std::min(total / 400, static_cast<long>(fail_travel / 200 / (o.speed_m_s * sim.time_step()))));
+  const long per_record =
+      std::max(1L, std::min(total / 400, static_cast<long>(fail_travel / 200 / (o.speed_m_s * sim.time_step()))));
   while (sim.step_count() < total) {
     sim.run_steps(per_record);
     double f = 0;

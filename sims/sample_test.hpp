@@ -36,7 +36,8 @@ struct SampleTestResult {
   double failure_bonds_N = 0;             // sigma_c n A_B or 2 tau_c n A_B
   double measured_stiffness_N_m = 0;      // Table A4 mean (tensile)
   double measured_failure_N = 0;          // Table A5 / A6 mean
-  double loading_time_over_period = 0;   // time to the expected failure / first axial period (tensile; >> 1 when quasi-static)
+  double loading_time_over_period =
+      0;  // time to the expected failure / first axial period (tensile; >> 1 when quasi-static)
   int rings = 0, bonds_broken = 0;
   long steps = 0;
   double time_step_s = 0;
@@ -44,7 +45,7 @@ struct SampleTestResult {
   nlohmann::json responses() const;
 };
 
-SampleTestResult run_sample_test(const SampleTestOptions& options, const PlantOptions& plant, const BondTable& bonds, const MaterialSet& materials,
-                                 const RunOptions& run);
+SampleTestResult run_sample_test(const SampleTestOptions& options, const PlantOptions& plant, const BondTable& bonds,
+                                 const MaterialSet& materials, const RunOptions& run);
 
 }  // namespace ricecal::sims

@@ -24,7 +24,8 @@ TEST_CASE("Tensile test of a 40 mm rachis: stiffness S_n A/(N-1) (Eq 5) and fail
   CHECK(r.stiffness_eq5_N_m == Approx(r.stiffness_bonds_N_m).epsilon(1e-12));
 }
 
-TEST_CASE("Tensile test of a 40 mm primary stalk: 100 rings in series give n A_B S_n/(N-1), not Eq 5's A_v S_n/(N-1)", "[sims]") {
+TEST_CASE("Tensile test of a 40 mm primary stalk: 100 rings in series give n A_B S_n/(N-1), not Eq 5's A_v S_n/(N-1)",
+          "[sims]") {
   const SampleTestResult r = run("tensile", "primary_stalks", 1e8);
   CHECK(r.rings == 100);
   CHECK(r.stiffness_N_m == Approx(r.stiffness_bonds_N_m).epsilon(0.03));

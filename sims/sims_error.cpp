@@ -11,7 +11,8 @@ void throw_if_any(const std::vector<Problem>& problems) {
   msg << p.message;
   if (problems.size() > 1) {
     msg << " (and " << problems.size() - 1 << " more:";
-    for (std::size_t i = 1; i < problems.size(); ++i) msg << " " << problems[i].text() << (i + 1 < problems.size() ? ";" : "");
+    for (std::size_t i = 1; i < problems.size(); ++i)
+      msg << " " << problems[i].text() << (i + 1 < problems.size() ? ";" : "");
     msg << ")";
   }
   throw SimsError(p.id, p.path, msg.str());

@@ -1,8 +1,8 @@
 #include "stack_test.hpp"
 
 #include "detail/run_setup.hpp"
-#include "plant_geometry.hpp"
 #include "particle_factory.hpp"
+#include "plant_geometry.hpp"
 #include "plant_scene.hpp"
 
 #include <core/clump.hpp>
@@ -43,12 +43,20 @@ nlohmann::json StackResult::responses() const {
   const double ss = wall_time_s > 0 ? static_cast<double>(spheres) * static_cast<double>(steps) / wall_time_s : 0.0;
   // A NaN angle is written as null, with a warning saying why.
   const bool measurable = std::isfinite(repose_angle_deg);
-  nlohmann::json out = {{"repose_angle_deg", measurable ? nlohmann::json(repose_angle_deg) : nlohmann::json(nullptr)}, {"particles", particles}, {"spheres", spheres}, {"steps", steps}, {"time_step_s", time_step_s},
-          {"fill_top_m", fill_top_m}, {"surface_profile_r_z_m", prof},
-          // The only fields that vary between identical runs: measured, not computed.
-          {"timing", {{"wall_time_s", wall_time_s}, {"particle_steps_per_s", ps}, {"sphere_steps_per_s", ss}}}};
+  nlohmann::json out = {
+      {"repose_angle_deg", measurable ? nlohmann::json(repose_angle_deg) : nlohmann::json(nullptr)},
+      {"particles", particles},
+      {"spheres", spheres},
+      {"steps", steps},
+      {"time_step_s", time_step_s},
+      {"fill_top_m", fill_top_m},
+      {"surface_profile_r_z_m", prof},
+      // The only fields that vary between identical runs: measured, not computed.
+      {"timing", {{"wall_time_s", wall_time_s}, {"particle_steps_per_s", ps}, {"sphere_steps_per_s", ss}}}};
   if (!measurable)
-    out["warning"] = "repose angle not measurable: fewer than 2 surface-profile points on the heap's flank (the heap stands as a cliff); lower the friction, widen the container or lift more slowly";
+    out["warning"] =
+        "repose angle not measurable: fewer than 2 surface-profile points on the heap's flank (the heap stands as a "
+        "cliff); lower the friction, widen the container or lift more slowly";
   return out;
 }
 
@@ -70,7 +78,8 @@ ParticleShape shape_of(const core::ClumpTemplate& t) {
   return s;
 }
 
-std::vector<Kind> particle_kinds(const StackOptions& o, const PlantOptions& plant, const MaterialSet& materials, const SceneMaterials& mats) {
+std::vector<Kind> particle_kinds(const StackOptions& o, const PlantOptions& plant, const MaterialSet& materials,
+                                 const SceneMaterials& mats) {
   std::vector<Kind> kinds;
   const auto& gd = plant.grain.sphere_diameters_m;
   const int grains = o.grains;
@@ -86,7 +95,8 @@ std::vector<Kind> particle_kinds(const StackOptions& o, const PlantOptions& plan
     } else {
       // The 5-sphere grain of Section 2.4 (plant.grain), as in the plant.
       std::vector<core::ClumpSphere> cs;
-      for (std::size_t i = 0; i < gd.size(); ++i) cs.push_back({Eigen::Vector3d(0, 0, i * plant.grain.sphere_spacing_m()), 0.5 * gd[i]});
+      for (std::size_t i = 0; i < gd.size(); ++i)
+        cs.push_back({Eigen::Vector3d(0, 0, i * plant.grain.sphere_spacing_m()), 0.5 * gd[i]});
       g.clump = core::make_clump_template(cs, materials.materials.at("grain").density_kg_m3);
       g.shape = shape_of(g.clump);
       g.thickness_m = *std::min_element(gd.begin(), gd.end());
@@ -101,11 +111,13 @@ std::vector<Kind> particle_kinds(const StackOptions& o, const PlantOptions& plan
     // of the bonded stalk would cut the step to the bond limit (~3e-8 s).
     const StalkOptions& st = plant.stalk(o.stalk);
     const int rings = static_cast<int>(std::lround(o.segment_length_m / st.pitch_m()));
-    const PlantGeometry seg = build_coarse_stalk_segment(st, rings, rings, BondClass::secondary_stalks, Part::secondary_stalk);
+    const PlantGeometry seg =
+        build_coarse_stalk_segment(st, rings, rings, BondClass::secondary_stalks, Part::secondary_stalk);
     std::vector<core::ClumpSphere> cs;
     for (const auto& sp : seg.spheres) cs.push_back({sp.centre, sp.radius_m});
     core::MassIntegrationOptions mi;
-    mi.cells_per_min_diameter = 8;  // a 15 mm hollow piece: 40 cells per 0.5 mm sphere would be 7e7 cells; 8 gives mass within ~1 %
+    mi.cells_per_min_diameter =
+        8;  // a 15 mm hollow piece: 40 cells per 0.5 mm sphere would be 7e7 cells; 8 gives mass within ~1 %
     Kind k;
     k.count = o.segments;
     k.material = mats.stalk;
@@ -117,7 +129,8 @@ std::vector<Kind> particle_kinds(const StackOptions& o, const PlantOptions& plan
   return kinds;
 }
 
-core::Wall block(const std::string& name, const Eigen::Vector3d& centre, const Eigen::Vector3d& half, core::MaterialId m) {
+core::Wall block(const std::string& name, const Eigen::Vector3d& centre, const Eigen::Vector3d& half,
+                 core::MaterialId m) {
   core::Wall w;
   w.name = name;
   w.shape = core::Box{centre, half, core::Mat3::Identity(), false};
@@ -125,12 +138,14 @@ core::Wall block(const std::string& name, const Eigen::Vector3d& centre, const E
   return w;
 }
 
-constexpr double kFactoryFraction = 0.25;  // first guess of the factory column's solid fraction; the column grows where it jams (rods)
-constexpr double kWallThickness = 0.003;   // acrylic wall (the article's tube: 3 mm)
+constexpr double kFactoryFraction =
+    0.25;  // first guess of the factory column's solid fraction; the column grows where it jams (rods)
+constexpr double kWallThickness = 0.003;  // acrylic wall (the article's tube: 3 mm)
 
 }  // namespace
 
-StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const MaterialSet& materials, const RunOptions& run) {
+StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const MaterialSet& materials,
+                      const RunOptions& run) {
   throw_if_any(o.validate(plant));
   throw_if_any(run.validate());
   const bool tube = o.kind == "grain-grain";
@@ -184,8 +199,8 @@ StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const Ma
   r.fill_top_m = o.fill == "factory" ? region.hi.z() : top;
   const double container_h = tube ? o.tube_height_m : o.box_height_m;
   if (o.fill == "packed" && top > container_h)
-    r.warnings.push_back("the packed fill reaches " + std::to_string(top) + " m, above the container (" + std::to_string(container_h) +
-                         " m); it settles before the lift");
+    r.warnings.push_back("the packed fill reaches " + std::to_string(top) + " m, above the container (" +
+                         std::to_string(container_h) + " m); it settles before the lift");
   core::Wall floor;
   floor.name = "floor";
   floor.shape = core::Plane{core::Vec3::Zero(), core::Vec3::UnitZ()};

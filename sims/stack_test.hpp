@@ -49,6 +49,7 @@ struct StackResult {
   nlohmann::json responses() const;
 };
 
-StackResult run_stack(const StackOptions& options, const PlantOptions& plant, const MaterialSet& materials, const RunOptions& run);
+StackResult run_stack(const StackOptions& options, const PlantOptions& plant, const MaterialSet& materials,
+                      const RunOptions& run);
 
 }  // namespace ricecal::sims

@@ -84,7 +84,8 @@ StackResult box_of_spheres(double mu, double mu_roll) {
 }
 }  // namespace
 
-TEST_CASE("In the box with a lifted end wall, frictionless spheres spread flat and the angle rises with friction", "[sims]") {
+TEST_CASE("In the box with a lifted end wall, frictionless spheres spread flat and the angle rises with friction",
+          "[sims]") {
   // Measured (seeds 1, 2): mu 0.15 -> 16-18 deg, 0.3 -> 25-28, 0.6 -> 29-31; seed scatter ~2.5 deg.
   const StackResult r0 = box_of_spheres(0.0, 0.0), r1 = box_of_spheres(0.15, 0.075), r2 = box_of_spheres(0.6, 0.3);
   const double a0 = r0.repose_angle_deg, a1 = r1.repose_angle_deg, a2 = r2.repose_angle_deg;
@@ -97,7 +98,10 @@ TEST_CASE("In the box with a lifted end wall, frictionless spheres spread flat a
   CHECK(r1.profile.back().r_m > 0.04);
 }
 
-TEST_CASE("The grain-stalk box test runs with rigid stalk pieces and 5-sphere grains from the factory and gives a finite angle", "[sims]") {
+TEST_CASE(
+    "The grain-stalk box test runs with rigid stalk pieces and 5-sphere grains from the factory and gives a finite "
+    "angle",
+    "[sims]") {
   // A coarse secondary stalk (rings of 6 spheres of 1 mm on a 2 mm circle)
   // cut into 6 mm pieces, 12 pieces and 60 grains in a 24 x 16 x 30 mm box.
   PlantOptions plant = PlantOptions::article();
@@ -145,8 +149,11 @@ std::string stack_error(const nlohmann::json& j, const std::string& kind = "stal
 TEST_CASE("Bad stack settings are errors naming the JSON path", "[sims]") {
   CHECK_THAT(stack_error({{"kind", "pile"}}), Catch::Contains("/stack/kind") && Catch::Contains("not a stack test"));
   CHECK_THAT(stack_error({{"lift_speed_m_s", -0.1}}), Catch::Contains("/stack/lift_speed_m_s"));
-  CHECK_THAT(stack_error({{"box_width_m", 0.01}}), Catch::Contains("/stack/box_width_m") && Catch::Contains("smaller than a particle"));
-  CHECK_THAT(stack_error({{"tube_diameter_m", 0.005}}, "grain-grain"), Catch::Contains("/stack/tube_diameter_m") && Catch::Contains("narrower than a particle"));
+  CHECK_THAT(stack_error({{"box_width_m", 0.01}}),
+             Catch::Contains("/stack/box_width_m") && Catch::Contains("smaller than a particle"));
+  CHECK_THAT(stack_error({{"tube_diameter_m", 0.005}}, "grain-grain"),
+             Catch::Contains("/stack/tube_diameter_m") && Catch::Contains("narrower than a particle"));
   CHECK_THAT(stack_error({{"fill", "poured"}}), Catch::Contains("/stack/fill"));
-  CHECK_THAT(stack_error({{"grains", 0}, {"segments", 0}}, "grain-stalk"), Catch::Contains("/stack/grains") && Catch::Contains("no particles"));
+  CHECK_THAT(stack_error({{"grains", 0}, {"segments", 0}}, "grain-stalk"),
+             Catch::Contains("/stack/grains") && Catch::Contains("no particles"));
 }

@@ -1,6 +1,6 @@
+#include "test_options.hpp"
 #include "bond_classes.hpp"
 #include "material_set.hpp"
-#include "test_options.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -19,7 +19,8 @@ TEST_CASE("The article's default settings of every test validate", "[sims]") {
   CHECK(plant.validate().empty());
   CHECK(BendingOptions::article().validate(plant).empty());
   CHECK(ThreshingOptions::article().validate().empty());
-  for (const char* k : {"grain-grain", "stalk-stalk", "grain-stalk"}) CHECK(StackOptions::article(k).validate(plant).empty());
+  for (const char* k : {"grain-grain", "stalk-stalk", "grain-stalk"})
+    CHECK(StackOptions::article(k).validate(plant).empty());
   CHECK(SampleTestOptions::article("tensile").validate(plant, "/tensile").empty());
   CHECK(SampleTestOptions::article("shear").validate(plant, "/shear").empty());
   CHECK(RunOptions{}.validate().empty());
@@ -27,7 +28,8 @@ TEST_CASE("The article's default settings of every test validate", "[sims]") {
   CHECK(MaterialSet::article().validate().empty());
 }
 
-TEST_CASE("Bending defaults are the article's: 150 mm sample of 375 primary rings over a 130 mm span at 60 mm/min", "[sims]") {
+TEST_CASE("Bending defaults are the article's: 150 mm sample of 375 primary rings over a 130 mm span at 60 mm/min",
+          "[sims]") {
   const BendingOptions b = BendingOptions::article();
   CHECK(b.stalk == "primary_stalk");
   CHECK(b.sample_length_m == Approx(0.150));
@@ -43,7 +45,9 @@ TEST_CASE("A span longer than the sample is refused with the fix", "[sims]") {
   const auto p = b.validate(PlantOptions::article());
   REQUIRE(p.size() == 1);
   CHECK(p[0].id == "sims.settings.211");
-  CHECK(p[0].text() == "[sims.settings.211] /bending/span_m: 0.16 m exceeds sample length 0.15 m; shorten the span or lengthen the sample");
+  CHECK(p[0].text() ==
+        "[sims.settings.211] /bending/span_m: 0.16 m exceeds sample length 0.15 m; shorten the span or lengthen the "
+        "sample");
 }
 
 TEST_CASE("A sample length that is not a whole number of rings is refused, naming the nearest fit", "[sims]") {
@@ -85,10 +89,12 @@ TEST_CASE("Unknown keys in test settings name the path and the known keys", "[si
     CHECK(e.path() == "/bending/spam_m");
     CHECK(std::string(e.what()).find("span_m") != std::string::npos);
   }
-  CHECK_THROWS_WITH(bond_table_from_json(json::parse(R"({"rachiss": {}})"), "/bonds"), Catch::Contains("/bonds/rachiss"));
+  CHECK_THROWS_WITH(bond_table_from_json(json::parse(R"({"rachiss": {}})"), "/bonds"),
+                    Catch::Contains("/bonds/rachiss"));
 }
 
-TEST_CASE("Stack settings: a segment length that is not whole rings and a test kind that does not exist are refused", "[sims]") {
+TEST_CASE("Stack settings: a segment length that is not whole rings and a test kind that does not exist are refused",
+          "[sims]") {
   StackOptions s = StackOptions::article("stalk-stalk");
   CHECK(s.segments == 200);
   s.segment_length_m = 0.0152;

@@ -32,15 +32,17 @@ ThreshingResult impact(bool fast, double grain_strength_Pa) {
     o.grain_stalk_density_scale = 25;
   }
   BondTable b = BondTable::article();
-  if (grain_strength_Pa > 0) b[BondClass::grain_stalk].sigma_c_Pa = b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
+  if (grain_strength_Pa > 0)
+    b[BondClass::grain_stalk].sigma_c_Pa = b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
   return run_threshing(o, PlantOptions::article(), b, MaterialSet::article(), RunOptions{});
 }
 }  // namespace
 
 TEST_CASE("Fast threshing path: the whole-plant impact matches the fine spike over 30 ms", "[sims][long]") {
   const ThreshingResult ref = impact(false, -1), fast = impact(true, -1);
-  INFO("energy " << fast.pendulum_energy_transfer_pct << " vs " << ref.pendulum_energy_transfer_pct << "; median stress " << fast.grain_bond_peak_normal_stress_median_Pa
-                 << " vs " << ref.grain_bond_peak_normal_stress_median_Pa);
+  INFO("energy " << fast.pendulum_energy_transfer_pct << " vs " << ref.pendulum_energy_transfer_pct
+                 << "; median stress " << fast.grain_bond_peak_normal_stress_median_Pa << " vs "
+                 << ref.grain_bond_peak_normal_stress_median_Pa);
   CHECK(ref.threshed == 0);
   CHECK(fast.threshed == 0);
   CHECK(std::abs(fast.pendulum_energy_transfer_pct / ref.pendulum_energy_transfer_pct - 1) < 0.03);
@@ -49,8 +51,8 @@ TEST_CASE("Fast threshing path: the whole-plant impact matches the fine spike ov
   CHECK(fast.time_step_s > 4 * ref.time_step_s);
 
   const ThreshingResult ref_w = impact(false, 3e4), fast_w = impact(true, 3e4);
-  INFO("weak: rate " << fast_w.threshing_rate_pct << " vs " << ref_w.threshing_rate_pct << "; energy " << fast_w.pendulum_energy_transfer_pct << " vs "
-                     << ref_w.pendulum_energy_transfer_pct);
+  INFO("weak: rate " << fast_w.threshing_rate_pct << " vs " << ref_w.threshing_rate_pct << "; energy "
+                     << fast_w.pendulum_energy_transfer_pct << " vs " << ref_w.pendulum_energy_transfer_pct);
   CHECK(ref_w.threshed > 0);
   CHECK(ref_w.threshed < ref_w.grains);
   // The partial rate is a count of borderline grains: it moves by up to 5 of 68 between runs whose continuous responses

@@ -14,7 +14,8 @@ std::string BodyStepLimit::describe() const {
   return buf;
 }
 
-std::vector<BodyStepLimit> body_step_limits(const core::Scene& scene, const PlantGeometry& g, const PlacedGeometry& placed) {
+std::vector<BodyStepLimit> body_step_limits(const core::Scene& scene, const PlantGeometry& g,
+                                            const PlacedGeometry& placed) {
   // The same sums as core::estimate_time_step, keyed by geometry body.
   constexpr double kPi = 3.14159265358979323846;
   const auto& spheres = scene.spheres();
@@ -24,14 +25,18 @@ std::vector<BodyStepLimit> body_step_limits(const core::Scene& scene, const Plan
   for (std::size_t s = 0; s < placed.sphere.size(); ++s)
     if (placed.sphere[s] >= 0) body_of_scene_sphere[placed.sphere[s]] = g.spheres[s].body;
   std::vector<double> k_sum(g.bodies.size(), 0.0), kr_sum(g.bodies.size(), 0.0);
-  auto centre_of = [&](core::SphereId s) { return spheres[s].clump >= 0 ? clumps[spheres[s].clump].position : spheres[s].position; };
+  auto centre_of = [&](core::SphereId s) {
+    return spheres[s].clump >= 0 ? clumps[spheres[s].clump].position : spheres[s].position;
+  };
   for (const auto& b : scene.bonds()) {
     const auto& si = spheres[b.i];
     const auto& sj = spheres[b.j];
-    const double rb = b.parameters.radius_m > 0.0 ? b.parameters.radius_m : b.parameters.disk_scale * std::min(si.radius_m, sj.radius_m);
+    const double rb = b.parameters.radius_m > 0.0 ? b.parameters.radius_m
+                                                  : b.parameters.disk_scale * std::min(si.radius_m, sj.radius_m);
     const double area = kPi * rb * rb, inertia = 0.25 * kPi * std::pow(rb, 4), polar = 2.0 * inertia;
     const double k = std::max(b.parameters.normal_stiffness_pa_per_m, b.parameters.shear_stiffness_pa_per_m) * area;
-    const double kr = std::max(b.parameters.normal_stiffness_pa_per_m * inertia, b.parameters.shear_stiffness_pa_per_m * polar);
+    const double kr =
+        std::max(b.parameters.normal_stiffness_pa_per_m * inertia, b.parameters.shear_stiffness_pa_per_m * polar);
     const core::Vec3 d = sj.position - si.position;
     const double gap = d.norm() - si.radius_m - sj.radius_m;
     const core::Vec3 centre = si.position + (si.radius_m + 0.5 * gap) * d.normalized();
@@ -64,7 +69,9 @@ std::vector<BodyStepLimit> body_step_limits(const core::Scene& scene, const Plan
     l.limit_s = std::min(l.translation_s, l.rotation_s);
     out.push_back(l);
   }
-  std::sort(out.begin(), out.end(), [](const BodyStepLimit& a, const BodyStepLimit& b) { return a.limit_s < b.limit_s || (a.limit_s == b.limit_s && a.body < b.body); });
+  std::sort(out.begin(), out.end(), [](const BodyStepLimit& a, const BodyStepLimit& b) {
+    return a.limit_s < b.limit_s || (a.limit_s == b.limit_s && a.body < b.body);
+  });
   return out;
 }
 

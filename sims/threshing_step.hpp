@@ -16,16 +16,17 @@
 namespace ricecal::sims {
 
 struct BodyStepLimit {
-  int body = -1;           // geometry body
+  int body = -1;  // geometry body
   Part part = Part::rachis;
-  double limit_s = 0;      // min of the two terms below
-  double translation_s = 0;  // sqrt(m / k_sum)
-  double rotation_s = 0;     // sqrt(I_min / kr_sum)
+  double limit_s = 0;            // min of the two terms below
+  double translation_s = 0;      // sqrt(m / k_sum)
+  double rotation_s = 0;         // sqrt(I_min / kr_sum)
   std::string describe() const;  // e.g. "primary_branch body 812: rotation 1.1e-07 s (translation 4.4e-07 s)"
 };
 
 // Per-body bond limits of the geometry's bodies in `scene` (bodies without
 // bonds and fixed bodies left out), smallest first.
-std::vector<BodyStepLimit> body_step_limits(const core::Scene& scene, const PlantGeometry& geometry, const PlacedGeometry& placed);
+std::vector<BodyStepLimit> body_step_limits(const core::Scene& scene, const PlantGeometry& geometry,
+                                            const PlacedGeometry& placed);
 
 }  // namespace ricecal::sims

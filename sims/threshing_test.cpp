@@ -14,8 +14,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <numeric>
 #include <random>
 
@@ -30,7 +30,8 @@ int find(std::vector<int>& parent, int a) {
 }
 }  // namespace
 
-int detached_grains(int bodies, const std::vector<int>& grains, const std::vector<int>& roots, const std::vector<std::pair<int, int>>& links) {
+int detached_grains(int bodies, const std::vector<int>& grains, const std::vector<int>& roots,
+                    const std::vector<std::pair<int, int>>& links) {
   std::vector<int> parent(bodies);
   std::iota(parent.begin(), parent.end(), 0);
   for (auto [a, b] : links) parent[find(parent, a)] = find(parent, b);
@@ -54,14 +55,30 @@ double free_swing_time_s(double L, double release, double contact, double g) {
 }
 
 nlohmann::json ThreshingResult::responses() const {
-  return {{"threshing_rate_pct", threshing_rate_pct}, {"threshed", threshed}, {"grains", grains}, {"impact_speed_m_s", impact_speed_m_s},
-          {"pendulum_angle_start_deg", pendulum_angle_start_deg}, {"pendulum_angle_end_deg", pendulum_angle_end_deg}, {"bonds_broken", bonds_broken}, {"steps", steps}, {"time_step_s", time_step_s},
-          {"physical_stable_step_s", physical_stable_step_s}, {"step_limited_by", step_limited_by}, {"rings_per_body", rings_per_body},
-          {"grain_stalk_density_scale", grain_stalk_density_scale}, {"pendulum_energy_transfer_pct", pendulum_energy_transfer_pct},
-          {"bodies", bodies}, {"spheres_in_scene", spheres_in_scene}, {"bonds", bond_count},
-          {"free_swing_s", free_swing_s}, {"simulated_s", simulated_s}, {"total_time_s", total_time_s},
-          {"step_limiting_bodies", step_limiting_bodies}, {"branch_spheres_per_body", branch_spheres_per_body},
-          {"rachis_spheres_per_body", rachis_spheres_per_body}, {"grain_stalk_on_branch", grain_stalk_on_branch},
+  return {{"threshing_rate_pct", threshing_rate_pct},
+          {"threshed", threshed},
+          {"grains", grains},
+          {"impact_speed_m_s", impact_speed_m_s},
+          {"pendulum_angle_start_deg", pendulum_angle_start_deg},
+          {"pendulum_angle_end_deg", pendulum_angle_end_deg},
+          {"bonds_broken", bonds_broken},
+          {"steps", steps},
+          {"time_step_s", time_step_s},
+          {"physical_stable_step_s", physical_stable_step_s},
+          {"step_limited_by", step_limited_by},
+          {"rings_per_body", rings_per_body},
+          {"grain_stalk_density_scale", grain_stalk_density_scale},
+          {"pendulum_energy_transfer_pct", pendulum_energy_transfer_pct},
+          {"bodies", bodies},
+          {"spheres_in_scene", spheres_in_scene},
+          {"bonds", bond_count},
+          {"free_swing_s", free_swing_s},
+          {"simulated_s", simulated_s},
+          {"total_time_s", total_time_s},
+          {"step_limiting_bodies", step_limiting_bodies},
+          {"branch_spheres_per_body", branch_spheres_per_body},
+          {"rachis_spheres_per_body", rachis_spheres_per_body},
+          {"grain_stalk_on_branch", grain_stalk_on_branch},
           {"twist_inertia_scale", twist_inertia_scale},
           {"grain_bond_peak_normal_stress_median_Pa", grain_bond_peak_normal_stress_median_Pa},
           {"grain_bond_peak_shear_stress_median_Pa", grain_bond_peak_shear_stress_median_Pa},
@@ -70,13 +87,14 @@ nlohmann::json ThreshingResult::responses() const {
           {"timing", {{"cpu_s", cpu_s}, {"wall_s", wall_s}}}};
 }
 
-ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& plant, const BondTable& bonds, const MaterialSet& materials,
-                              const RunOptions& run, int held_rings) {
+ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& plant, const BondTable& bonds,
+                              const MaterialSet& materials, const RunOptions& run, int held_rings) {
   throw_if_any(o.validate());
   throw_if_any(run.validate());
   throw_if_any(bonds.validate());
   if (run.density_scale != 1)
-    throw SimsError("sims.settings.250", "/run/density_scale", "density scaling changes an impact's dynamics; use 1 for threshing");
+    throw SimsError("sims.settings.250", "/run/density_scale",
+                    "density scaling changes an impact's dynamics; use 1 for threshing");
   if (run.damping != "none")
     throw SimsError("sims.settings.251", "/run/damping", "local damping must be off for the impact test; use \"none\"");
   const PlantGeometry one = build_plant(plant);
@@ -105,7 +123,8 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   std::vector<int> roots;
   std::vector<char> held(g.bodies.size(), 0);
   for (int b = 0; b < static_cast<int>(g.bodies.size()); ++b)
-    if (g.bodies[b].part == Part::tertiary_stalk && g.bodies[b].index_in_part < held_rings) held[b] = 1, roots.push_back(b);
+    if (g.bodies[b].part == Part::tertiary_stalk && g.bodies[b].index_in_part < held_rings)
+      held[b] = 1, roots.push_back(b);
 
   core::Scene scene;
   const SceneMaterials mats = add_materials(scene, materials, 1.0, o.grain_stalk_density_scale);
@@ -141,14 +160,17 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   const double theta0 = o.release_angle_deg * kPi / 180;
   ThreshingResult r;
   if (std::abs(theta_c) >= theta0) {
-    r.warnings.push_back("the pendulum released at " + std::to_string(o.release_angle_deg) + " deg does not reach the spike");
+    r.warnings.push_back("the pendulum released at " + std::to_string(o.release_angle_deg) +
+                         " deg does not reach the spike");
   }
   const double omega = std::sqrt(std::max(0.0, 2 * kG * (std::cos(theta_c) - std::cos(theta0)) / L));
   if (std::abs(theta_c) < theta0) r.free_swing_s = free_swing_time_s(L, theta0, std::abs(theta_c), kG);
   r.simulated_s = o.contact_phase_s > 0 ? o.contact_phase_s : o.duration_s - r.free_swing_s;
   if (!(r.simulated_s > 0))
     throw SimsError("sims.settings.228", "/threshing/duration_s",
-                    std::to_string(o.duration_s) + " s after release ends before the pendulum reaches the spike (free swing " + std::to_string(r.free_swing_s) +
+                    std::to_string(o.duration_s) +
+                        " s after release ends before the pendulum reaches the spike (free swing " +
+                        std::to_string(r.free_swing_s) +
                         " s); give a longer duration_s, or contact_phase_s > 0 to simulate a fixed time from contact");
   h.initial_angle_rad = theta_c;
   h.initial_angular_velocity_rad_s = omega;
@@ -163,14 +185,16 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   r.twist_inertia_scale = o.twist_inertia_scale;
   {
     const std::vector<BodyStepLimit> limits = body_step_limits(scene, g, placed);
-    for (std::size_t k = 0; k < std::min<std::size_t>(3, limits.size()); ++k) r.step_limiting_bodies.push_back(limits[k].describe());
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, limits.size()); ++k)
+      r.step_limiting_bodies.push_back(limits[k].describe());
   }
   r.grain_stalk_density_scale = o.grain_stalk_density_scale;
   r.bodies = static_cast<int>(g.bodies.size());
   r.spheres_in_scene = scene.sphere_count();
   r.bond_count = scene.bond_count();
   core::SimulationOptions sim_options = detail::core_options(run);
-  sim_options.skin_m = o.neighbour_skin_m;  // 0 = core's default; only the rebuild count changes, not the contacts found
+  sim_options.skin_m =
+      o.neighbour_skin_m;  // 0 = core's default; only the rebuild count changes, not the contacts found
   core::Simulation sim(std::move(scene), sim_options);
   r.time_step_s = sim.time_step();
   r.step_limited_by = sim.time_step_estimate().limited_by;
@@ -185,17 +209,23 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
       if (held[b]) return Eigen::Vector3d::Zero();
       return std::nullopt;
     });
-    r.physical_stable_step_s = core::estimate_time_step(physical, detail::core_options(run).max_rayleigh_fraction).stable_s;
+    r.physical_stable_step_s =
+        core::estimate_time_step(physical, detail::core_options(run).max_rayleigh_fraction).stable_s;
   }
   if (o.twist_inertia_scale != 1)
-    r.warnings.push_back("twist inertia x " + std::to_string(o.twist_inertia_scale) + " (smallest principal moment of elongated bodies): an acceleration; checked against the fine spike (sims/README.md)");
+    r.warnings.push_back("twist inertia x " + std::to_string(o.twist_inertia_scale) +
+                         " (smallest principal moment of elongated bodies): an acceleration; checked against the fine "
+                         "spike (sims/README.md)");
   if (o.grain_stalk_density_scale != 1)
-    r.warnings.push_back("grain-stalk density x " + std::to_string(o.grain_stalk_density_scale) +
-                         ": an acceleration; compare threshing_rate_pct and pendulum_energy_transfer_pct with a run at another scale");
+    r.warnings.push_back(
+        "grain-stalk density x " + std::to_string(o.grain_stalk_density_scale) +
+        ": an acceleration; compare threshing_rate_pct and pendulum_energy_transfer_pct with a run at another scale");
 
   detail::check_article_step(r.warnings, o.article_time_step_s, sim, 1.0);
   const long total = static_cast<long>(std::ceil(r.simulated_s / sim.time_step()));
-  detail::check_budget(sim, total, run, "shorten threshing.duration_s (the strike itself lasts milliseconds), use 1 plant, or shorten the stalks (plant.*_stalk.rings and length_m)");
+  detail::check_budget(sim, total, run,
+                       "shorten threshing.duration_s (the strike itself lasts milliseconds), use 1 plant, or shorten "
+                       "the stalks (plant.*_stalk.rings and length_m)");
   // The grain bonds (class grain_stalk) of each grain, for their peak stresses.
   const std::vector<int> grains = g.bodies_of(Part::grain);
   std::vector<std::vector<core::BondId>> grain_bonds(grains.size());
@@ -234,7 +264,8 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
     const long to_frame = frame_steps - sim.step_count() % frame_steps;
     sim.run_steps(std::min({sample_steps, to_frame, total - sim.step_count()}));
     sample();
-    if (frames > 0 && !run.vtk_prefix.empty() && (sim.step_count() % frame_steps == 0 || sim.step_count() == total)) core::write_vtk(sim, run.vtk_prefix, frame++);
+    if (frames > 0 && !run.vtk_prefix.empty() && (sim.step_count() % frame_steps == 0 || sim.step_count() == total))
+      core::write_vtk(sim, run.vtk_prefix, frame++);
   }
   auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
@@ -243,7 +274,8 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   };
   r.grain_bond_peak_normal_stress_median_Pa = median(peak_sigma);
   r.grain_bond_peak_shear_stress_median_Pa = median(peak_tau);
-  r.grain_bond_peak_normal_stress_max_Pa = peak_sigma.empty() ? 0.0 : *std::max_element(peak_sigma.begin(), peak_sigma.end());
+  r.grain_bond_peak_normal_stress_max_Pa =
+      peak_sigma.empty() ? 0.0 : *std::max_element(peak_sigma.begin(), peak_sigma.end());
   r.grain_bond_peak_shear_stress_max_Pa = peak_tau.empty() ? 0.0 : *std::max_element(peak_tau.begin(), peak_tau.end());
   r.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -257,9 +289,12 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   r.threshing_rate_pct = r.grains > 0 ? 100.0 * r.threshed / r.grains : 0;
   r.pendulum_angle_end_deg = sim.hinged_angle(0) * 180 / kPi;
   // Mechanical energy of the point-mass pendulum, 1/2 m L^2 w^2 + m g L (1 - cos theta): the share it gave to the plant.
-  auto energy = [&](double w, double th) { return 0.5 * o.pendulum_mass_kg * L * L * w * w + o.pendulum_mass_kg * kG * L * (1 - std::cos(th)); };
+  auto energy = [&](double w, double th) {
+    return 0.5 * o.pendulum_mass_kg * L * L * w * w + o.pendulum_mass_kg * kG * L * (1 - std::cos(th));
+  };
   const double e0 = energy(omega, theta_c);
-  r.pendulum_energy_transfer_pct = e0 > 0 ? 100.0 * (e0 - energy(sim.hinged_angular_velocity(0), sim.hinged_angle(0))) / e0 : 0.0;
+  r.pendulum_energy_transfer_pct =
+      e0 > 0 ? 100.0 * (e0 - energy(sim.hinged_angular_velocity(0), sim.hinged_angle(0))) / e0 : 0.0;
   r.bonds_broken = sim.bond_count() - sim.intact_bond_count();
   r.steps = sim.step_count();
   return r;

@@ -26,32 +26,33 @@
 namespace ricecal::sims {
 
 struct ThreshingResult {
-  int grains = 0;             // total over the plants
-  int threshed = 0;           // detached from their plant's base
+  int grains = 0;    // total over the plants
+  int threshed = 0;  // detached from their plant's base
   double threshing_rate_pct = 0;
-  double impact_speed_m_s = 0;    // head speed at contact
+  double impact_speed_m_s = 0;          // head speed at contact
   double pendulum_angle_start_deg = 0;  // at the simulated start, just before contact (negative: on the approach side)
   double pendulum_angle_end_deg = 0;
-  double free_swing_s = 0;        // release to the simulated start (exact, not integrated)
-  double simulated_s = 0;         // integrated time from just before contact
-  double total_time_s = 0;        // free_swing_s + simulated_s: time after release covered
+  double free_swing_s = 0;  // release to the simulated start (exact, not integrated)
+  double simulated_s = 0;   // integrated time from just before contact
+  double total_time_s = 0;  // free_swing_s + simulated_s: time after release covered
   // Peak stresses of each grain's grain-stalk bonds while intact (sampled every
   // stress_sample_interval_s), median and max over the grains: continuous
   // responses for the equivalence of two models, where the threshed count of a
   // partial rate is a few borderline grains.
   double grain_bond_peak_normal_stress_median_Pa = 0, grain_bond_peak_shear_stress_median_Pa = 0;
   double grain_bond_peak_normal_stress_max_Pa = 0, grain_bond_peak_shear_stress_max_Pa = 0;
-  double cpu_s = 0, wall_s = 0;   // of the integration (the only fields that differ between identical runs)
+  double cpu_s = 0, wall_s = 0;  // of the integration (the only fields that differ between identical runs)
   int bonds_broken = 0;
   long steps = 0;
   double time_step_s = 0;
-  double physical_stable_step_s = 0;   // of the model at physical densities
-  std::string step_limited_by;          // what limits the stable step (core's estimate)
-  std::vector<std::string> step_limiting_bodies;  // the three bodies with the smallest bond limits, in the plant's words (threshing_step.hpp)
+  double physical_stable_step_s = 0;  // of the model at physical densities
+  std::string step_limited_by;        // what limits the stable step (core's estimate)
+  std::vector<std::string>
+      step_limiting_bodies;  // the three bodies with the smallest bond limits, in the plant's words (threshing_step.hpp)
   int branch_spheres_per_body = 1, rachis_spheres_per_body = 1;  // coarse spike settings used
   bool grain_stalk_on_branch = false;
   double twist_inertia_scale = 1;
-  int rings_per_body = 1;               // coarse stalk setting used
+  int rings_per_body = 1;                // coarse stalk setting used
   double grain_stalk_density_scale = 1;  // acceleration used (1 = none)
   // Share of the pendulum's mechanical energy (kinetic + potential, point
   // mass) given to the plant over the run: with threshing_rate_pct the check
@@ -74,7 +75,7 @@ double free_swing_time_s(double arm_length_m, double release_rad, double contact
 int detached_grains(int bodies, const std::vector<int>& grain_bodies, const std::vector<int>& roots,
                     const std::vector<std::pair<int, int>>& intact_body_links);
 
-ThreshingResult run_threshing(const ThreshingOptions& options, const PlantOptions& plant, const BondTable& bonds, const MaterialSet& materials,
-                              const RunOptions& run, int held_rings = 5);
+ThreshingResult run_threshing(const ThreshingOptions& options, const PlantOptions& plant, const BondTable& bonds,
+                              const MaterialSet& materials, const RunOptions& run, int held_rings = 5);
 
 }  // namespace ricecal::sims

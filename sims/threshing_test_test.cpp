@@ -43,7 +43,8 @@ TEST_CASE("Threshing rate is 0 % with unbreakable grain bonds", "[sims]") {
   CHECK(r.threshed == 0);
   CHECK(r.threshing_rate_pct == 0.0);
   CHECK(r.impact_speed_m_s > 0.5);
-  INFO("steps " << r.steps << " dt " << r.time_step_s << " angle " << r.pendulum_angle_start_deg << " -> " << r.pendulum_angle_end_deg);
+  INFO("steps " << r.steps << " dt " << r.time_step_s << " angle " << r.pendulum_angle_start_deg << " -> "
+                << r.pendulum_angle_end_deg);
   CHECK(r.pendulum_angle_end_deg > r.pendulum_angle_start_deg);  // it swung on into the spike
 }
 
@@ -56,8 +57,9 @@ TEST_CASE("Threshing rate is 100 % with zero-strength grain bonds", "[sims]") {
 TEST_CASE("Threshing refuses density scaling and local damping", "[sims]") {
   RunOptions run;
   run.density_scale = 10;
-  CHECK_THROWS_WITH(run_threshing(ThreshingOptions::article(), short_plant(), BondTable::article(), MaterialSet::article(), run),
-                    Catch::Contains("/run/density_scale"));
+  CHECK_THROWS_WITH(
+      run_threshing(ThreshingOptions::article(), short_plant(), BondTable::article(), MaterialSet::article(), run),
+      Catch::Contains("/run/density_scale"));
 }
 
 namespace {
@@ -94,9 +96,11 @@ TEST_CASE("Grain-stalk density scaling lifts the step, is reported, and must be 
   o.plants = 1;
   o.contact_phase_s = 1e-6;
   o.rings_per_body = 4;  // so that the stalk rings do not limit the step
-  const ThreshingResult plain = run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{});
+  const ThreshingResult plain =
+      run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{});
   o.grain_stalk_density_scale = 25;
-  const ThreshingResult scaled = run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{});
+  const ThreshingResult scaled =
+      run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{});
   // The grain stalk's rotation limits the physical step (I ~ rho): x25 lifts it up to ~5x.
   CHECK(scaled.time_step_s > 2 * plain.time_step_s);
   CHECK(scaled.physical_stable_step_s == Approx(plain.physical_stable_step_s).epsilon(1e-9));
@@ -115,7 +119,8 @@ TEST_CASE("The free swing to contact takes the exact large-amplitude pendulum ti
   CHECK(free_swing_time_s(L, 90 * deg, 0.0, g) == Approx(1.854074677 * std::sqrt(L / g)).epsilon(1e-8));
   // Small amplitude: pi/2 sqrt(L/g) (1 + a^2/16).
   const double a = 2 * deg;
-  CHECK(free_swing_time_s(L, a, 0.0, g) == Approx(0.5 * 3.14159265358979323846 * std::sqrt(L / g) * (1 + a * a / 16)).epsilon(1e-7));
+  CHECK(free_swing_time_s(L, a, 0.0, g) ==
+        Approx(0.5 * 3.14159265358979323846 * std::sqrt(L / g) * (1 + a * a / 16)).epsilon(1e-7));
   // To a contact angle before the bottom: against an independent RK4 integration of theta'' = -g/L sin(theta).
   const double release = 45 * deg, contact = 10.7 * deg;
   double th = -release, w = 0, t = 0;
@@ -142,7 +147,8 @@ TEST_CASE("A duration that ends before the pendulum reaches the spike is an erro
   ThreshingOptions o = ThreshingOptions::article();
   o.plants = 1;
   o.duration_s = 0.1;  // the 45 deg free swing to the spike takes ~0.22 s
-  CHECK_THROWS_WITH(run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{}), Catch::Contains("/threshing/duration_s"));
+  CHECK_THROWS_WITH(run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), RunOptions{}),
+                    Catch::Contains("/threshing/duration_s"));
 }
 
 namespace {
@@ -160,7 +166,8 @@ ThreshingResult short_impact(const ThreshingOptions& o, double contact_phase_s, 
   x.plants = 1;
   x.contact_phase_s = contact_phase_s;
   BondTable b = BondTable::article();
-  if (grain_strength_Pa >= 0) b[BondClass::grain_stalk].sigma_c_Pa = b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
+  if (grain_strength_Pa >= 0)
+    b[BondClass::grain_stalk].sigma_c_Pa = b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
   return run_threshing(x, short_plant(), b, MaterialSet::article(), RunOptions{});
 }
 double rel(double a, double b) { return std::abs(a / b - 1); }
@@ -187,15 +194,20 @@ TEST_CASE("Threshing on the coarse spike: 0 % with unbreakable and 100 % with ze
 // Branch segments of 8 (the fast path) are NOT equivalent this early on the
 // stiff short plant (+28 % energy, x2.9 median stress): their check is the
 // whole plant over 30 ms (sims_long_tests, README).
-TEST_CASE("Coarse spike: grain stalk on its branch, rachis segments and short branch segments match the fine spike on a short impact", "[sims]") {
+TEST_CASE(
+    "Coarse spike: grain stalk on its branch, rachis segments and short branch segments match the fine spike on a "
+    "short impact",
+    "[sims]") {
   ThreshingOptions fine = ThreshingOptions::article();
   fine.rings_per_body = 4;
   fine.grain_stalk_density_scale = 25;
   const ThreshingResult ref = short_impact(fine, 3e-3);
   REQUIRE(ref.grain_bond_peak_normal_stress_max_Pa > 0);
   auto compare = [&](const ThreshingResult& r, double energy_tol, double median_tol, double max_tol) {
-    INFO("energy " << r.pendulum_energy_transfer_pct << " vs " << ref.pendulum_energy_transfer_pct << "; median " << r.grain_bond_peak_normal_stress_median_Pa << " vs "
-                   << ref.grain_bond_peak_normal_stress_median_Pa << "; max " << r.grain_bond_peak_normal_stress_max_Pa << " vs " << ref.grain_bond_peak_normal_stress_max_Pa);
+    INFO("energy " << r.pendulum_energy_transfer_pct << " vs " << ref.pendulum_energy_transfer_pct << "; median "
+                   << r.grain_bond_peak_normal_stress_median_Pa << " vs " << ref.grain_bond_peak_normal_stress_median_Pa
+                   << "; max " << r.grain_bond_peak_normal_stress_max_Pa << " vs "
+                   << ref.grain_bond_peak_normal_stress_max_Pa);
     CHECK(r.threshed == 0);
     CHECK(rel(r.pendulum_energy_transfer_pct, ref.pendulum_energy_transfer_pct) < energy_tol);
     CHECK(rel(r.grain_bond_peak_normal_stress_median_Pa, ref.grain_bond_peak_normal_stress_median_Pa) < median_tol);

@@ -36,12 +36,15 @@ Common read_common(const json& s, const std::string& test, const std::string& bl
   if (!block.empty()) keys.push_back(block);
   detail::check_keys(s, "", keys);
   if (s.contains("test") && (!s["test"].is_string() || s["test"].get<std::string>() != test))
-    throw SimsError("sims.settings.104", "/test", "this file is for test " + s["test"].dump() + ", not '" + test + "'; run it with that test or remove the key");
+    throw SimsError(
+        "sims.settings.104", "/test",
+        "this file is for test " + s["test"].dump() + ", not '" + test + "'; run it with that test or remove the key");
   Common c;
   c.run = article_run(test.c_str());
   if (s.contains("plant")) c.plant = plant_options_from_json(s["plant"], "/plant");
   if (s.contains("bonds")) c.bonds = bond_table_from_json(s["bonds"], "/bonds");
-  c.materials = material_set_from_json(s.contains("materials") ? &s["materials"] : nullptr, s.contains("contacts") ? &s["contacts"] : nullptr, "");
+  c.materials = material_set_from_json(s.contains("materials") ? &s["materials"] : nullptr,
+                                       s.contains("contacts") ? &s["contacts"] : nullptr, "");
   if (s.contains("run")) c.run = run_options_from_json(s["run"], "/run", c.run);
   throw_if_any(c.plant.validate());
   throw_if_any(c.bonds.validate());
@@ -55,10 +58,14 @@ json envelope(const std::string& test, json responses, const std::vector<std::st
 }
 
 // --- bending --------------------------------------------------------------
-json bending_defaults() { return {{"test", "bending"}, {"bending", to_json(BendingOptions::article())}, {"run", to_json(article_run("bending"))}}; }
+json bending_defaults() {
+  return {
+      {"test", "bending"}, {"bending", to_json(BendingOptions::article())}, {"run", to_json(article_run("bending"))}};
+}
 json bending_run(const json& s) {
   const Common c = read_common(s, "bending", "bending");
-  const BendingOptions o = s.contains("bending") ? bending_options_from_json(s["bending"], "/bending") : BendingOptions::article();
+  const BendingOptions o =
+      s.contains("bending") ? bending_options_from_json(s["bending"], "/bending") : BendingOptions::article();
   const BendingResult r = run_bending(o, c.plant, c.bonds, c.materials, c.run);
   json out = envelope("bending", r.responses(), r.warnings);
   out["curve_points"] = r.curve.size();
@@ -82,11 +89,16 @@ json plant_run(const json& s) {
   const Common c = read_common(s, "plant", "");
   const PlantGeometry g = build_plant(c.plant);
   json parts = json::object(), bonds = json::object();
-  for (Part p : {Part::tertiary_stalk, Part::secondary_stalk, Part::primary_stalk, Part::rachis, Part::primary_branch, Part::grain_stalk, Part::grain})
+  for (Part p : {Part::tertiary_stalk, Part::secondary_stalk, Part::primary_stalk, Part::rachis, Part::primary_branch,
+                 Part::grain_stalk, Part::grain})
     parts[name(p)] = {{"bodies", g.body_count(p)}, {"spheres", g.sphere_count(p)}};
   for (BondClass b : all_bond_classes()) bonds[name(b)] = g.bond_count(b);
-  json r{{"spheres", g.spheres.size()}, {"bodies", g.bodies.size()}, {"bonds", g.bonds.size()}, {"grains", g.body_count(Part::grain)},
-         {"parts", parts}, {"bonds_per_class", bonds}};
+  json r{{"spheres", g.spheres.size()},
+         {"bodies", g.bodies.size()},
+         {"bonds", g.bonds.size()},
+         {"grains", g.body_count(Part::grain)},
+         {"parts", parts},
+         {"bonds_per_class", bonds}};
   double top = 0;
   for (const auto& sp : g.spheres) top = std::max(top, sp.centre.z() + sp.radius_m);
   r["height_m"] = top;
@@ -98,10 +110,15 @@ json plant_run(const json& s) {
 }
 
 // --- threshing and stack angles ---------------------------------------------------
-json threshing_defaults() { return {{"test", "threshing"}, {"threshing", to_json(ThreshingOptions::article())}, {"run", to_json(article_run("threshing"))}}; }
+json threshing_defaults() {
+  return {{"test", "threshing"},
+          {"threshing", to_json(ThreshingOptions::article())},
+          {"run", to_json(article_run("threshing"))}};
+}
 json threshing_run(const json& s) {
   const Common c = read_common(s, "threshing", "threshing");
-  const ThreshingOptions o = s.contains("threshing") ? threshing_options_from_json(s["threshing"], "/threshing") : ThreshingOptions::article();
+  const ThreshingOptions o =
+      s.contains("threshing") ? threshing_options_from_json(s["threshing"], "/threshing") : ThreshingOptions::article();
   const ThreshingResult r = run_threshing(o, c.plant, c.bonds, c.materials, c.run);
   return envelope("threshing", r.responses(), r.warnings);
 }
@@ -109,7 +126,8 @@ template <int K>
 json stack_defaults() {
   static const char* kinds[] = {"grain-grain", "grain-stalk", "stalk-stalk"};
   static const char* names[] = {"stack-grain-grain", "stack-grain-stalk", "stack-stalk-stalk"};
-  return {{"test", names[K]}, {"stack", to_json(StackOptions::article(kinds[K]))}, {"run", to_json(article_run("stack"))}};
+  return {
+      {"test", names[K]}, {"stack", to_json(StackOptions::article(kinds[K]))}, {"run", to_json(article_run("stack"))}};
 }
 template <int K>
 json stack_run(const json& s) {
@@ -124,7 +142,9 @@ json stack_run(const json& s) {
 template <int K>
 json sample_defaults() {
   static const char* kinds[] = {"shear", "tensile"};
-  return {{"test", kinds[K]}, {kinds[K], to_json(SampleTestOptions::article(kinds[K]))}, {"run", to_json(article_run(kinds[K]))}};
+  return {{"test", kinds[K]},
+          {kinds[K], to_json(SampleTestOptions::article(kinds[K]))},
+          {"run", to_json(article_run(kinds[K]))}};
 }
 template <int K>
 json sample_run(const json& s) {
@@ -137,24 +157,27 @@ json sample_run(const json& s) {
 }
 
 const std::array<VirtualTest, 9> kTests{{
-    {"bending", "three-point bending of a stalk segment: peak_force_N, force-displacement curve, quasi-static indicators", "bending", true,
-     bending_defaults, bending_run, describe_bending_options},
-    {"derive-bonds", "bond parameters from Eqs 1-10 and Tables A1, A4-A6 beside Table A7, with a verdict per row", "", true, derive_defaults,
-     derive_run, [] { return std::vector<std::string>{}; }},
-    {"plant", "the whole-plant geometry: counts per part and bond class; a VTK file with run.vtk_prefix", "", true, plant_defaults, plant_run,
-     [] { return std::vector<std::string>{}; }},
-    {"shear", "shear of a 40 mm sample of one structure: shear_stiffness_N_m, failure_force_N", "shear", true, sample_defaults<0>, sample_run<0>,
-     describe_sample_options},
-    {"stack-grain-grain", "grain-grain stack angle (30 mm tube lifted): repose_angle_deg", "stack", true, stack_defaults<0>, stack_run<0>,
-     describe_stack_options},
-    {"stack-grain-stalk", "grain-stalk stack angle (80 x 30 x 60 mm box, end wall lifted; rigid stalk pieces): repose_angle_deg", "stack", true, stack_defaults<1>, stack_run<1>,
-     describe_stack_options},
-    {"stack-stalk-stalk", "stalk-stalk stack angle (80 x 30 x 60 mm box, end wall lifted; rigid stalk pieces): repose_angle_deg", "stack", true, stack_defaults<2>, stack_run<2>,
-     describe_stack_options},
-    {"tensile", "tension of a 40 mm sample of one structure: stiffness_N_m, failure_force_N (checks Eqs 5 and 9)", "tensile", true,
-     sample_defaults<1>, sample_run<1>, describe_sample_options},
-    {"threshing", "pendulum impact on the plant: threshing_rate_pct", "threshing", true, threshing_defaults, threshing_run,
-     describe_threshing_options},
+    {"bending",
+     "three-point bending of a stalk segment: peak_force_N, force-displacement curve, quasi-static indicators",
+     "bending", true, bending_defaults, bending_run, describe_bending_options},
+    {"derive-bonds", "bond parameters from Eqs 1-10 and Tables A1, A4-A6 beside Table A7, with a verdict per row", "",
+     true, derive_defaults, derive_run, [] { return std::vector<std::string>{}; }},
+    {"plant", "the whole-plant geometry: counts per part and bond class; a VTK file with run.vtk_prefix", "", true,
+     plant_defaults, plant_run, [] { return std::vector<std::string>{}; }},
+    {"shear", "shear of a 40 mm sample of one structure: shear_stiffness_N_m, failure_force_N", "shear", true,
+     sample_defaults<0>, sample_run<0>, describe_sample_options},
+    {"stack-grain-grain", "grain-grain stack angle (30 mm tube lifted): repose_angle_deg", "stack", true,
+     stack_defaults<0>, stack_run<0>, describe_stack_options},
+    {"stack-grain-stalk",
+     "grain-stalk stack angle (80 x 30 x 60 mm box, end wall lifted; rigid stalk pieces): repose_angle_deg", "stack",
+     true, stack_defaults<1>, stack_run<1>, describe_stack_options},
+    {"stack-stalk-stalk",
+     "stalk-stalk stack angle (80 x 30 x 60 mm box, end wall lifted; rigid stalk pieces): repose_angle_deg", "stack",
+     true, stack_defaults<2>, stack_run<2>, describe_stack_options},
+    {"tensile", "tension of a 40 mm sample of one structure: stiffness_N_m, failure_force_N (checks Eqs 5 and 9)",
+     "tensile", true, sample_defaults<1>, sample_run<1>, describe_sample_options},
+    {"threshing", "pendulum impact on the plant: threshing_rate_pct", "threshing", true, threshing_defaults,
+     threshing_run, describe_threshing_options},
 }};
 }  // namespace
 }  // namespace ricecal::sims

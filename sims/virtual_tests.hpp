@@ -17,13 +17,13 @@
 namespace ricecal::sims {
 
 struct VirtualTest {
-  const char* name;     // e.g. "bending"
-  const char* summary;  // one line for --list
-  const char* block;    // its settings block, "" if none
-  bool runs;            // false: settings and validation only, the run is not implemented yet
-  nlohmann::json (*defaults)();                            // the article's settings (what runs without a file)
-  nlohmann::json (*run)(const nlohmann::json& settings);   // -> {"test", "responses", "warnings", ...}
-  std::vector<std::string> (*fields)();                    // "key: help" of the block
+  const char* name;              // e.g. "bending"
+  const char* summary;           // one line for --list
+  const char* block;             // its settings block, "" if none
+  bool runs;                     // false: settings and validation only, the run is not implemented yet
+  nlohmann::json (*defaults)();  // the article's settings (what runs without a file)
+  nlohmann::json (*run)(const nlohmann::json& settings);  // -> {"test", "responses", "warnings", ...}
+  std::vector<std::string> (*fields)();                   // "key: help" of the block
 };
 
 std::span<const VirtualTest> virtual_tests();

@@ -22,9 +22,12 @@ TEST_CASE("The virtual tests are listed once each, alphabetically, with their de
 }
 
 TEST_CASE("Unknown tests, unknown top-level keys and a mismatched test name are refused with their path", "[sims]") {
-  CHECK_THROWS_WITH(run_virtual_test("bend", json::object()), Catch::Contains("unknown test 'bend'") && Catch::Contains("bending"));
-  CHECK_THROWS_WITH(run_virtual_test("plant", json::parse(R"({"plnat": {}})")), Catch::Contains("/plnat") && Catch::Contains("unknown key"));
-  CHECK_THROWS_WITH(run_virtual_test("plant", json::parse(R"({"test": "bending"})")), Catch::Contains("sims.settings.104"));
+  CHECK_THROWS_WITH(run_virtual_test("bend", json::object()),
+                    Catch::Contains("unknown test 'bend'") && Catch::Contains("bending"));
+  CHECK_THROWS_WITH(run_virtual_test("plant", json::parse(R"({"plnat": {}})")),
+                    Catch::Contains("/plnat") && Catch::Contains("unknown key"));
+  CHECK_THROWS_WITH(run_virtual_test("plant", json::parse(R"({"test": "bending"})")),
+                    Catch::Contains("sims.settings.104"));
   CHECK_THROWS_WITH(run_virtual_test("bending", json::parse(R"({"bending": {"span_m": 0.2}})")),
                     Catch::Contains("/bending/span_m") && Catch::Contains("exceeds sample length"));
   CHECK_THROWS_WITH(run_virtual_test("threshing", json::parse(R"({"threshing": {"release_angle_deg": -10}})")),

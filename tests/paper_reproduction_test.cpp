@@ -22,9 +22,9 @@ const Reproduction& reproduction() {
     Reproduction out;
     std::vector<AnalyzeFile> files;
     std::vector<LevelSource> levels;
-    for (const char* n : {"01_pb_bending_primary", "02_pb_bending_secondary", "03_pb_bending_tertiary",
-                          "04_bbd_bending_primary", "05_bbd_bending_secondary", "06_bbd_bending_tertiary",
-                          "07_pb_threshing", "08_bbd_threshing"}) {
+    for (const char* n :
+         {"01_pb_bending_primary", "02_pb_bending_secondary", "03_pb_bending_tertiary", "04_bbd_bending_primary",
+          "05_bbd_bending_secondary", "06_bbd_bending_tertiary", "07_pb_threshing", "08_bbd_threshing"}) {
       files.push_back(read_analyze_file(std::string("studies/paper/") + n + ".json"));
       files.back().name = std::string(n) + ".json";
       auto l = collect_levels(files.back());
@@ -53,7 +53,8 @@ bool has(const std::string& file, const std::string& kind, const std::string& te
 }  // namespace
 
 TEST_CASE("Table 9 (BBD bending ANOVA) agrees cell by cell for all three stalks", "[paper]") {
-  for (const char* f : {"04_bbd_bending_primary.json", "05_bbd_bending_secondary.json", "06_bbd_bending_tertiary.json"}) {
+  for (const char* f :
+       {"04_bbd_bending_primary.json", "05_bbd_bending_secondary.json", "06_bbd_bending_tertiary.json"}) {
     const auto& b = block(f, "Table 9");
     CHECK(b.cells.size() == 63);
     CHECK(disagreeing(b) == 0);
@@ -127,7 +128,8 @@ TEST_CASE("Table 6: one transposed digit (tertiary 1.1025) and two secondary ste
 }
 
 TEST_CASE("The bending optima meet their targets on the data's reduced models", "[paper]") {
-  for (const char* f : {"04_bbd_bending_primary.json", "05_bbd_bending_secondary.json", "06_bbd_bending_tertiary.json"}) {
+  for (const char* f :
+       {"04_bbd_bending_primary.json", "05_bbd_bending_secondary.json", "06_bbd_bending_tertiary.json"}) {
     const auto& b = block(f, "Section 3.1.2 text: optimum");
     for (const auto& c : b.cells)
       if (c.row == "y at printed optimum") CHECK(c.agrees);

@@ -24,7 +24,9 @@ doe::Model file_model(const AnalyzeFile& file) {
   std::vector<doe::Term> terms;
   for (std::size_t i = 0; i < file.model.terms.size(); ++i) {
     auto t = resolve_term_label(file.model.terms[i], file.factors);
-    if (!t) throw Error("analyze.schema.107", "/model/" + std::to_string(i), "term \"" + file.model.terms[i] + "\" names no factor");
+    if (!t)
+      throw Error("analyze.schema.107", "/model/" + std::to_string(i),
+                  "term \"" + file.model.terms[i] + "\" names no factor");
     terms.push_back(*t);
   }
   try {
@@ -68,7 +70,8 @@ Analysis analyze(const AnalyzeFile& file) {
   const std::size_t n = file.runs.size(), k = file.factors.size();
   Eigen::MatrixXd levels(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(k));
   for (std::size_t r = 0; r < n; ++r)
-    for (std::size_t f = 0; f < k; ++f) levels(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(f)) = file.runs[r][f];
+    for (std::size_t f = 0; f < k; ++f)
+      levels(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(f)) = file.runs[r][f];
   a.coded = file.runs_coded ? levels : doe::to_coded(levels, a.coding);
   const doe::Model model = file_model(file);
 
@@ -77,9 +80,11 @@ Analysis analyze(const AnalyzeFile& file) {
   fit_options.confidence = file.options.confidence;
   for (std::size_t i = 0; i < file.responses.size(); ++i) {
     const ResponseSpec& r = file.responses[i];
-    const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(r.values.data(), static_cast<Eigen::Index>(r.values.size()));
+    const Eigen::VectorXd y =
+        Eigen::Map<const Eigen::VectorXd>(r.values.data(), static_cast<Eigen::Index>(r.values.size()));
     try {
-      ResponseAnalysis ra{r.name, doe::fit_model(model, a.coded, y, a.coding, fit_options), std::nullopt, {}, {}, {}, {}};
+      ResponseAnalysis ra{r.name, doe::fit_model(model, a.coded, y, a.coding, fit_options), std::nullopt, {}, {}, {},
+                          {}};
       if (file.options.eliminate) {
         doe::EliminationOptions eo;
         eo.alpha_out = file.options.alpha_out;

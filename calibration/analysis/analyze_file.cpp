@@ -88,7 +88,8 @@ void read_factors(const JsonCursor& c, AnalyzeFile& f) {
     FactorSpec s;
     s.name = fc.at("name").text();
     if (!std::regex_match(s.name, kIdentifier))
-      fc.at("name").fail("analyze.schema.104", "\"" + s.name + "\" is not a name (letters, digits, _; not starting with a digit)");
+      fc.at("name").fail("analyze.schema.104",
+                         "\"" + s.name + "\" is not a name (letters, digits, _; not starting with a digit)");
     if (auto a = fc.find("aliases"))
       for (std::size_t k = 0; k < a->size(); ++k) s.aliases.push_back(a->at(k).text());
     for (const auto& n : std::vector<std::string>{s.name}) {
@@ -101,7 +102,8 @@ void read_factors(const JsonCursor& c, AnalyzeFile& f) {
     s.low = fc.at("low").number();
     s.high = fc.at("high").number();
     if (!(s.high > s.low))
-      fc.at("high").fail("analyze.schema.104", shortest_text(s.high) + " must be greater than low " + shortest_text(s.low));
+      fc.at("high").fail("analyze.schema.104",
+                         shortest_text(s.high) + " must be greater than low " + shortest_text(s.low));
     if (auto ce = fc.find("centre")) {
       s.centre = ce->number();
       if (!(*s.centre > s.low && *s.centre < s.high))
@@ -137,7 +139,8 @@ void read_responses(const JsonCursor& c, AnalyzeFile& f) {
     rc.require_object({"name", "unit", "label", "values"});
     ResponseSpec r;
     r.name = rc.at("name").text();
-    if (!std::regex_match(r.name, kIdentifier)) rc.at("name").fail("analyze.schema.104", "\"" + r.name + "\" is not a name");
+    if (!std::regex_match(r.name, kIdentifier))
+      rc.at("name").fail("analyze.schema.104", "\"" + r.name + "\" is not a name");
     if (f.response_index(r.name) != f.responses.size())
       rc.at("name").fail("analyze.schema.104", "response name \"" + r.name + "\" is used twice");
     r.unit = opt_text(rc, "unit");
@@ -163,11 +166,12 @@ void read_model(const JsonCursor& c, AnalyzeFile& f) {
   for (std::size_t i = 0; i < c.size(); ++i) {
     const std::string t = c.at(i).text();
     if (!resolve_term_label(t, f.factors))
-      c.at(i).fail("analyze.schema.107", "term \"" + t + "\" names no factor; factors are " + [&] {
-        std::string s;
-        for (const auto& n : f.factor_names()) s += (s.empty() ? "" : ", ") + n;
-        return s;
-      }());
+      c.at(i).fail(
+          "analyze.schema.107", "term \"" + t + "\" names no factor; factors are " + [&] {
+            std::string s;
+            for (const auto& n : f.factor_names()) s += (s.empty() ? "" : ", ") + n;
+            return s;
+          }());
     f.model.terms.push_back(t);
   }
 }
@@ -176,19 +180,24 @@ void read_options(const JsonCursor& c, AnalyzeFile& f) {
   c.require_object({"ss_type", "eliminate", "alpha_out", "hierarchy", "confidence"});
   if (auto s = c.find("ss_type")) {
     const std::string t = s->text();
-    if (t == "III") f.options.ss_type = doe::SumOfSquaresType::partial_type_iii;
-    else if (t == "I") f.options.ss_type = doe::SumOfSquaresType::sequential_type_i;
-    else s->fail("analyze.schema.104", "\"" + t + "\" must be \"III\" (partial) or \"I\" (sequential)");
+    if (t == "III")
+      f.options.ss_type = doe::SumOfSquaresType::partial_type_iii;
+    else if (t == "I")
+      f.options.ss_type = doe::SumOfSquaresType::sequential_type_i;
+    else
+      s->fail("analyze.schema.104", "\"" + t + "\" must be \"III\" (partial) or \"I\" (sequential)");
   }
   if (auto e = c.find("eliminate")) f.options.eliminate = e->boolean();
   if (auto a = c.find("alpha_out")) {
     f.options.alpha_out = a->number();
-    if (!(f.options.alpha_out > 0 && f.options.alpha_out < 1)) a->fail("analyze.schema.104", "must be in (0, 1), e.g. 0.05");
+    if (!(f.options.alpha_out > 0 && f.options.alpha_out < 1))
+      a->fail("analyze.schema.104", "must be in (0, 1), e.g. 0.05");
   }
   if (auto h = c.find("hierarchy")) f.options.hierarchy = h->boolean();
   if (auto cf = c.find("confidence")) {
     f.options.confidence = cf->number();
-    if (!(f.options.confidence > 0 && f.options.confidence < 1)) cf->fail("analyze.schema.104", "must be in (0, 1), e.g. 0.95");
+    if (!(f.options.confidence > 0 && f.options.confidence < 1))
+      cf->fail("analyze.schema.104", "must be in (0, 1), e.g. 0.95");
   }
 }
 
@@ -202,17 +211,23 @@ void read_goals(const JsonCursor& c, AnalyzeFile& f) {
     if (f.response_index(g.response) == f.responses.size())
       gc.at("response").fail("analyze.schema.107", "no response called \"" + g.response + "\"");
     const std::string kind = gc.at("goal").text();
-    if (kind == "target") g.goal = doe::Goal::target;
-    else if (kind == "maximize" || kind == "maximise") g.goal = doe::Goal::maximize;
-    else if (kind == "minimize" || kind == "minimise") g.goal = doe::Goal::minimize;
-    else if (kind == "in_range") g.goal = doe::Goal::in_range;
-    else gc.at("goal").fail("analyze.schema.104", "\"" + kind + "\" must be target, maximize, minimize or in_range");
+    if (kind == "target")
+      g.goal = doe::Goal::target;
+    else if (kind == "maximize" || kind == "maximise")
+      g.goal = doe::Goal::maximize;
+    else if (kind == "minimize" || kind == "minimise")
+      g.goal = doe::Goal::minimize;
+    else if (kind == "in_range")
+      g.goal = doe::Goal::in_range;
+    else
+      gc.at("goal").fail("analyze.schema.104", "\"" + kind + "\" must be target, maximize, minimize or in_range");
     if (auto t = gc.find("target")) g.target = t->number();
     if (g.goal == doe::Goal::target && !g.target) gc.fail("analyze.schema.102", "a target goal needs \"target\"");
     if (auto l = gc.find("low")) g.low = l->number();
     if (auto h = gc.find("high")) g.high = h->number();
     if (g.low && g.high && !(*g.high > *g.low))
-      gc.at("high").fail("analyze.schema.104", shortest_text(*g.high) + " must be greater than low " + shortest_text(*g.low));
+      gc.at("high").fail("analyze.schema.104",
+                         shortest_text(*g.high) + " must be greater than low " + shortest_text(*g.low));
     auto weight = [&](const char* key, double& w) {
       if (auto wc = gc.find(key)) {
         w = wc->number();

@@ -40,10 +40,10 @@ struct ModelSpec {
 
 struct AnalyzeOptions {
   doe::SumOfSquaresType ss_type = doe::SumOfSquaresType::partial_type_iii;  // "III" (DX default) or "I"
-  bool eliminate = false;   // backward elimination by p-value after the full fit
-  double alpha_out = 0.10;  // remove terms with p > alpha_out (elimination only), in (0, 1)
-  bool hierarchy = true;    // elimination keeps parents of kept higher-order terms
-  double confidence = 0.95; // coefficient CI and prediction-interval level, in (0, 1)
+  bool eliminate = false;    // backward elimination by p-value after the full fit
+  double alpha_out = 0.10;   // remove terms with p > alpha_out (elimination only), in (0, 1)
+  bool hierarchy = true;     // elimination keeps parents of kept higher-order terms
+  double confidence = 0.95;  // coefficient CI and prediction-interval level, in (0, 1)
   std::vector<std::string> validate() const;
 };
 
@@ -58,19 +58,19 @@ struct Measured {
 struct GoalSpec {
   std::string response;
   doe::Goal goal = doe::Goal::target;
-  std::optional<double> target;     // target goal
-  std::optional<double> low;        // lower limit L; default: smallest observed response
-  std::optional<double> high;       // upper limit U; default: largest observed response
-  double weight_lower = 1.0;        // in [0.1, 10]
-  double weight_upper = 1.0;        // in [0.1, 10]
-  int importance = 3;               // 1..5
-  std::optional<Measured> measured; // the measurement the target stands for
+  std::optional<double> target;      // target goal
+  std::optional<double> low;         // lower limit L; default: smallest observed response
+  std::optional<double> high;        // upper limit U; default: largest observed response
+  double weight_lower = 1.0;         // in [0.1, 10]
+  double weight_upper = 1.0;         // in [0.1, 10]
+  int importance = 3;                // 1..5
+  std::optional<Measured> measured;  // the measurement the target stands for
 };
 
 struct OptimizerSpec {
-  unsigned long long seed = 1;      // seed of the random starts
-  std::size_t random_starts = 30;   // random starts besides every design point
-  std::size_t max_solutions = 5;    // distinct solutions reported
+  unsigned long long seed = 1;     // seed of the random starts
+  std::size_t random_starts = 30;  // random starts besides every design point
+  std::size_t max_solutions = 5;   // distinct solutions reported
 };
 
 // One printed block: what a table, equation or paragraph of the source printed.
@@ -119,8 +119,8 @@ struct AnalyzeFile {
   std::string title;
   std::string source;
   std::vector<FactorSpec> factors;
-  bool runs_coded = true;                   // runs given in coded (true) or actual units
-  std::vector<std::vector<double>> runs;    // runs × factors
+  bool runs_coded = true;                 // runs given in coded (true) or actual units
+  std::vector<std::vector<double>> runs;  // runs × factors
   std::vector<ResponseSpec> responses;
   ModelSpec model;
   AnalyzeOptions options;

@@ -46,8 +46,9 @@ TEST_CASE("Schema errors name the JSON path and the fix", "[calibration][analyze
                     Catch::StartsWith("[analyze.schema.101] /factors/0/units: unknown key \"units\""));
   CHECK_THROWS_WITH(parse_analyze_file(with("4.1", "\"nan\""), "t.json"),
                     Catch::StartsWith("[analyze.schema.105] /responses/0/values/3"));
-  CHECK_THROWS_WITH(parse_analyze_file(with("[2, 15]]", "[2]]"), "t.json"),
-                    Catch::StartsWith("[analyze.schema.106] /runs/levels/5: run 6 has 1 levels but there are 2 factors"));
+  CHECK_THROWS_WITH(
+      parse_analyze_file(with("[2, 15]]", "[2]]"), "t.json"),
+      Catch::StartsWith("[analyze.schema.106] /runs/levels/5: run 6 has 1 levels but there are 2 factors"));
   CHECK_THROWS_WITH(parse_analyze_file(with("\"z1*x2\"", "\"x3\""), "t.json"),
                     Catch::StartsWith("[analyze.schema.107] /model/1"));
   CHECK_THROWS_WITH(parse_analyze_file("{\"format\": ", "t.json"), Catch::StartsWith("[analyze.json.100] t.json:1:"));
@@ -55,5 +56,6 @@ TEST_CASE("Schema errors name the JSON path and the fix", "[calibration][analyze
 
 TEST_CASE("A singular design is refused with the response named", "[calibration][analyze]") {
   const AnalyzeFile f = parse_analyze_file(with("[1, 20], [3, 20]", "[1, 10], [3, 10]"), "t.json");
-  CHECK_THROWS_WITH(analyze(f), Catch::Contains("analyze.fit.201") && Catch::Contains("(y)") && Catch::Contains("doe.fit.201"));
+  CHECK_THROWS_WITH(analyze(f),
+                    Catch::Contains("analyze.fit.201") && Catch::Contains("(y)") && Catch::Contains("doe.fit.201"));
 }

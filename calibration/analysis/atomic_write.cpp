@@ -1,8 +1,8 @@
 #include "calibration/analysis/atomic_write.hpp"
 
+#include <unistd.h>
 #include <fstream>
 #include <system_error>
-#include <unistd.h>
 
 #include "calibration/error.hpp"
 

@@ -48,8 +48,8 @@ void entries(const JsonCursor& c, PrintedBlock& b) {
   }
 }
 
-const char* const kFitStatistics[] = {"std_dev", "mean", "cv_pct", "r", "r2", "adj_r2", "pred_r2", "press",
-                                      "adeq_precision"};
+const char* const kFitStatistics[] = {"std_dev", "mean",  "cv_pct",        "r", "r2", "adj_r2",
+                                      "pred_r2", "press", "adeq_precision"};
 
 }  // namespace
 
@@ -75,7 +75,8 @@ void read_printed_blocks(const JsonCursor& c, AnalyzeFile& f) {
       bc.require_object({"kind", "source", "response", "model", "settings", "predicted", "verification"});
     } else if (kind == "path") {
       b.kind = PrintedBlock::Kind::path;
-      bc.require_object({"kind", "source", "response", "factors", "steps", "values", "target", "measured", "chosen_step"});
+      bc.require_object(
+          {"kind", "source", "response", "factors", "steps", "values", "target", "measured", "chosen_step"});
     } else {
       bc.at("kind").fail("analyze.schema.104",
                          "\"" + kind + "\" must be one of anova, fit, coefficients, optimum, path");
@@ -113,8 +114,9 @@ void read_printed_blocks(const JsonCursor& c, AnalyzeFile& f) {
           for (const char* s : kFitStatistics) known = known || e.key == s;
           if (!known)
             throw Error("analyze.schema.107", e.pointer,
-                        "unknown statistic \"" + e.key + "\"; known: std_dev, mean, cv_pct, r, r2, adj_r2, pred_r2, "
-                        "press, adeq_precision");
+                        "unknown statistic \"" + e.key +
+                            "\"; known: std_dev, mean, cv_pct, r, r2, adj_r2, pred_r2, "
+                            "press, adeq_precision");
         }
         break;
       }
@@ -144,7 +146,8 @@ void read_printed_blocks(const JsonCursor& c, AnalyzeFile& f) {
         const JsonCursor fc = bc.at("factors");
         for (std::size_t k = 0; k < fc.size(); ++k) {
           const std::string n = fc.at(k).text();
-          if (f.factor_index(n) == f.factors.size()) fc.at(k).fail("analyze.schema.107", "no factor called \"" + n + "\"");
+          if (f.factor_index(n) == f.factors.size())
+            fc.at(k).fail("analyze.schema.107", "no factor called \"" + n + "\"");
           b.factors.push_back(n);
         }
         const JsonCursor sc = bc.at("steps");
@@ -160,8 +163,8 @@ void read_printed_blocks(const JsonCursor& c, AnalyzeFile& f) {
         if (auto v = bc.find("values")) {
           b.values = v->numbers();
           if (b.values.size() != b.steps.size())
-            v->fail("analyze.schema.106", std::to_string(b.values.size()) + " values for " +
-                                              std::to_string(b.steps.size()) + " steps");
+            v->fail("analyze.schema.106",
+                    std::to_string(b.values.size()) + " values for " + std::to_string(b.steps.size()) + " steps");
         }
         if (auto t = bc.find("target")) b.target = t->number();
         if (auto m = bc.find("measured")) b.measured = measured(*m);

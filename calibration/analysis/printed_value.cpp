@@ -16,11 +16,18 @@ bool digits_of(const std::string& s, int& significant, int& last_exponent) {
   bool seen_nonzero = false, dot = false, any = false;
   for (; i < s.size(); ++i) {
     const char c = s[i];
-    if (c == '.') { if (dot) return false; dot = true; continue; }
+    if (c == '.') {
+      if (dot) return false;
+      dot = true;
+      continue;
+    }
     if (c == 'e' || c == 'E') break;
     if (c < '0' || c > '9') return false;
     any = true;
-    if (dot) ++after; else ++before;
+    if (dot)
+      ++after;
+    else
+      ++before;
     if (c != '0') seen_nonzero = true;
     if (seen_nonzero) ++sig;
   }

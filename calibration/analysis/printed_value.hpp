@@ -15,10 +15,10 @@ namespace ricecal::calibration {
 struct PrintedValue {
   enum class Kind { exact, less_than, greater_than };
   Kind kind = Kind::exact;
-  double value = 0.0;        // the printed number (or the bound)
-  double half_unit = 0.0;    // half a unit in the last printed digit
-  int significant = 0;       // printed significant digits
-  std::string text;          // as printed, e.g. "0.4217", "<0.0001"
+  double value = 0.0;      // the printed number (or the bound)
+  double half_unit = 0.0;  // half a unit in the last printed digit
+  int significant = 0;     // printed significant digits
+  std::string text;        // as printed, e.g. "0.4217", "<0.0001"
 
   // True when `computed` rounds to the printed value (|Δ| <= half_unit, with a
   // 1e-9 relative slack for binary rounding) or satisfies the bound.

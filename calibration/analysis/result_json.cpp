@@ -26,14 +26,18 @@ Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Jso
 Json anova_json(const doe::AnovaTable& t, const std::vector<FactorSpec>& factors) {
   Json rows = Json::array();
   for (const auto& r : t.rows)
-    rows.push_back({{"source", source_name(r.source, factors)}, {"ss", r.ss}, {"df", r.df}, {"ms", r.ms},
-                    {"f", optional_number(r.f)}, {"p", optional_number(r.p)}});
+    rows.push_back({{"source", source_name(r.source, factors)},
+                    {"ss", r.ss},
+                    {"df", r.df},
+                    {"ms", r.ms},
+                    {"f", optional_number(r.f)},
+                    {"p", optional_number(r.p)}});
   return rows;
 }
 
 Json fit_json(const doe::FitStatistics& s) {
-  return {{"std_dev", s.std_dev}, {"mean", s.mean}, {"cv_pct", s.cv_pct}, {"r2", s.r2}, {"adj_r2", s.adj_r2},
-          {"pred_r2", s.pred_r2}, {"press", s.press}, {"adeq_precision", s.adeq_precision}};
+  return {{"std_dev", s.std_dev}, {"mean", s.mean},       {"cv_pct", s.cv_pct}, {"r2", s.r2},
+          {"adj_r2", s.adj_r2},   {"pred_r2", s.pred_r2}, {"press", s.press},   {"adeq_precision", s.adeq_precision}};
 }
 
 Json polynomial_json(const doe::Polynomial& p, const std::vector<FactorSpec>& factors) {
@@ -55,9 +59,14 @@ Json model_json(const doe::Fit& fit, const doe::Polynomial& coded, const doe::Po
   Json details = Json::array();
   for (std::size_t i = 0; i < fit.coefficients.size(); ++i) {
     const auto& c = fit.coefficients[i];
-    details.push_back({{"term", term_name(fit.model.terms[i], factors)}, {"estimate", c.estimate},
-                       {"std_error", c.std_error}, {"t", c.t}, {"p", c.p}, {"vif", c.vif},
-                       {"ci_low", c.ci_low}, {"ci_high", c.ci_high}});
+    details.push_back({{"term", term_name(fit.model.terms[i], factors)},
+                       {"estimate", c.estimate},
+                       {"std_error", c.std_error},
+                       {"t", c.t},
+                       {"p", c.p},
+                       {"vif", c.vif},
+                       {"ci_low", c.ci_low},
+                       {"ci_high", c.ci_high}});
   }
   m["coefficient_details"] = details;
   return m;
@@ -73,7 +82,7 @@ Json result_json(const AnalyzeFile& file, const Analysis& a) {
   for (std::size_t i = 0; i < file.factors.size(); ++i) {
     const auto& c = a.coding[i];
     Json f = {{"name", file.factors[i].name}, {"unit", file.factors[i].unit}, {"low", c.low()}, {"high", c.high()},
-              {"centre", c.centre}, {"half_range", c.half_range}};
+              {"centre", c.centre},           {"half_range", c.half_range}};
     if (c.stated_centre) f["stated_centre"] = *c.stated_centre;
     factors.push_back(f);
   }
@@ -87,7 +96,8 @@ Json result_json(const AnalyzeFile& file, const Analysis& a) {
     for (auto it = j.begin(); it != j.end(); ++it) o[it.key()] = it.value();
     if (r.reduced) {
       Json steps = Json::array();
-      for (const auto& s : r.reduced->steps) steps.push_back({{"removed", source_name(s.removed, file.factors)}, {"p", s.p}});
+      for (const auto& s : r.reduced->steps)
+        steps.push_back({{"removed", source_name(s.removed, file.factors)}, {"p", s.p}});
       o["elimination"] = steps;
       o["full_model"] = model_json(r.full, r.coded_full, r.actual_full, file.factors);
     }
@@ -109,8 +119,10 @@ Json result_json(const AnalyzeFile& file, const Analysis& a) {
         actual[file.factors[i].name] = s.actual(static_cast<Eigen::Index>(i));
       }
       for (std::size_t g = 0; g < s.responses.size(); ++g)
-        pred[a.optimum->goals[g].response] = {{"mean", s.responses[g].mean}, {"pi_low", s.responses[g].pi_low},
-                                             {"pi_high", s.responses[g].pi_high}, {"d", s.d[g]}};
+        pred[a.optimum->goals[g].response] = {{"mean", s.responses[g].mean},
+                                              {"pi_low", s.responses[g].pi_low},
+                                              {"pi_high", s.responses[g].pi_high},
+                                              {"d", s.d[g]}};
       sols.push_back({{"coded", coded}, {"actual", actual}, {"predicted", pred}, {"desirability", s.desirability}});
     }
     Json goals = Json::array();

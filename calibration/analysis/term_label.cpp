@@ -20,7 +20,10 @@ bool tokenise(const std::string& text, const std::vector<std::vector<std::string
   std::size_t i = 0;
   while (i < text.size()) {
     const char c = text[i];
-    if (c == '*' || c == ' ' || c == '.' || c == '\xc2' || c == '\xb7') { ++i; continue; }
+    if (c == '*' || c == ' ' || c == '.' || c == '\xc2' || c == '\xb7') {
+      ++i;
+      continue;
+    }
     std::size_t best_len = 0, best_factor = 0;
     for (std::size_t f = 0; f < names.size(); ++f)
       for (const auto& n : names[f])
@@ -35,7 +38,8 @@ bool tokenise(const std::string& text, const std::vector<std::vector<std::string
       ++i;
       if (i >= text.size() || !std::isdigit(static_cast<unsigned char>(text[i]))) return false;
       power = 0;
-      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) power = power * 10 + (text[i++] - '0');
+      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
+        power = power * 10 + (text[i++] - '0');
     } else if (letters && i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
       power = text[i++] - '0';  // "A2" = A^2 in letter labels
     }

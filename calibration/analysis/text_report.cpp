@@ -7,16 +7,18 @@
 namespace ricecal::calibration {
 
 namespace {
-void model_section(std::ostringstream& os, const doe::Fit& fit, const doe::Polynomial& coded, const doe::Polynomial& actual,
-                   const AnalyzeFile& file, const std::string& response, const std::string& what) {
+void model_section(std::ostringstream& os, const doe::Fit& fit, const doe::Polynomial& coded,
+                   const doe::Polynomial& actual, const AnalyzeFile& file, const std::string& response,
+                   const std::string& what) {
   os << doe::format_anova(fit, response + " (" + what + ")") << "\n";
   os << doe::format_fit_statistics(fit) << "\n";
   os << doe::format_coefficients(fit) << "\n";
   std::vector<std::string> letters;
   for (std::size_t i = 0; i < file.factors.size(); ++i) letters.push_back(doe::factor_letter(i));
-  os << "Final equation in terms of coded factors (" << what << "):\n  " << doe::format_equation(coded, letters, response);
-  os << "Final equation in terms of actual factors (" << what << "):\n  " << doe::format_equation(actual, file.factor_names(), response)
-     << "\n";
+  os << "Final equation in terms of coded factors (" << what << "):\n  "
+     << doe::format_equation(coded, letters, response);
+  os << "Final equation in terms of actual factors (" << what << "):\n  "
+     << doe::format_equation(actual, file.factor_names(), response) << "\n";
 }
 }  // namespace
 
@@ -26,8 +28,9 @@ std::string text_report(const AnalyzeFile& file, const Analysis& a) {
   if (!file.source.empty()) os << "   source: " << file.source << "\n";
   os << "   " << file.runs.size() << " runs, " << file.factors.size() << " factors:";
   for (std::size_t i = 0; i < file.factors.size(); ++i)
-    os << " " << doe::factor_letter(i) << "=" << file.factors[i].name << " [" << doe::format_number(a.coding[i].low(), 6)
-       << ", " << doe::format_number(a.coding[i].high(), 6) << "]" << (file.factors[i].unit.empty() ? "" : " " + file.factors[i].unit);
+    os << " " << doe::factor_letter(i) << "=" << file.factors[i].name << " ["
+       << doe::format_number(a.coding[i].low(), 6) << ", " << doe::format_number(a.coding[i].high(), 6) << "]"
+       << (file.factors[i].unit.empty() ? "" : " " + file.factors[i].unit);
   os << "\n";
   for (const auto& n : a.notes) os << "   note: " << n << "\n";
   os << "\n";
@@ -45,8 +48,8 @@ std::string text_report(const AnalyzeFile& file, const Analysis& a) {
     for (std::size_t i : a.optimum->response_index) fits.push_back(a.responses[i].final_fit());
     os << "Optimisation (Derringer-Suich desirability):";
     for (const auto& g : a.optimum->goals)
-      os << " " << g.response << " target " << doe::format_number(g.target) << " in [" << doe::format_number(g.lower) << ", "
-         << doe::format_number(g.upper) << "]";
+      os << " " << g.response << " target " << doe::format_number(g.target) << " in [" << doe::format_number(g.lower)
+         << ", " << doe::format_number(g.upper) << "]";
     os << "\n" << doe::format_solutions(a.optimum->solutions, fits, a.optimum->goals);
   }
   return os.str();

@@ -29,7 +29,9 @@ std::size_t FileAudit::disagreeing() const {
 std::vector<LevelSource> collect_levels(const AnalyzeFile& file) {
   std::vector<LevelSource> out;
   for (const auto& f : file.factors) {
-    auto add = [&](double v, const char* what) { out.push_back({file.name, f.name, f.aliases, f.unit, "", v, what, 0, 0, {}}); };
+    auto add = [&](double v, const char* what) {
+      out.push_back({file.name, f.name, f.aliases, f.unit, "", v, what, 0, 0, {}});
+    };
     add(f.low, "low");
     add(f.high, "high");
     if (f.centre) add(*f.centre, "centre");
@@ -65,14 +67,16 @@ Auditor::Auditor(const AnalyzeFile& file, const Analysis& a, const std::vector<L
   audit_.blocks = compare_printed(file, a);
 }
 
-
 FileAudit Auditor::run() {
   add_target_blocks();
   add_level_blocks();
   for (auto& b : audit_.blocks) {
     if (b.agreeing() == b.cells.size()) continue;
     switch (b.block ? b.block->kind : PrintedBlock::Kind::path) {
-      case PrintedBlock::Kind::anova: scale_factor(b); labels(b); break;
+      case PrintedBlock::Kind::anova:
+        scale_factor(b);
+        labels(b);
+        break;
       case PrintedBlock::Kind::coefficients:
         if (b.block->actual_units) coding(b);
         model_terms(b);
@@ -87,8 +91,8 @@ FileAudit Auditor::run() {
   return std::move(audit_);
 }
 
-
-int Auditor::explain(BlockComparison& b, const std::string& kind, const std::string& text, const std::vector<std::size_t>& cells) {
+int Auditor::explain(BlockComparison& b, const std::string& kind, const std::string& text,
+                     const std::vector<std::size_t>& cells) {
   const int id = static_cast<int>(audit_.explanations.size());
   std::size_t n = 0;
   for (std::size_t i : cells)
@@ -100,7 +104,6 @@ int Auditor::explain(BlockComparison& b, const std::string& kind, const std::str
   return id;
 }
 
-
 std::vector<int> Auditor::hints() const {
   std::set<int> h{static_cast<int>(file_.runs.size())};
   for (const auto& g : file_.goals)
@@ -110,11 +113,9 @@ std::vector<int> Auditor::hints() const {
   return {h.begin(), h.end()};
 }
 
-
 double Auditor::scaled(const CellComparison& c) const {
   return (c.column == "SS" || c.column == "MS") ? scale_ * *c.computed : *c.computed;
 }
-
 
 // (d)
 void Auditor::slips(BlockComparison& b) {
@@ -126,7 +127,6 @@ void Auditor::slips(BlockComparison& b) {
   }
   best_values_.clear();
 }
-
 
 void Auditor::unexplained(BlockComparison& b) {
   std::ostringstream os;

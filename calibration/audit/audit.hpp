@@ -21,10 +21,10 @@
 namespace ricecal::calibration {
 
 struct Explanation {
-  std::string kind;   // scale_factor, label, coding, sign, power_of_ten, digit, last_digit, target,
-                      // relative_error, optimum, levels, model_terms, unexplained
-  std::string block;  // title of the block it concerns
-  std::string text;   // the finding with its evidence
+  std::string kind;       // scale_factor, label, coding, sign, power_of_ten, digit, last_digit, target,
+                          // relative_error, optimum, levels, model_terms, unexplained
+  std::string block;      // title of the block it concerns
+  std::string text;       // the finding with its evidence
   std::size_t cells = 0;  // disagreeing cells it explains
 };
 
@@ -32,14 +32,14 @@ struct Explanation {
 // material for coding candidates and for the levels-versus-path check.
 struct LevelSource {
   std::string file;
-  std::string factor;                // name
+  std::string factor;  // name
   std::vector<std::string> aliases;
   std::string unit;
-  std::string response;              // of the path, for path steps
+  std::string response;  // of the path, for path steps
   double value = 0.0;
-  std::string origin;                // "low", "path step 3 (Table 12)"
-  int path_step = 0;                 // 1-based step number for path values, else 0
-  int chosen_step = 0;               // the path's chosen step (path values only)
+  std::string origin;                     // "low", "path step 3 (Table 12)"
+  int path_step = 0;                      // 1-based step number for path values, else 0
+  int chosen_step = 0;                    // the path's chosen step (path values only)
   std::vector<std::string> path_factors;  // the path's factor set (path values only)
 };
 
@@ -56,7 +56,8 @@ struct FileAudit {
 
 // `directory_levels` = collect_levels() of every file in the same directory (this one included).
 // The returned blocks point into `file.printed`: keep `file` alive while using them.
-FileAudit audit_file(const AnalyzeFile& file, const Analysis& analysis, const std::vector<LevelSource>& directory_levels);
+FileAudit audit_file(const AnalyzeFile& file, const Analysis& analysis,
+                     const std::vector<LevelSource>& directory_levels);
 
 // Printed-beside-computed listing with verdicts, then the explanations. `brief`: list
 // only the cells that disagree (block headers still show the counts).

@@ -18,7 +18,6 @@ namespace ricecal::calibration {
 
 namespace detail {
 
-
 // (c)
 void Auditor::coding(BlockComparison& b) {
   const auto& r = a_.responses[file_.response_index(b.block->response)];
@@ -38,14 +37,15 @@ void Auditor::coding(BlockComparison& b) {
   const CodingSearch s = search_coding(coded, a_.coding, printed, values, file_.factor_names());
   std::ostringstream os;
   if (s.best_matches > s.own_matches) {
-    os << "a different coding reproduces " << s.best_matches << " of " << printed.size() << " printed terms (the file's coding: "
-       << s.own_matches << "; " << s.evaluated << " codings tried):";
+    os << "a different coding reproduces " << s.best_matches << " of " << printed.size()
+       << " printed terms (the file's coding: " << s.own_matches << "; " << s.evaluated << " codings tried):";
     for (std::size_t f = 0; f < s.best.size(); ++f)
       if (s.changed[f])
         os << " " << file_.factors[f].name << " centre " << fmt(s.best[f].centre, 6) << ", half-range "
            << fmt(s.best[f].half_range, 6) << " (levels " << fmt(s.best[f].centre - s.best[f].half_range, 6) << " .. "
            << fmt(s.best[f].centre + s.best[f].half_range, 6) << "; centre: " << s.best[f].centre_origin
-           << (s.best[f].half_origin == s.best[f].centre_origin ? std::string() : "; half-range: " + s.best[f].half_origin)
+           << (s.best[f].half_origin == s.best[f].centre_origin ? std::string()
+                                                                : "; half-range: " + s.best[f].half_origin)
            << ");";
     // Is a printed level of the file the found level with a slip (e.g. one digit)?
     for (std::size_t f = 0; f < s.best.size(); ++f) {
@@ -56,7 +56,8 @@ void Auditor::coding(BlockComparison& b) {
       for (int e = 0; e < 2; ++e) {
         const PrintedValue p = printed_from_double(given[e]);
         if (p.agrees(found[e])) continue;
-        if (auto slip = find_slip(p, found[e])) os << " the file's " << file_.factors[f].name << " " << which[e] << ": " << slip->text << ";";
+        if (auto slip = find_slip(p, found[e]))
+          os << " the file's " << file_.factors[f].name << " " << which[e] << ": " << slip->text << ";";
       }
     }
     // Where do the found levels come from? (any file of the folder, e.g. path steps)
@@ -82,7 +83,8 @@ void Auditor::coding(BlockComparison& b) {
     }
     found_coding_[b.block->response] = found;
   } else if (b.cells.size() - b.agreeing() >= 2) {
-    os << "no coding built from the levels of this file and its neighbours reproduces more printed terms than the file's own ("
+    os << "no coding built from the levels of this file and its neighbours reproduces more printed terms than the "
+          "file's own ("
        << s.own_matches << " of " << printed.size() << "; " << s.evaluated << " codings tried)";
     explain(b, "coding", os.str(), {});
   }
@@ -98,13 +100,12 @@ void Auditor::coding(BlockComparison& b) {
         im << " " << file_.factors[f].name << " = " << fmt(s.implied_centres[f], 6);
       im << " (the file's: ";
       for (std::size_t f = 0; f < a_.coding.size(); ++f) im << (f ? ", " : "") << fmt(a_.coding[f].centre, 6);
-      im << "), which reproduce " << s.implied_matches << " of " << printed.size() << " printed terms and give the intercept "
-         << fmt(s.implied_intercept, 6);
+      im << "), which reproduce " << s.implied_matches << " of " << printed.size()
+         << " printed terms and give the intercept " << fmt(s.implied_intercept, 6);
     }
     explain(b, "coding", im.str(), {});
   }
 }
-
 
 void Auditor::model_terms(BlockComparison& b) {
   std::vector<std::size_t> missing;
@@ -115,10 +116,11 @@ void Auditor::model_terms(BlockComparison& b) {
       list += (list.empty() ? "" : ", ") + b.cells[i].row;
     }
   if (missing.empty()) return;
-  explain(b, "model_terms", "the printed equation has terms the computed " + std::string(b.block->reduced ? "reduced" : "full") +
-                                " model does not: " + list + " (the term selection differs)", missing);
+  explain(b, "model_terms",
+          "the printed equation has terms the computed " + std::string(b.block->reduced ? "reduced" : "full") +
+              " model does not: " + list + " (the term selection differs)",
+          missing);
 }
-
 
 // (f) the optimum: other relative-error definitions; the printed equation at the printed settings.
 void Auditor::optimum(BlockComparison& b) {
@@ -134,17 +136,21 @@ void Auditor::optimum(BlockComparison& b) {
     auto& c = b.cells[i];
     if (c.agrees || c.explained_by >= 0) continue;
     if (c.row.rfind("relative error", 0) == 0 && target && !p.verification.empty()) {
-      const double m = std::accumulate(p.verification.begin(), p.verification.end(), 0.0) / static_cast<double>(p.verification.size());
-      std::vector<std::pair<std::string, double>> defs = {{"|mean - target|/mean", std::abs(m - *target) / std::abs(m)}};
+      const double m = std::accumulate(p.verification.begin(), p.verification.end(), 0.0) /
+                       static_cast<double>(p.verification.size());
+      std::vector<std::pair<std::string, double>> defs = {
+          {"|mean - target|/mean", std::abs(m - *target) / std::abs(m)}};
       if (measured) {
         defs.push_back({"|mean - measured|/measured", std::abs(m - measured->mean) / std::abs(measured->mean)});
         defs.push_back({"|mean - measured|/mean", std::abs(m - measured->mean) / std::abs(m)});
       }
       for (const auto& [name, v] : defs)
         if (c.printed.agrees(100 * v)) {
-          explain(b, "relative_error", "the printed relative error " + c.printed.text + "% is " + name + " = " +
-                                           fmt(100 * v, 4) + "% (divided by another quantity than the target; " +
-                                           "against the target it is " + fmt(*c.computed, 4) + "%)", {i});
+          explain(b, "relative_error",
+                  "the printed relative error " + c.printed.text + "% is " + name + " = " + fmt(100 * v, 4) +
+                      "% (divided by another quantity than the target; " + "against the target it is " +
+                      fmt(*c.computed, 4) + "%)",
+                  {i});
           break;
         }
     }
@@ -176,7 +182,10 @@ void Auditor::optimum(BlockComparison& b) {
         bool ok = true;
         for (const auto& e : eq.entries) {
           auto t = resolve_term_label(e.key, file_.factors);
-          if (!t) { ok = false; break; }
+          if (!t) {
+            ok = false;
+            break;
+          }
           double term = e.value.value;
           for (std::size_t f = 0; f < t->powers.size(); ++f) {
             if (!t->powers[f]) continue;
@@ -199,7 +208,6 @@ void Auditor::optimum(BlockComparison& b) {
     }
   }
 }
-
 
 // Levels that disagree with the path they came from, but that the coding found in (c)
 // uses: the analysis was run on the path steps, and the printed levels are not what it used.
@@ -226,8 +234,9 @@ void Auditor::levels(BlockComparison& b) {
   std::string src;
   for (const auto& p : file_.printed)
     if (p.kind == PrintedBlock::Kind::coefficients && p.actual_units && p.response == eq) src = p.source;
-  explain(b, "levels", "the printed levels are not the path steps, but the coding that reproduces " + src +
-                           " (see above) is these path steps: the analysis used the path steps, not the printed levels",
+  explain(b, "levels",
+          "the printed levels are not the path steps, but the coding that reproduces " + src +
+              " (see above) is these path steps: the analysis used the path steps, not the printed levels",
           cells);
 }
 

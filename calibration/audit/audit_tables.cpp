@@ -17,7 +17,6 @@ namespace ricecal::calibration {
 
 namespace detail {
 
-
 // (e) targets against the measurements they stand for, as comparison blocks of their own.
 void Auditor::add_target_blocks() {
   auto block = [&](const std::string& what, double target, const Measured& m, const PrintedBlock* optimum) {
@@ -30,11 +29,12 @@ void Auditor::add_target_blocks() {
     BlockComparison& b = audit_.blocks.back();
     if (b.cells[0].agrees) return;
     std::ostringstream os;
-    os << "the target " << t.text << " differs from the measured mean " << shortest_text(m.mean) << " ("
-       << m.source << ") by " << fmt(target - m.mean, 4);
+    os << "the target " << t.text << " differs from the measured mean " << shortest_text(m.mean) << " (" << m.source
+       << ") by " << fmt(target - m.mean, 4);
     if (m.sd && m.n && *m.n > 0)
       os << " = " << fmt(std::abs(target - m.mean) / (*m.sd / std::sqrt(*m.n)), 3) << " standard errors of that mean";
-    const std::string edit = single_digit_edit(significant_digits(m.mean, t.significant), significant_digits(target, t.significant));
+    const std::string edit =
+        single_digit_edit(significant_digits(m.mean, t.significant), significant_digits(target, t.significant));
     if (!edit.empty()) os << "; the two differ by a single digit slip (" << edit << ")";
     if (optimum && optimum->rel_error_pct && !optimum->verification.empty()) {
       const double mean = std::accumulate(optimum->verification.begin(), optimum->verification.end(), 0.0) /
@@ -44,8 +44,9 @@ void Auditor::add_target_blocks() {
       os << "; the printed relative error " << optimum->rel_error_pct->text << "% of the verification mean "
          << fmt(mean, 5) << " is " << fmt(vs_target, 3) << "% against the target and " << fmt(vs_measured, 3)
          << "% against the measurement, so the source computed it against "
-         << (optimum->rel_error_pct->agrees(vs_target) ? "the target"
-                                                        : optimum->rel_error_pct->agrees(vs_measured) ? "the measurement" : "neither");
+         << (optimum->rel_error_pct->agrees(vs_target)     ? "the target"
+             : optimum->rel_error_pct->agrees(vs_measured) ? "the measurement"
+                                                           : "neither");
     }
     explain(b, "target", os.str(), {0});
   };
@@ -60,14 +61,14 @@ void Auditor::add_target_blocks() {
     if (p.kind == PrintedBlock::Kind::path && p.target && p.measured) block(p.source, *p.target, *p.measured, nullptr);
 }
 
-
 // (f) levels of this design against the steps of a path (in another file) they were taken from:
 // the path has the same response and exactly this file's factors, and a chosen step c;
 // low/centre/high should be the steps c−1, c, c+1.
 void Auditor::add_level_blocks() {
   std::map<std::string, std::vector<const LevelSource*>> paths;  // by file
   for (const auto& l : levels_)
-    if (l.path_step > 0 && l.file != file_.name && l.chosen_step > 0 && file_.response_index(l.response) < file_.responses.size())
+    if (l.path_step > 0 && l.file != file_.name && l.chosen_step > 0 &&
+        file_.response_index(l.response) < file_.responses.size())
       paths[l.file].push_back(&l);
   for (const auto& [other, steps] : paths) {
     const auto& pf = steps.front()->path_factors;
@@ -96,13 +97,13 @@ void Auditor::add_level_blocks() {
       for (int i = 0; i < 3; ++i) {
         if (i == 1 && !f.centre) continue;
         PrintedValue p = printed_from_double(lv[i]);
-        bc.cells.push_back({f.name, names[i], p, sv[static_cast<std::size_t>(i)], std::nullopt, p.agrees(sv[static_cast<std::size_t>(i)]), -1});
+        bc.cells.push_back({f.name, names[i], p, sv[static_cast<std::size_t>(i)], std::nullopt,
+                            p.agrees(sv[static_cast<std::size_t>(i)]), -1});
       }
     }
     if (!bc.cells.empty()) audit_.blocks.push_back(std::move(bc));
   }
 }
-
 
 // (a)
 void Auditor::scale_factor(BlockComparison& b) {
@@ -136,12 +137,12 @@ void Auditor::scale_factor(BlockComparison& b) {
     os << "; sqrt(k) = " << r << ": the table fits responses " << r << " times larger than the file's";
     for (int h : hints())
       if (h == r && h != static_cast<int>(file_.runs.size()))
-        os << " (" << r << " is also the replicate count of the measurement: consistent with replicate totals in place of means)";
+        os << " (" << r
+           << " is also the replicate count of the measurement: consistent with replicate totals in place of means)";
   }
   os << ". The scale-free columns (df, F, p) agree in " << invariant_ok << " of " << invariant << " cells";
   explain(b, "scale_factor", os.str(), explained);
 }
-
 
 // (b)
 void Auditor::labels(BlockComparison& b) {
@@ -160,11 +161,16 @@ void Auditor::labels(BlockComparison& b) {
       for (std::size_t i : cells) {
         const auto& c = b.cells[i];
         std::optional<double> v;
-        if (c.column == "SS") v = r.ss * scale_;
-        else if (c.column == "MS") v = r.ms * scale_;
-        else if (c.column == "df") v = r.df;
-        else if (c.column == "F") v = r.f;
-        else if (c.column == "p") v = r.p;
+        if (c.column == "SS")
+          v = r.ss * scale_;
+        else if (c.column == "MS")
+          v = r.ms * scale_;
+        else if (c.column == "df")
+          v = r.df;
+        else if (c.column == "F")
+          v = r.f;
+        else if (c.column == "p")
+          v = r.p;
         all = all && v && c.printed.agrees(*v);
       }
       if (all) candidates.push_back(&r);
@@ -173,11 +179,14 @@ void Auditor::labels(BlockComparison& b) {
     std::ostringstream os;
     const std::vector<std::string> names = file_.factor_names();
     if (candidates.size() == 1) {
-      const std::string to = doe::parse_term(candidates[0]->source, [&] {
-                               std::vector<std::string> l;
-                               for (std::size_t f = 0; f < file_.factors.size(); ++f) l.push_back(doe::factor_letter(f));
-                               return l;
-                             }()).label(names);
+      const std::string to = doe::parse_term(candidates[0]->source,
+                                             [&] {
+                                               std::vector<std::string> l;
+                                               for (std::size_t f = 0; f < file_.factors.size(); ++f)
+                                                 l.push_back(doe::factor_letter(f));
+                                               return l;
+                                             }())
+                                 .label(names);
       os << "the numbers printed for \"" << label << "\"" << (own ? "" : " (a label that names no factor of the file)")
          << " are those of the computed term " << to << ": all " << cells.size() << " printed cells agree with it";
       explain(b, "label", os.str(), cells);

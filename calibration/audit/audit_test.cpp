@@ -29,15 +29,18 @@ std::string base_json() {
     const double a = d.coded(i, 0), b = d.coded(i, 1), e = d.coded(i, 2);
     const double y = 5 + 1.2 * a - 0.8 * b + 0.5 * e + 0.3 * a * b + 0.15 * a * e - 0.6 * a * a + 0.2 * e * e +
                      0.05 * std::sin(7.0 * static_cast<double>(i));
-    runs += std::string(i ? "," : "") + "[" + std::to_string(a) + "," + std::to_string(b) + "," + std::to_string(e) + "]";
+    runs +=
+        std::string(i ? "," : "") + "[" + std::to_string(a) + "," + std::to_string(b) + "," + std::to_string(e) + "]";
     ys += std::string(i ? "," : "") + shortest_text(y);
   }
   return R"({"format": "ricecal-analyze/1", "title": "synthetic",
     "factors": [{"name": "x1", "unit": "mm", "low": 10, "high": 20},
                 {"name": "x2", "unit": "MPa", "low": 0.5, "high": 1.5},
                 {"name": "x3", "unit": "N/m3", "low": 100, "high": 300}],
-    "runs": {"units": "coded", "levels": [)" + runs + R"(]},
-    "responses": [{"name": "y", "unit": "N", "values": [)" + ys + R"(]}],
+    "runs": {"units": "coded", "levels": [)" +
+         runs + R"(]},
+    "responses": [{"name": "y", "unit": "N", "values": [)" +
+         ys + R"(]}],
     "model": "quadratic",
     "goals": [{"response": "y", "goal": "target", "target": 5.5, "measured": {"mean": 5.5, "n": 5, "source": "lab"}}]})";
 }
@@ -60,8 +63,8 @@ AnalyzeFile planted(Plant plant, std::vector<LevelSource>& levels) {
   std::vector<std::string> letters{"A", "B", "C"};
   for (const auto& r : fit.anova.rows) {
     PrintedBlock::Row row;
-    row.label = r.source == "Model" || r.source == "Residual" || r.source == "Lack of Fit" || r.source == "Pure Error" ||
-                        r.source == "Cor Total"
+    row.label = r.source == "Model" || r.source == "Residual" || r.source == "Lack of Fit" ||
+                        r.source == "Pure Error" || r.source == "Cor Total"
                     ? r.source
                     : term_name(doe::parse_term(r.source, letters), f.factors);
     const double k = plant == Plant::scale ? 25.0 : 1.0;
@@ -74,8 +77,10 @@ AnalyzeFile planted(Plant plant, std::vector<LevelSource>& levels) {
   }
   if (plant == Plant::swap)
     for (auto& row : anova.rows) {
-      if (row.label == "x1*x2") row.label = "x1*x3";
-      else if (row.label == "x1*x3") row.label = "x1*x2";
+      if (row.label == "x1*x2")
+        row.label = "x1*x3";
+      else if (row.label == "x1*x3")
+        row.label = "x1*x2";
     }
   f.printed.push_back(anova);
 

@@ -30,11 +30,14 @@ double snap(double v, double tol, const std::vector<double>& prefer) {
 struct Score {
   std::size_t matches = 0;
   double misfit = 0.0;
-  bool better_than(const Score& o) const { return matches > o.matches || (matches == o.matches && misfit < o.misfit - 1e-12); }
+  bool better_than(const Score& o) const {
+    return matches > o.matches || (matches == o.matches && misfit < o.misfit - 1e-12);
+  }
 };
 
 Score score(const doe::Polynomial& coded, const std::vector<doe::Coding>& coding,
-            const std::vector<std::pair<std::optional<doe::Term>, PrintedValue>>& printed, std::vector<double>* values) {
+            const std::vector<std::pair<std::optional<doe::Term>, PrintedValue>>& printed,
+            std::vector<double>* values) {
   const doe::Polynomial actual = doe::to_actual_units(coded, coding);
   Score s;
   if (values) values->clear();
@@ -42,7 +45,10 @@ Score score(const doe::Polynomial& coded, const std::vector<doe::Coding>& coding
     double v = NAN;
     if (t && std::find(actual.terms.begin(), actual.terms.end(), *t) != actual.terms.end()) v = actual.coefficient(*t);
     if (values) values->push_back(v);
-    if (std::isnan(v)) { s.misfit += 50; continue; }
+    if (std::isnan(v)) {
+      s.misfit += 50;
+      continue;
+    }
     if (p.agrees(v)) ++s.matches;
     s.misfit += (v != 0 && p.value != 0 && (v > 0) == (p.value > 0)) ? std::abs(std::log(std::abs(v / p.value))) : 50.0;
   }
@@ -118,7 +124,10 @@ CodingSearch search_coding(const doe::Polynomial& coded, const std::vector<doe::
         if (f == k) break;
         const Score s = score(coded, with_coding(own, pick_codings(pick)), printed, nullptr);
         ++r.evaluated;
-        if (s.better_than(best)) { best = s; best_pick = pick; }
+        if (s.better_than(best)) {
+          best = s;
+          best_pick = pick;
+        }
       }
       return;
     }
@@ -130,7 +139,11 @@ CodingSearch search_coding(const doe::Polynomial& coded, const std::vector<doe::
           pick[f] = c;
           const Score s = score(coded, with_coding(own, pick_codings(pick)), printed, nullptr);
           ++r.evaluated;
-          if (s.better_than(best)) { best = s; best_pick = pick; improved = true; }
+          if (s.better_than(best)) {
+            best = s;
+            best_pick = pick;
+            improved = true;
+          }
         }
       }
       if (!improved) break;
@@ -238,8 +251,10 @@ CodingSearch search_coding(const doe::Polynomial& coded, const std::vector<doe::
         Eigen::MatrixXd mu(m.rows(), static_cast<Eigen::Index>(unknown.size()));
         Eigen::VectorXd known = rhs;
         for (std::size_t j = 0, u = 0; j < k; ++j) {
-          if (u < unknown.size() && unknown[u] == j) mu.col(static_cast<Eigen::Index>(u++)) = m.col(static_cast<Eigen::Index>(j));
-          else known -= m.col(static_cast<Eigen::Index>(j)) * r.best[j].centre;
+          if (u < unknown.size() && unknown[u] == j)
+            mu.col(static_cast<Eigen::Index>(u++)) = m.col(static_cast<Eigen::Index>(j));
+          else
+            known -= m.col(static_cast<Eigen::Index>(j)) * r.best[j].centre;
         }
         // Scale rows by h_i and unknowns by h_j (c_j = h_j u_j): raw stiffness-like factors
         // make the entries span 1e-18..1, which a rank test would misread.
@@ -248,11 +263,13 @@ CodingSearch search_coding(const doe::Polynomial& coded, const std::vector<doe::
           mu.row(static_cast<Eigen::Index>(row)) *= hi;
           known(static_cast<Eigen::Index>(row)) *= hi;
         }
-        for (std::size_t u = 0; u < unknown.size(); ++u) mu.col(static_cast<Eigen::Index>(u)) *= r.best[unknown[u]].half_range;
+        for (std::size_t u = 0; u < unknown.size(); ++u)
+          mu.col(static_cast<Eigen::Index>(u)) *= r.best[unknown[u]].half_range;
         const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(mu);
         if (qr.rank() == static_cast<Eigen::Index>(unknown.size())) {
           Eigen::VectorXd c = qr.solve(known);
-          for (std::size_t u = 0; u < unknown.size(); ++u) c(static_cast<Eigen::Index>(u)) *= r.best[unknown[u]].half_range;
+          for (std::size_t u = 0; u < unknown.size(); ++u)
+            c(static_cast<Eigen::Index>(u)) *= r.best[unknown[u]].half_range;
           std::vector<CodingCandidate> trial = r.best;
           for (std::size_t u = 0; u < unknown.size(); ++u) {
             const std::size_t f = unknown[u];
@@ -304,14 +321,15 @@ CodingSearch search_coding(const doe::Polynomial& coded, const std::vector<doe::
       os << "printed " << p.text << " for " << t->label(names) << " has the opposite sign of the coded coefficient "
          << doe::format_number(b, 5) << " (no coding can do that)";
     } else if (idx[0] == idx[1]) {
-      os << t->label(names) << " " << p.text << " implies half-range " << doe::format_number(std::sqrt(ratio), 6) << " for "
-         << names[idx[0]] << " (the coding used: " << doe::format_number(r.best[idx[0]].half_range, 6) << ")";
+      os << t->label(names) << " " << p.text << " implies half-range " << doe::format_number(std::sqrt(ratio), 6)
+         << " for " << names[idx[0]] << " (the coding used: " << doe::format_number(r.best[idx[0]].half_range, 6)
+         << ")";
     } else {
       os << t->label(names) << " " << p.text << " implies h(" << names[idx[0]] << ")*h(" << names[idx[1]]
-         << ") = " << doe::format_number(ratio, 6) << ", i.e. h(" << names[idx[1]] << ") = "
-         << doe::format_number(ratio / r.best[idx[0]].half_range, 6) << " given h(" << names[idx[0]] << ") = "
-         << doe::format_number(r.best[idx[0]].half_range, 6) << ", or h(" << names[idx[0]] << ") = "
-         << doe::format_number(ratio / r.best[idx[1]].half_range, 6) << " given h(" << names[idx[1]]
+         << ") = " << doe::format_number(ratio, 6) << ", i.e. h(" << names[idx[1]]
+         << ") = " << doe::format_number(ratio / r.best[idx[0]].half_range, 6) << " given h(" << names[idx[0]]
+         << ") = " << doe::format_number(r.best[idx[0]].half_range, 6) << ", or h(" << names[idx[0]]
+         << ") = " << doe::format_number(ratio / r.best[idx[1]].half_range, 6) << " given h(" << names[idx[1]]
          << ") = " << doe::format_number(r.best[idx[1]].half_range, 6);
     }
     r.implied.push_back(os.str());

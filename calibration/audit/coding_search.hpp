@@ -32,14 +32,14 @@ struct CodingCandidate {
 };
 
 struct CodingSearch {
-  std::vector<CodingCandidate> best;   // per factor
-  std::vector<bool> changed;           // per factor: best differs from the file's coding
-  std::size_t own_matches = 0;         // printed terms reproduced by the file's coding
-  std::size_t best_matches = 0;        // by the best coding
-  std::vector<bool> matched;           // per printed term, under the best coding
-  std::vector<double> best_values;     // per printed term, computed under the best coding (NaN if absent)
-  std::size_t evaluated = 0;           // codings tried
-  std::vector<std::string> implied;    // half-ranges implied by single printed terms
+  std::vector<CodingCandidate> best;  // per factor
+  std::vector<bool> changed;          // per factor: best differs from the file's coding
+  std::size_t own_matches = 0;        // printed terms reproduced by the file's coding
+  std::size_t best_matches = 0;       // by the best coding
+  std::vector<bool> matched;          // per printed term, under the best coding
+  std::vector<double> best_values;    // per printed term, computed under the best coding (NaN if absent)
+  std::size_t evaluated = 0;          // codings tried
+  std::vector<std::string> implied;   // half-ranges implied by single printed terms
   // Centres implied by the printed linear terms given the best half-ranges (second-order
   // models): a_i = b_i/h_i − 2 b_ii c_i/h_i² − Σ_j b_ij c_j/(h_i h_j) is linear in c.
   std::vector<double> implied_centres;  // empty when not determined

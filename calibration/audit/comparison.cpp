@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "calibration/analysis/term_label.hpp"
-#include "doe/steepest_path.hpp"
 #include "doe/report.hpp"
+#include "doe/steepest_path.hpp"
 
 namespace ricecal::calibration {
 
@@ -20,7 +20,8 @@ std::size_t BlockComparison::agreeing() const {
 std::string special_anova_row(const std::string& label) {
   std::string l;
   for (char c : label)
-    if (std::isalnum(static_cast<unsigned char>(c))) l += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      l += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (l == "model") return "Model";
   if (l == "residual" || l == "residuals") return "Residual";
   if (l == "lackoffit" || l == "lackoffitterms" || l == "lof") return "Lack of Fit";
@@ -35,7 +36,8 @@ const doe::Fit& block_fit(const PrintedBlock& b, const AnalyzeFile& file, const 
 }
 
 std::pair<double, double> prediction_span(const doe::Fit&, const std::vector<doe::Coding>&,
-                                          const std::vector<std::pair<std::size_t, PrintedValue>>&, const Eigen::VectorXd&);
+                                          const std::vector<std::pair<std::size_t, PrintedValue>>&,
+                                          const Eigen::VectorXd&);
 
 namespace {
 
@@ -101,10 +103,11 @@ void compare_optimum(const PrintedBlock& b, const AnalyzeFile& file, const Analy
   for (const auto& g : file.goals)
     if (g.response == b.response && g.target) target = g.target;
   std::ostringstream os;
-  os << "computed model at the printed settings: y = " << doe::format_number(lo, 6) << " .. " << doe::format_number(hi, 6)
-     << " over the rounding of the settings";
+  os << "computed model at the printed settings: y = " << doe::format_number(lo, 6) << " .. "
+     << doe::format_number(hi, 6) << " over the rounding of the settings";
   for (const auto& [f, p] : settings)
-    os << "; " << file.factors[f].name << " = " << p.text << " (coded " << doe::format_number(a.coding[f].to_coded(p.value), 4) << ")";
+    os << "; " << file.factors[f].name << " = " << p.text << " (coded "
+       << doe::format_number(a.coding[f].to_coded(p.value), 4) << ")";
   out.notes.push_back(os.str());
   if (target) {
     PrintedValue t = printed_from_double(*target);
@@ -116,8 +119,8 @@ void compare_optimum(const PrintedBlock& b, const AnalyzeFile& file, const Analy
   }
   if (b.predicted) out.cells.push_back(make("predicted y at optimum", "value", *b.predicted, 0.5 * (lo + hi)));
   if (!b.verification.empty()) {
-    const double mean = std::accumulate(b.verification.begin(), b.verification.end(), 0.0) /
-                        static_cast<double>(b.verification.size());
+    const double mean =
+        std::accumulate(b.verification.begin(), b.verification.end(), 0.0) / static_cast<double>(b.verification.size());
     if (b.verification_mean) out.cells.push_back(make("verification mean", "value", *b.verification_mean, mean));
     if (b.rel_error_pct && target)
       out.cells.push_back(make("relative error % = |mean - target|/target", "value", *b.rel_error_pct,
@@ -149,7 +152,8 @@ void compare_path(const PrintedBlock& b, const AnalyzeFile& file, const Analysis
     std::ostringstream coded_step;
     for (std::size_t k = 0; k < b.factors.size(); ++k) {
       const std::size_t f = file.factor_index(b.factors[k]);
-      const double d = (b.steps.back()[k].value - b.steps.front()[k].value) / a.coding[f].half_range / static_cast<double>(n - 1);
+      const double d =
+          (b.steps.back()[k].value - b.steps.front()[k].value) / a.coding[f].half_range / static_cast<double>(n - 1);
       doe::Term t;
       t.powers.assign(file.factors.size(), 0);
       t.powers[f] = 1;
@@ -174,7 +178,8 @@ void compare_path(const PrintedBlock& b, const AnalyzeFile& file, const Analysis
         t.powers[f] = 1;
         const std::size_t idx = fit.model.index_of(t);
         b_path(static_cast<Eigen::Index>(f)) = idx < fit.model.size() ? fit.beta(static_cast<Eigen::Index>(idx)) : 0.0;
-        if (std::abs(b_path(static_cast<Eigen::Index>(f))) > std::abs(b_path(static_cast<Eigen::Index>(base)))) base = f;
+        if (std::abs(b_path(static_cast<Eigen::Index>(f))) > std::abs(b_path(static_cast<Eigen::Index>(base))))
+          base = f;
       }
       for (std::size_t k = 0; k < b.factors.size(); ++k)
         if (file.factor_index(b.factors[k]) == base)
@@ -191,12 +196,13 @@ void compare_path(const PrintedBlock& b, const AnalyzeFile& file, const Analysis
           const doe::Design path = doe::steepest_path(b_path, a.coding, so);
           const Eigen::MatrixXd act = path.actual();
           std::ostringstream sp;
-          sp << "steepest " << (so.descent ? "descent" : "ascent") << " from the centre with the same step of " << file.factors[base].name
-             << " (actual):";
+          sp << "steepest " << (so.descent ? "descent" : "ascent") << " from the centre with the same step of "
+             << file.factors[base].name << " (actual):";
           for (Eigen::Index r = 0; r < act.rows(); ++r) {
             sp << (r ? "; " : " ");
             for (std::size_t k = 0; k < b.factors.size(); ++k)
-              sp << (k ? ", " : "") << doe::format_number(act(r, static_cast<Eigen::Index>(file.factor_index(b.factors[k]))), 5);
+              sp << (k ? ", " : "")
+                 << doe::format_number(act(r, static_cast<Eigen::Index>(file.factor_index(b.factors[k]))), 5);
           }
           out.notes.push_back(sp.str());
         } catch (const std::exception&) {
@@ -207,8 +213,9 @@ void compare_path(const PrintedBlock& b, const AnalyzeFile& file, const Analysis
       const double angle = std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi;
       std::ostringstream os;
       os << "coded step per path step (file coding): " << coded_step.str() << "; angle to the steepest-"
-         << (cosine >= 0 ? "ascent" : "descent") << " direction of the fitted coefficients: "
-         << doe::format_number(cosine >= 0 ? angle : 180.0 - angle, 3) << " deg";
+         << (cosine >= 0 ? "ascent" : "descent")
+         << " direction of the fitted coefficients: " << doe::format_number(cosine >= 0 ? angle : 180.0 - angle, 3)
+         << " deg";
       out.notes.push_back(os.str());
     }
   }
@@ -242,14 +249,16 @@ std::vector<BlockComparison> compare_printed(const AnalyzeFile& file, const Anal
     BlockComparison bc;
     bc.block = &b;
     bc.title = b.source + ": " + kind_name(b.kind);
-    if (b.kind == PrintedBlock::Kind::anova || b.kind == PrintedBlock::Kind::fit || b.kind == PrintedBlock::Kind::coefficients)
+    if (b.kind == PrintedBlock::Kind::anova || b.kind == PrintedBlock::Kind::fit ||
+        b.kind == PrintedBlock::Kind::coefficients)
       bc.title += b.reduced ? " (reduced model)" : " (full model)";
     if (b.kind == PrintedBlock::Kind::coefficients) bc.title += b.actual_units ? ", actual units" : ", coded units";
     const auto& r = a.responses[file.response_index(b.response)];
     switch (b.kind) {
       case PrintedBlock::Kind::anova: compare_anova(b, file, block_fit(b, file, a), bc); break;
       case PrintedBlock::Kind::fit:
-        for (const auto& e : b.entries) bc.cells.push_back(make(e.key, "value", e.value, statistic(block_fit(b, file, a).statistics, e.key)));
+        for (const auto& e : b.entries)
+          bc.cells.push_back(make(e.key, "value", e.value, statistic(block_fit(b, file, a).statistics, e.key)));
         break;
       case PrintedBlock::Kind::coefficients: {
         const doe::Polynomial& p = b.reduced ? (b.actual_units ? r.actual_final : r.coded_final)

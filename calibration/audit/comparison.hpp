@@ -19,20 +19,20 @@
 namespace ricecal::calibration {
 
 struct CellComparison {
-  std::string row;                 // "Model", "x2", "Intercept", "r2", "step 3"
-  std::string column;              // "SS", "df", "MS", "F", "p", "coefficient", "value", "x5"
+  std::string row;     // "Model", "x2", "Intercept", "r2", "step 3"
+  std::string column;  // "SS", "df", "MS", "F", "p", "coefficient", "value", "x5"
   PrintedValue printed;
   std::optional<double> computed;  // absent when nothing corresponds (e.g. a label naming no factor)
   std::optional<doe::Term> term;   // the term the row's label resolves to, when it does
   bool agrees = false;
-  int explained_by = -1;           // index into FileAudit::explanations, set by the audit
+  int explained_by = -1;  // index into FileAudit::explanations, set by the audit
 };
 
 struct BlockComparison {
   const PrintedBlock* block = nullptr;
-  std::string title;                 // "Table 9, y1: ANOVA (full model)"
+  std::string title;  // "Table 9, y1: ANOVA (full model)"
   std::vector<CellComparison> cells;
-  std::vector<std::string> notes;    // computed facts shown with the block
+  std::vector<std::string> notes;  // computed facts shown with the block
   std::size_t agreeing() const;
 };
 

@@ -65,7 +65,8 @@ std::optional<ScaleFactor> find_scale_factor(const std::vector<std::pair<Printed
     ++usable;
   }
   if (usable < 3) return std::nullopt;
-  std::sort(ends.begin(), ends.end(), [](const End& x, const End& y) { return x.k < y.k || (x.k == y.k && x.delta > y.delta); });
+  std::sort(ends.begin(), ends.end(),
+            [](const End& x, const End& y) { return x.k < y.k || (x.k == y.k && x.delta > y.delta); });
   int depth = 0, best = 0;
   double best_low = 0, best_high = 0;
   for (std::size_t i = 0; i < ends.size(); ++i) {

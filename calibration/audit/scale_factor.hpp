@@ -12,10 +12,10 @@
 namespace ricecal::calibration {
 
 struct ScaleFactor {
-  double k = 1.0;                 // midpoint of the best-supported interval
-  double low = 1.0, high = 1.0;   // every k in [low, high] explains the same cells
-  std::vector<std::size_t> cells; // indices (into the input) explained by k
-  std::string nice;               // "25 = 5^2" when a simple number lies in [low, high], else ""
+  double k = 1.0;                  // midpoint of the best-supported interval
+  double low = 1.0, high = 1.0;    // every k in [low, high] explains the same cells
+  std::vector<std::size_t> cells;  // indices (into the input) explained by k
+  std::string nice;                // "25 = 5^2" when a simple number lies in [low, high], else ""
 };
 
 // `hints` are integers that may explain k (run count, replicate counts).

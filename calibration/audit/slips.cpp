@@ -40,7 +40,9 @@ std::string single_digit_edit(const std::string& a, const std::string& b) {
         ++diff;
         if (first == a.size()) first = i;
       }
-    if (diff == 1) return std::string("digit ") + std::to_string(first + 1) + " changed from '" + a[first] + "' to '" + b[first] + "'";
+    if (diff == 1)
+      return std::string("digit ") + std::to_string(first + 1) + " changed from '" + a[first] + "' to '" + b[first] +
+             "'";
     if (diff == 2 && first + 1 < a.size() && a[first] == b[first + 1] && a[first + 1] == b[first])
       return std::string("digits ") + std::to_string(first + 1) + "-" + std::to_string(first + 2) + " swapped ('" +
              a.substr(first, 2) + "' -> '" + b.substr(first, 2) + "')";
@@ -58,8 +60,8 @@ std::string single_digit_edit(const std::string& a, const std::string& b) {
 
 // The printed value times 10^m (m = -30..30, m != 0) agrees with the computed
 // one under `agrees` (full or one digit fewer): a power-of-ten slip.
-static std::optional<Slip> power_of_ten_slip(const PrintedValue& p, double c, bool (PrintedValue::*agrees)(double) const,
-                                             const char* what) {
+static std::optional<Slip> power_of_ten_slip(const PrintedValue& p, double c,
+                                             bool (PrintedValue::*agrees)(double) const, const char* what) {
   for (int m = -30; m <= 30; ++m) {
     if (m == 0) continue;
     const double scale = std::pow(10.0, m);
@@ -79,7 +81,8 @@ std::optional<Slip> find_slip(const PrintedValue& p, double c) {
     PrintedValue neg = p;
     neg.value = -p.value;
     if (neg.agrees(c))
-      return Slip{"sign", "printed " + p.text + " is the computed " + doe::format_number(c, p.significant + 1) + " with its sign flipped"};
+      return Slip{"sign", "printed " + p.text + " is the computed " + doe::format_number(c, p.significant + 1) +
+                              " with its sign flipped"};
     if (auto slip = power_of_ten_slip(p, c, &PrintedValue::agrees, " (a power-of-ten slip)")) return slip;
   }
   if (c != 0.0 && p.value != 0.0)
@@ -87,8 +90,7 @@ std::optional<Slip> find_slip(const PrintedValue& p, double c) {
                                       " (a power-of-ten slip; the last digit also differs)"))
       return slip;
   const std::string pd = printed_digits(p.text);
-  if (pd.size() >= 3 && c != 0.0 && decimal_exponent(c) == decimal_exponent(p.value) &&
-      (c > 0) == (p.value > 0)) {
+  if (pd.size() >= 3 && c != 0.0 && decimal_exponent(c) == decimal_exponent(p.value) && (c > 0) == (p.value > 0)) {
     // Every single-digit edit that turns the computed digits into the printed ones is listed
     // (e.g. 1.6417 -> 1.647 is a dropped '1', and also 1.642 -> 1.647 a changed digit).
     std::string edits;
@@ -98,14 +100,16 @@ std::optional<Slip> find_slip(const PrintedValue& p, double c) {
       if (edit.empty()) continue;
       // One digit fewer is only evidence when the extra printed digit is not the last one
       // (a wrong trailing digit is no more than a rounding difference).
-      if (s == p.significant - 1 && edit.find("at position " + std::to_string(pd.size())) != std::string::npos) continue;
+      if (s == p.significant - 1 && edit.find("at position " + std::to_string(pd.size())) != std::string::npos)
+        continue;
       edits += (edits.empty() ? "" : " or ") + doe::format_number(c, s) + " with " + edit;
     }
-    if (!edits.empty()) return Slip{"digit", "printed " + p.text + " is the computed value with one digit slip: " + edits};
+    if (!edits.empty())
+      return Slip{"digit", "printed " + p.text + " is the computed value with one digit slip: " + edits};
   }
   if (p.agrees_to_fewer_digits(c))
-    return Slip{"last_digit", "printed " + p.text + " agrees with the computed " + doe::format_number(c, p.significant + 1) +
-                                  " except in its last printed digit"};
+    return Slip{"last_digit", "printed " + p.text + " agrees with the computed " +
+                                  doe::format_number(c, p.significant + 1) + " except in its last printed digit"};
   return std::nullopt;
 }
 

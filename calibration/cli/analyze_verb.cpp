@@ -12,7 +12,8 @@
 namespace ricecal::cli {
 
 void add_analyze_verb(CLI::App& app, int& exit_code) {
-  auto* sub = app.add_subcommand("analyze", "Fit, ANOVA, elimination and optimisation of an analyze-file (README: Analyze-files)");
+  auto* sub = app.add_subcommand("analyze",
+                                 "Fit, ANOVA, elimination and optimisation of an analyze-file (README: Analyze-files)");
   struct Args {
     std::string file;
     bool json = false;
@@ -25,10 +26,12 @@ void add_analyze_verb(CLI::App& app, int& exit_code) {
   sub->callback([args, &exit_code] {
     const auto file = calibration::read_analyze_file(args->file);
     const auto analysis = calibration::analyze(file);
-    const std::string text = args->json ? calibration::result_json(file, analysis).dump(1) + "\n"
-                                        : calibration::text_report(file, analysis);
-    if (args->output.empty()) std::cout << text;
-    else calibration::write_file_atomically(args->output, text);
+    const std::string text =
+        args->json ? calibration::result_json(file, analysis).dump(1) + "\n" : calibration::text_report(file, analysis);
+    if (args->output.empty())
+      std::cout << text;
+    else
+      calibration::write_file_atomically(args->output, text);
     exit_code = kOk;
   });
 }

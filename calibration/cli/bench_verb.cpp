@@ -25,7 +25,9 @@ void add_bench_verb(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<Args>();
   dense->add_option("--threads", args->threads, "OpenMP threads")->check(CLI::Range(1, 256));
   dense->add_option("--steps", args->steps, "timed steps")->check(CLI::Range(1L, 100000000L));
-  dense->add_option("--skin-mm", args->skin_mm, "Verlet skin [mm]; 0 = the engine's default (0.1 d = 0.25 mm); the anchor uses 0.5")
+  dense
+      ->add_option("--skin-mm", args->skin_mm,
+                   "Verlet skin [mm]; 0 = the engine's default (0.1 d = 0.25 mm); the anchor uses 0.5")
       ->check(CLI::Range(0.0, 10.0));
   dense->add_flag("--json", args->json, "print one JSON object (particle_steps_per_s, ...)");
   dense->add_option("--cache", args->cache, "folder of the cached settled bed (default: bench_cache/ beside ricecal)");
@@ -37,7 +39,9 @@ void add_bench_verb(CLI::App& app, int& exit_code) {
     o.verbose = !args->json;
     std::error_code ec;
     const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    o.cache_dir = !args->cache.empty() ? args->cache : (ec ? std::string("bench_cache") : (exe.parent_path() / "bench_cache").string());
+    o.cache_dir = !args->cache.empty()
+                      ? args->cache
+                      : (ec ? std::string("bench_cache") : (exe.parent_path() / "bench_cache").string());
     try {
       const auto r = core::bench::run_dense_bed(o);
       std::puts(args->json ? r.json().c_str() : r.brief_report().c_str());

@@ -25,7 +25,8 @@ nlohmann::ordered_json load(const std::string& path) {
 }  // namespace
 
 void add_check_verb(CLI::App& app, int& exit_code) {
-  auto* sub = app.add_subcommand("check", "Compare a result (analyze --json) with a golden; exit 1 listing every value that moved");
+  auto* sub = app.add_subcommand(
+      "check", "Compare a result (analyze --json) with a golden; exit 1 listing every value that moved");
   struct Args {
     std::string result, golden;
     double rtol = 1e-6;
@@ -43,8 +44,10 @@ void add_check_verb(CLI::App& app, int& exit_code) {
       if (std::isfinite(m.relative)) std::cout << " (relative change " << calibration::shortest_text(m.relative) << ")";
       std::cout << "\n";
     }
-    if (moved.empty()) std::cout << "check: no value moved";
-    else std::cout << "check: " << moved.size() << " values moved";
+    if (moved.empty())
+      std::cout << "check: no value moved";
+    else
+      std::cout << "check: " << moved.size() << " values moved";
     std::cout << " (rtol " << calibration::shortest_text(o.rtol) << ")\n";
     exit_code = moved.empty() ? kOk : kDifference;
   });

@@ -28,16 +28,19 @@ doe::Coding parse_factor(const std::string& text) {
   std::string p;
   while (std::getline(ss, p, ':')) parts.push_back(p);
   if (parts.size() < 3 || parts.size() > 4 || parts[0].empty())
-    throw calibration::Error("design.input.501", "--factor " + text, "write NAME:LOW:HIGH or NAME:LOW:HIGH:UNIT, e.g. x1:0.3:0.8:mm");
+    throw calibration::Error("design.input.501", "--factor " + text,
+                             "write NAME:LOW:HIGH or NAME:LOW:HIGH:UNIT, e.g. x1:0.3:0.8:mm");
   auto number = [&](const std::string& s, const char* what) {
     auto v = calibration::parse_printed(s);
     if (!v || v->kind != calibration::PrintedValue::Kind::exact)
-      throw calibration::Error("design.input.501", "--factor " + text, std::string(what) + " \"" + s + "\" is not a finite number");
+      throw calibration::Error("design.input.501", "--factor " + text,
+                               std::string(what) + " \"" + s + "\" is not a finite number");
     return v->value;
   };
   const double low = number(parts[1], "low"), high = number(parts[2], "high");
   if (!(high > low))
-    throw calibration::Error("design.input.501", "--factor " + text, "high " + parts[2] + " must be greater than low " + parts[1]);
+    throw calibration::Error("design.input.501", "--factor " + text,
+                             "high " + parts[2] + " must be greater than low " + parts[1]);
   return doe::coding_from_range(parts[0], parts.size() == 4 ? parts[3] : "", low, high);
 }
 }  // namespace
@@ -57,19 +60,25 @@ void add_design_verb(CLI::App& app, int& exit_code) {
     std::string output;
   };
   auto args = std::make_shared<Args>();
-  sub->add_option("-t,--type", args->type, "pb | bbd | ccd | factorial | fractional")->required()
+  sub->add_option("-t,--type", args->type, "pb | bbd | ccd | factorial | fractional")
+      ->required()
       ->check(CLI::IsMember({"pb", "bbd", "ccd", "factorial", "fractional"}));
   sub->add_option("-f,--factor", args->factors, "NAME:LOW:HIGH[:UNIT], once per factor, in order")->required();
   sub->add_option("--runs", args->runs, "Plackett-Burman run count: 12, 20 or 24 (default 12)");
-  auto* centre = sub->add_option("-c,--centre", args->centre,
-                                 "centre points (default: bbd 5, ccd 6, others 0)");
-  sub->add_option("-g,--generator", args->generators, "fractional factorial generator, e.g. D=ABC (once per added factor)");
-  sub->add_option("--alpha", args->alpha, "ccd axial distance: face, rotatable, orthogonal, or a number (default rotatable)");
+  auto* centre = sub->add_option("-c,--centre", args->centre, "centre points (default: bbd 5, ccd 6, others 0)");
+  sub->add_option("-g,--generator", args->generators,
+                  "fractional factorial generator, e.g. D=ABC (once per added factor)");
+  sub->add_option("--alpha", args->alpha,
+                  "ccd axial distance: face, rotatable, orthogonal, or a number (default rotatable)");
   sub->add_option("--seed", args->seed, "randomise the run order with this seed >= 0 (default: standard order)")
-      ->check(CLI::Validator([](std::string& v) { return !v.empty() && v[0] == '-' ? std::string("the seed must be >= 0") : std::string(); },
-                             "SEED >= 0"));
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return !v.empty() && v[0] == '-' ? std::string("the seed must be >= 0") : std::string();
+          },
+          "SEED >= 0"));
   sub->add_option("--format", args->format, "csv or json (default csv)")->check(CLI::IsMember({"csv", "json"}));
-  sub->add_option("--units", args->units, "coded or actual (default actual)")->check(CLI::IsMember({"coded", "actual"}));
+  sub->add_option("--units", args->units, "coded or actual (default actual)")
+      ->check(CLI::IsMember({"coded", "actual"}));
   sub->add_option("-o,--output", args->output, "write to this file (atomically) instead of stdout");
   sub->callback([args, centre, &exit_code] {
     std::vector<doe::Coding> coding;
@@ -77,20 +86,29 @@ void add_design_verb(CLI::App& app, int& exit_code) {
     const bool given = centre->count() > 0;
     doe::Design d;
     try {
-      if (args->type == "pb") d = doe::plackett_burman(coding, args->runs, given ? args->centre : 0);
-      else if (args->type == "bbd") d = doe::box_behnken(coding, given ? args->centre : 5);
-      else if (args->type == "factorial") d = doe::full_factorial(coding, given ? args->centre : 0);
-      else if (args->type == "fractional") d = doe::fractional_factorial(coding, args->generators, given ? args->centre : 0);
+      if (args->type == "pb")
+        d = doe::plackett_burman(coding, args->runs, given ? args->centre : 0);
+      else if (args->type == "bbd")
+        d = doe::box_behnken(coding, given ? args->centre : 5);
+      else if (args->type == "factorial")
+        d = doe::full_factorial(coding, given ? args->centre : 0);
+      else if (args->type == "fractional")
+        d = doe::fractional_factorial(coding, args->generators, given ? args->centre : 0);
       else {
         doe::CentralCompositeOptions o;
         if (given) o.centre_points = args->centre;
-        if (args->alpha == "face") o.alpha = doe::CcdAlpha::face_centred;
-        else if (args->alpha == "rotatable") o.alpha = doe::CcdAlpha::rotatable;
-        else if (args->alpha == "orthogonal") o.alpha = doe::CcdAlpha::orthogonal;
+        if (args->alpha == "face")
+          o.alpha = doe::CcdAlpha::face_centred;
+        else if (args->alpha == "rotatable")
+          o.alpha = doe::CcdAlpha::rotatable;
+        else if (args->alpha == "orthogonal")
+          o.alpha = doe::CcdAlpha::orthogonal;
         else {
           auto v = calibration::parse_printed(args->alpha);
           if (!v || v->kind != calibration::PrintedValue::Kind::exact || !(v->value > 0))
-            throw calibration::Error("design.input.501", "--alpha", "\"" + args->alpha + "\" must be face, rotatable, orthogonal or a positive number");
+            throw calibration::Error(
+                "design.input.501", "--alpha",
+                "\"" + args->alpha + "\" must be face, rotatable, orthogonal or a positive number");
           o.alpha = doe::CcdAlpha::custom;
           o.custom_alpha = v->value;
         }
@@ -112,7 +130,8 @@ void add_design_verb(CLI::App& app, int& exit_code) {
       out << "\n";
       for (std::size_t i = 0; i < order.size(); ++i) {
         out << (i + 1) << "," << d.std_order[order[i]];
-        for (Eigen::Index j = 0; j < m.cols(); ++j) out << "," << calibration::shortest_text(m(static_cast<Eigen::Index>(order[i]), j));
+        for (Eigen::Index j = 0; j < m.cols(); ++j)
+          out << "," << calibration::shortest_text(m(static_cast<Eigen::Index>(order[i]), j));
         out << "\n";
       }
     } else {
@@ -120,7 +139,8 @@ void add_design_verb(CLI::App& app, int& exit_code) {
       j["format"] = "ricecal-design/1";
       j["kind"] = d.kind;
       nlohmann::ordered_json fs = nlohmann::ordered_json::array();
-      for (const auto& c : d.coding) fs.push_back({{"name", c.name}, {"unit", c.unit}, {"low", c.low()}, {"high", c.high()}});
+      for (const auto& c : d.coding)
+        fs.push_back({{"name", c.name}, {"unit", c.unit}, {"low", c.low()}, {"high", c.high()}});
       j["factors"] = fs;
       nlohmann::ordered_json levels = nlohmann::ordered_json::array(), std_order = nlohmann::ordered_json::array();
       for (std::size_t i : order) {
@@ -136,8 +156,10 @@ void add_design_verb(CLI::App& app, int& exit_code) {
       j["notes"] = d.notes;
       out << j.dump(1) << "\n";
     }
-    if (args->output.empty()) std::cout << out.str();
-    else calibration::write_file_atomically(args->output, out.str());
+    if (args->output.empty())
+      std::cout << out.str();
+    else
+      calibration::write_file_atomically(args->output, out.str());
     exit_code = kOk;
   });
 }

@@ -8,8 +8,8 @@
 #include <map>
 
 #include "calibration/analysis/analysis.hpp"
-#include "calibration/analysis/text_report.hpp"
 #include "calibration/analysis/atomic_write.hpp"
+#include "calibration/analysis/text_report.hpp"
 #include "calibration/audit/audit.hpp"
 #include "calibration/audit/audit_json.hpp"
 #include "calibration/error.hpp"
@@ -19,7 +19,8 @@ namespace ricecal::cli {
 
 void add_reproduce_verb(CLI::App& app, int& exit_code) {
   auto* sub = app.add_subcommand("reproduce",
-                                 "Recompute every analyze-file in DIR, print printed vs computed values with verdicts, and audit the disagreements");
+                                 "Recompute every analyze-file in DIR, print printed vs computed values with verdicts, "
+                                 "and audit the disagreements");
   struct Args {
     std::string dir;
     bool strict = false;
@@ -35,7 +36,8 @@ void add_reproduce_verb(CLI::App& app, int& exit_code) {
   sub->add_flag("--analyses", args->analyses, "also print each file's full analysis (ANOVA pages, equations, optimum)");
   sub->callback([args, &exit_code] {
     namespace fs = std::filesystem;
-    if (!fs::is_directory(args->dir)) throw calibration::Error("analyze.io.100", args->dir, "not a folder of analyze-files");
+    if (!fs::is_directory(args->dir))
+      throw calibration::Error("analyze.io.100", args->dir, "not a folder of analyze-files");
     std::vector<fs::path> paths;
     for (const auto& e : fs::directory_iterator(args->dir))
       if (e.is_regular_file() && e.path().extension() == ".json") paths.push_back(e.path());
@@ -67,21 +69,30 @@ void add_reproduce_verb(CLI::App& app, int& exit_code) {
       disagree += audit.disagreeing();
       for (const auto& b : audit.blocks)
         for (const auto& c : b.cells)
-          if (!c.agrees && (c.explained_by < 0 || audit.explanations[static_cast<std::size_t>(c.explained_by)].kind == "unexplained"))
+          if (!c.agrees && (c.explained_by < 0 ||
+                            audit.explanations[static_cast<std::size_t>(c.explained_by)].kind == "unexplained"))
             ++unexplained;
       for (const auto& e : audit.explanations) summary.push_back(f.name + ": " + e.kind + ": " + e.block);
     }
     std::map<std::string, std::size_t> kinds;
-    for (const auto& line : summary) ++kinds[line.substr(line.find(": ") + 2, line.find(": ", line.find(": ") + 2) - line.find(": ") - 2)];
+    for (const auto& line : summary)
+      ++kinds[line.substr(line.find(": ") + 2, line.find(": ", line.find(": ") + 2) - line.find(": ") - 2)];
     std::cout << "== explanations by kind:";
     for (const auto& [k, n] : kinds) std::cout << " " << k << " " << n << ";";
     std::cout << "\n";
-    std::cout << "== reproduce " << args->dir << ": " << files.size() << " files, " << agree << " printed values agree, "
-              << disagree << " disagree (" << (disagree - unexplained) << " explained, " << unexplained << " unexplained)\n";
+    std::cout << "== reproduce " << args->dir << ": " << files.size() << " files, " << agree
+              << " printed values agree, " << disagree << " disagree (" << (disagree - unexplained) << " explained, "
+              << unexplained << " unexplained)\n";
     if (!args->json.empty()) {
-      nlohmann::ordered_json j = {{"format", "ricecal-reproduce/1"}, {"dir", args->dir}, {"files", json_files},
-                                  {"summary", {{"agree", agree}, {"disagree", disagree}, {"explained", disagree - unexplained},
-                                               {"unexplained", unexplained}, {"kinds", kinds}}}};
+      nlohmann::ordered_json j = {{"format", "ricecal-reproduce/1"},
+                                  {"dir", args->dir},
+                                  {"files", json_files},
+                                  {"summary",
+                                   {{"agree", agree},
+                                    {"disagree", disagree},
+                                    {"explained", disagree - unexplained},
+                                    {"unexplained", unexplained},
+                                    {"kinds", kinds}}}};
       calibration::write_file_atomically(args->json, j.dump(1) + "\n");
     }
     exit_code = args->strict && unexplained > 0 ? kDifference : kOk;

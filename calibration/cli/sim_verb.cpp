@@ -33,13 +33,16 @@ nlohmann::json read_settings(const std::string& path) {
 void print_list() {
   std::puts("Virtual tests (ricecal sim TEST [SETTINGS.json] [--json]; without a file: the article's defaults):");
   for (const auto& t : ricecal::sims::virtual_tests()) {
-    std::printf("  %-18s %s%s\n", t.name, t.summary, t.runs ? "" : "  [settings and validation only; the run is not implemented yet]");
+    std::printf("  %-18s %s%s\n", t.name, t.summary,
+                t.runs ? "" : "  [settings and validation only; the run is not implemented yet]");
     if (t.block[0]) {
       std::printf("      settings block \"%s\":\n", t.block);
       for (const auto& f : t.fields()) std::printf("        %s\n", f.c_str());
     }
   }
-  std::puts("  every test also reads \"plant\", \"bonds\", \"materials\", \"contacts\" and \"run\" blocks; `ricecal sim TEST --defaults` prints them.");
+  std::puts(
+      "  every test also reads \"plant\", \"bonds\", \"materials\", \"contacts\" and \"run\" blocks; `ricecal sim TEST "
+      "--defaults` prints them.");
 }
 
 void print_human(const nlohmann::json& out) {
@@ -55,7 +58,8 @@ void print_human(const nlohmann::json& out) {
 }  // namespace
 
 void add_sim_verb(CLI::App& app, int& exit_code) {
-  auto* sub = app.add_subcommand("sim", "Run a virtual lab test (bending, tensile, shear, ...) and print its responses");
+  auto* sub =
+      app.add_subcommand("sim", "Run a virtual lab test (bending, tensile, shear, ...) and print its responses");
   auto test = std::make_shared<std::string>();
   auto settings = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
@@ -72,7 +76,8 @@ void add_sim_verb(CLI::App& app, int& exit_code) {
       exit_code = kOk;
       return;
     }
-    if (test->empty()) throw ricecal::sims::SimsError("sims.settings.105", "test", "name a test (ricecal sim --list shows them)");
+    if (test->empty())
+      throw ricecal::sims::SimsError("sims.settings.105", "test", "name a test (ricecal sim --list shows them)");
     const auto* t = ricecal::sims::find_virtual_test(*test);
     if (!t) (void)ricecal::sims::run_virtual_test(*test, {});  // throws the "unknown test" message
     if (*defaults) {
@@ -81,8 +86,10 @@ void add_sim_verb(CLI::App& app, int& exit_code) {
       return;
     }
     const nlohmann::json out = ricecal::sims::run_virtual_test(*test, read_settings(*settings));
-    if (*json) std::printf("%s\n", out.dump(2).c_str());
-    else print_human(out);
+    if (*json)
+      std::printf("%s\n", out.dump(2).c_str());
+    else
+      print_human(out);
     exit_code = kOk;
   });
 }

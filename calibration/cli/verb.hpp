@@ -21,8 +21,8 @@ namespace ricecal::cli {
 enum ExitCode : int { kOk = 0, kDifference = 1, kBadInput = 2, kInternal = 3 };
 
 struct Verb {
-  const char* name;                                   // subcommand name
-  void (*add)(CLI::App& app, int& exit_code);         // registers the subcommand
+  const char* name;                            // subcommand name
+  void (*add)(CLI::App& app, int& exit_code);  // registers the subcommand
 };
 
 // Every verb, alphabetical. Defined in verb_registry.cpp.

@@ -19,7 +19,8 @@ static const Verb kVerbs[] = {
     {"design", add_design_verb},
     {"reproduce", add_reproduce_verb},
     {"sim", add_sim_verb},
-    {"version", +[](CLI::App& app, int& exit_code) {
+    {"version",
+     +[](CLI::App& app, int& exit_code) {
        auto* sub = app.add_subcommand("version", "Print the ricecal version");
        sub->callback([&exit_code] {
          std::puts("ricecal " RICECAL_VERSION);

@@ -30,7 +30,8 @@ class Checker {
     const bool g = golden && golden->is_number(), r = result && result->is_number();
     if (!g && !r) return;  // both null/absent: nothing printed (e.g. F of Cor Total)
     if (g != r) {
-      moved.push_back({path, g ? shortest_text(golden->get<double>()) : "(absent)", r ? shortest_text(result->get<double>()) : "(absent)", INFINITY});
+      moved.push_back({path, g ? shortest_text(golden->get<double>()) : "(absent)",
+                       r ? shortest_text(result->get<double>()) : "(absent)", INFINITY});
       return;
     }
     const double a = golden->get<double>(), b = result->get<double>();
@@ -70,7 +71,8 @@ class Checker {
       return nullptr;
     };
     for (const auto& row : golden) {
-      require(row.is_object() && row.contains("source") && row["source"].is_string(), path, "an anova row without \"source\"");
+      require(row.is_object() && row.contains("source") && row["source"].is_string(), path,
+              "an anova row without \"source\"");
       const std::string source = row["source"].get<std::string>();
       const Json* r = find(result, source);
       if (!r) {
@@ -79,7 +81,8 @@ class Checker {
       }
       for (const char* k : {"ss", "df", "ms", "f", "p"}) {
         const double atol = (std::string(k) == "ss" || std::string(k) == "ms") ? 1e-12 * big : 1e-12;
-        numbers(path + "/" + source + "/" + k, row.contains(k) ? &row[k] : nullptr, r->contains(k) ? &(*r)[k] : nullptr, atol);
+        numbers(path + "/" + source + "/" + k, row.contains(k) ? &row[k] : nullptr, r->contains(k) ? &(*r)[k] : nullptr,
+                atol);
       }
     }
     if (result && result->is_array())
@@ -91,7 +94,9 @@ class Checker {
   void model(const std::string& path, const Json& golden, const Json* result) {
     for (const char* k : {"anova", "fit", "coefficients"})
       require(golden.contains(k), path, std::string("the golden has no \"") + k + "\"");
-    auto sub = [&](const char* k) -> const Json* { return result && result->is_object() && result->contains(k) ? &(*result)[k] : nullptr; };
+    auto sub = [&](const char* k) -> const Json* {
+      return result && result->is_object() && result->contains(k) ? &(*result)[k] : nullptr;
+    };
     anova(path + "/anova", golden["anova"], sub("anova"));
     keyed(path + "/fit", golden["fit"], sub("fit"));
     const Json* coef = sub("coefficients");
@@ -107,8 +112,9 @@ class Checker {
 };
 
 void require_result(const Json& j, const std::string& what) {
-  require(j.is_object() && j.contains("format") && j["format"] == "ricecal-result/1", what,
-          "not a ricecal result (expected \"format\": \"ricecal-result/1\"; make one with `ricecal analyze FILE --json`)");
+  require(
+      j.is_object() && j.contains("format") && j["format"] == "ricecal-result/1", what,
+      "not a ricecal result (expected \"format\": \"ricecal-result/1\"; make one with `ricecal analyze FILE --json`)");
   require(j.contains("responses") && j["responses"].is_array(), what, "no \"responses\" array");
   for (const auto& r : j["responses"])
     require(r.is_object() && r.contains("name") && r["name"].is_string(), what, "a response without \"name\"");
@@ -131,7 +137,8 @@ std::vector<MovedValue> check_result(const Json& result, const Json& golden, con
       continue;
     }
     c.model(name, g, r);
-    if (g.contains("full_model")) c.model(name + "/full_model", g["full_model"], r->contains("full_model") ? &(*r)["full_model"] : nullptr);
+    if (g.contains("full_model"))
+      c.model(name + "/full_model", g["full_model"], r->contains("full_model") ? &(*r)["full_model"] : nullptr);
   }
   return c.moved;
 }

@@ -15,10 +15,10 @@
 namespace ricecal::calibration {
 
 struct MovedValue {
-  std::string path;      // "y1/anova/x1*x2/ss", "y1/coefficients/actual/x2^2"
-  std::string golden;    // value text, or "(absent)"
+  std::string path;    // "y1/anova/x1*x2/ss", "y1/coefficients/actual/x2^2"
+  std::string golden;  // value text, or "(absent)"
   std::string result;
-  double relative = 0.0; // |Δ|/max(|a|,|b|)
+  double relative = 0.0;  // |Δ|/max(|a|,|b|)
 };
 
 struct CheckOptions {

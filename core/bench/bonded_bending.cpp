@@ -14,7 +14,8 @@ namespace ricecal::core::bench {
 std::string BondedBendingResult::brief_report() const {
   std::ostringstream s;
   s << "bonded bending: " << spheres << " spheres, " << bonds << " bonds, " << threads << " thread(s), " << steps
-    << " steps in " << wall_seconds << " s = " << bond_steps_per_s << " bond-steps/s; probe force " << probe_force_n << " N";
+    << " steps in " << wall_seconds << " s = " << bond_steps_per_s << " bond-steps/s; probe force " << probe_force_n
+    << " N";
   return s.str();
 }
 
@@ -34,18 +35,26 @@ BondedBendingResult run_bonded_bending(const BondedBendingOptions& o) {
   Quat to_body;
   const ClumpTemplate shape = make_clump_template(ring, 500, {}, &to_body);
   for (int k = 0; k < o.rings; ++k) scene.add_clump(shape, {pitch * k, 0, 0}, to_body.conjugate(), stalk);
-  const int bonds = scene.add_bonds_by_proximity(1e-6, {.normal_stiffness_pa_per_m = 5e10, .shear_stiffness_pa_per_m = 2e10,
-                                                        .critical_normal_stress_pa = 5e7, .critical_shear_stress_pa = 5e7,
+  const int bonds = scene.add_bonds_by_proximity(1e-6, {.normal_stiffness_pa_per_m = 5e10,
+                                                        .shear_stiffness_pa_per_m = 2e10,
+                                                        .critical_normal_stress_pa = 5e7,
+                                                        .critical_shear_stress_pa = 5e7,
                                                         .disk_scale = 0.8});
   const double length = pitch * (o.rings - 1), below = -ring_radius - r;
   for (double x : {0.1 * length, 0.9 * length})
-    scene.add_wall({.name = "support", .shape = Cylinder{.base = {x, -0.005, below - 1e-3}, .axis = {0, 1, 0}, .length_m = 0.01, .radius_m = 1e-3},
-                    .material = steel});
+    scene.add_wall(
+        {.name = "support",
+         .shape = Cylinder{.base = {x, -0.005, below - 1e-3}, .axis = {0, 1, 0}, .length_m = 0.01, .radius_m = 1e-3},
+         .material = steel});
   const WallId probe = scene.add_wall({.name = "probe",
-                                       .shape = Cylinder{.base = {0.5 * length, -0.005, ring_radius + r + 1e-3}, .axis = {0, 1, 0},
-                                                         .length_m = 0.01, .radius_m = 1e-3},
-                                       .material = steel, .motion = {{{0.0, {0, 0, -0.01}}}}});
-  Simulation sim(std::move(scene), {.gravity = Vec3::Zero(), .damping = "local", .local_damping = 0.3, .threads = o.threads});
+                                       .shape = Cylinder{.base = {0.5 * length, -0.005, ring_radius + r + 1e-3},
+                                                         .axis = {0, 1, 0},
+                                                         .length_m = 0.01,
+                                                         .radius_m = 1e-3},
+                                       .material = steel,
+                                       .motion = {{{0.0, {0, 0, -0.01}}}}});
+  Simulation sim(std::move(scene),
+                 {.gravity = Vec3::Zero(), .damping = "local", .local_damping = 0.3, .threads = o.threads});
   sim.run_steps(1000);
   const auto t0 = std::chrono::steady_clock::now();
   sim.run_steps(o.timed_steps);

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -21,7 +21,6 @@ namespace ricecal::core::bench {
 namespace {
 
 constexpr double kRadius = 1.25e-3, kHalf = 0.03;
-
 
 MaterialId add_grain(Scene& scene) {
   const MaterialId m = scene.add_material({"grain", 2.8735e8, 0.34, 1005});
@@ -62,7 +61,9 @@ Scene poured_scene(int count) {
   const MaterialId m = add_grain(scene);
   add_box(scene, m);
   std::mt19937_64 rng(32452843);
-  auto uniform = [&rng](double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53); };
+  auto uniform = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+  };
   const double lo_xy = -0.0285 + kRadius, hi_xy = 0.0285 - kRadius, lo_z = 0.0015 + kRadius, hi_z = 0.148 - kRadius;
   // cell grid of side 2r for the overlap check
   const double cell = 2 * kRadius;
@@ -106,10 +107,10 @@ std::string DenseBedResult::json() const {
   std::ostringstream s;
   s.precision(6);
   s << "{\"benchmark\": \"dense-bed\", \"spheres\": " << spheres << ", \"threads\": " << threads
-    << ", \"steps\": " << steps << ", \"wall_seconds\": " << wall_seconds
-    << ", \"cpu_seconds\": " << cpu_seconds << ", \"skin_m\": " << skin_m << ", \"particle_steps_per_s\": " << particle_steps_per_s << ", \"contacts_per_sphere\": " << contacts_per_sphere
-    << ", \"bytes_per_sphere\": " << bytes_per_sphere << ", \"neighbour_rebuilds\": " << neighbour_rebuilds
-    << ", \"state_digest\": \"" << state_digest << "\""
+    << ", \"steps\": " << steps << ", \"wall_seconds\": " << wall_seconds << ", \"cpu_seconds\": " << cpu_seconds
+    << ", \"skin_m\": " << skin_m << ", \"particle_steps_per_s\": " << particle_steps_per_s
+    << ", \"contacts_per_sphere\": " << contacts_per_sphere << ", \"bytes_per_sphere\": " << bytes_per_sphere
+    << ", \"neighbour_rebuilds\": " << neighbour_rebuilds << ", \"state_digest\": \"" << state_digest << "\""
     << ", \"bed_from_cache\": " << (bed_from_cache ? "true" : "false") << ", \"cache_file\": \"" << cache_file << "\"}";
   return s.str();
 }
@@ -117,10 +118,10 @@ std::string DenseBedResult::json() const {
 std::string DenseBedResult::brief_report() const {
   std::ostringstream s;
   s << "dense bed: " << spheres << " spheres, " << threads << " thread(s), " << steps << " steps in " << wall_seconds
-    << " s (cpu " << cpu_seconds << " s) = " << particle_steps_per_s << " particle-steps/s; " << contacts_per_sphere << " contacts/sphere, "
-    << bytes_per_sphere << " bytes/sphere, " << neighbour_rebuilds << " rebuilds (skin " << skin_m * 1e3 << " mm), state "
-    << state_digest
-    << (bed_from_cache ? " (bed from cache " : " (bed poured now, ") << cache_file << ")";
+    << " s (cpu " << cpu_seconds << " s) = " << particle_steps_per_s << " particle-steps/s; " << contacts_per_sphere
+    << " contacts/sphere, " << bytes_per_sphere << " bytes/sphere, " << neighbour_rebuilds << " rebuilds (skin "
+    << skin_m * 1e3 << " mm), state " << state_digest << (bed_from_cache ? " (bed from cache " : " (bed poured now, ")
+    << cache_file << ")";
   return s.str();
 }
 
@@ -130,13 +131,15 @@ DenseBedResult run_dense_bed(const DenseBedOptions& o) {
   std::vector<std::array<double, 9>> bed;
   if (std::ifstream in(r.cache_file); in) {
     std::array<double, 9> row;
-    while (in >> row[0] >> row[1] >> row[2] >> row[3] >> row[4] >> row[5] >> row[6] >> row[7] >> row[8]) bed.push_back(row);
+    while (in >> row[0] >> row[1] >> row[2] >> row[3] >> row[4] >> row[5] >> row[6] >> row[7] >> row[8])
+      bed.push_back(row);
     r.bed_from_cache = static_cast<int>(bed.size()) == o.spheres;
     if (!r.bed_from_cache) bed.clear();
   }
   if (!r.bed_from_cache) {
     const auto t0 = std::chrono::steady_clock::now();
-    Simulation pour(poured_scene(o.spheres), {.time_step_s = o.pour_time_step_s, .rolling_model = "cdt", .threads = o.threads});
+    Simulation pour(poured_scene(o.spheres),
+                    {.time_step_s = o.pour_time_step_s, .rolling_model = "cdt", .threads = o.threads});
     const long steps = static_cast<long>(o.pour_time_s / o.pour_time_step_s);
     for (long k = 0; k < steps; k += 5000) {
       pour.run_steps(std::min(5000L, steps - k));
@@ -168,8 +171,10 @@ DenseBedResult run_dense_bed(const DenseBedOptions& o) {
   Scene scene;
   const MaterialId m = add_grain(scene);
   add_box(scene, m);
-  for (const auto& row : bed) scene.add_sphere({row[0], row[1], row[2]}, kRadius, m, {row[3], row[4], row[5]}, {row[6], row[7], row[8]});
-  Simulation sim(std::move(scene), {.time_step_s = 2e-6, .rolling_model = "cdt", .skin_m = o.skin_m, .threads = o.threads});
+  for (const auto& row : bed)
+    scene.add_sphere({row[0], row[1], row[2]}, kRadius, m, {row[3], row[4], row[5]}, {row[6], row[7], row[8]});
+  Simulation sim(std::move(scene),
+                 {.time_step_s = 2e-6, .rolling_model = "cdt", .skin_m = o.skin_m, .threads = o.threads});
   sim.run_steps(200);  // warm-up (history builds, caches fill)
   const int rebuilds0 = sim.summary().neighbour_rebuilds;
   const auto t0 = std::chrono::steady_clock::now();

@@ -14,15 +14,15 @@
 namespace ricecal::core::bench {
 
 struct DenseBedOptions {
-  int threads = 1;                      // OpenMP threads for the timed steps
-  long timed_steps = 10000;             // steps timed on the settled bed
-  int spheres = 17355;                  // spheres poured (the anchor's count)
-  double pour_time_s = 0.25;            // pour + settle duration
-  double pour_time_step_s = 4e-6;       // pour step (0.31 Rayleigh; the timed steps use 2e-6 like the anchor)
-  std::string cache_dir = ".";          // where the settled bed is cached
-  double skin_m = 0.0;                  // Verlet skin of the timed steps; 0 = the engine's default (0.1 d);
-                                        // the anchor's `neighbor 0.0005` is 5e-4
-  bool verbose = true;                  // progress on stderr
+  int threads = 1;                 // OpenMP threads for the timed steps
+  long timed_steps = 10000;        // steps timed on the settled bed
+  int spheres = 17355;             // spheres poured (the anchor's count)
+  double pour_time_s = 0.25;       // pour + settle duration
+  double pour_time_step_s = 4e-6;  // pour step (0.31 Rayleigh; the timed steps use 2e-6 like the anchor)
+  std::string cache_dir = ".";     // where the settled bed is cached
+  double skin_m = 0.0;             // Verlet skin of the timed steps; 0 = the engine's default (0.1 d);
+                                   // the anchor's `neighbor 0.0005` is 5e-4
+  bool verbose = true;             // progress on stderr
 };
 
 struct DenseBedResult {
@@ -30,17 +30,17 @@ struct DenseBedResult {
   int threads = 0;
   long steps = 0;
   double wall_seconds = 0.0;
-  double skin_m = 0.0;                  // the Verlet skin used
-  double cpu_seconds = 0.0;             // process CPU time of the timed steps (all threads): on a shared
-                                        // machine, the 1-thread figure that being descheduled does not inflate
+  double skin_m = 0.0;       // the Verlet skin used
+  double cpu_seconds = 0.0;  // process CPU time of the timed steps (all threads): on a shared
+                             // machine, the 1-thread figure that being descheduled does not inflate
   double particle_steps_per_s = 0.0;
-  double contacts_per_sphere = 0.0;     // touching sphere-sphere + sphere-wall pairs / spheres
+  double contacts_per_sphere = 0.0;  // touching sphere-sphere + sphere-wall pairs / spheres
   std::size_t bytes_per_sphere = 0;
   int neighbour_rebuilds = 0;
-  std::string state_digest;             // FNV-1a of the bits of every sphere's x, v, w after the timed steps:
-                                        // equal digests = bit-identical runs (threads, skins, builds)
+  std::string state_digest;  // FNV-1a of the bits of every sphere's x, v, w after the timed steps:
+                             // equal digests = bit-identical runs (threads, skins, builds)
   bool bed_from_cache = false;
-  double pour_wall_seconds = 0.0;       // 0 if the bed came from the cache
+  double pour_wall_seconds = 0.0;  // 0 if the bed came from the cache
   std::string cache_file;
   std::string json() const;
   std::string brief_report() const;
@@ -50,7 +50,7 @@ DenseBedResult run_dense_bed(const DenseBedOptions& options);
 
 struct BondedBendingOptions {
   int threads = 1;
-  int rings = 60;                       // rings along the stalk
+  int rings = 60;  // rings along the stalk
   int spheres_per_ring = 16;
   long timed_steps = 20000;
   bool verbose = true;

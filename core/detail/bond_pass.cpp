@@ -23,8 +23,8 @@ void compute_bonds(State& s) {
     const Vec3 centre = sp.x[i] + (sp.r[i] + 0.5 * gap) * n_ij;
     const Vec3 u_i = sp.v[i] + sp.w[i].cross(centre - sp.x[i]);
     const Vec3 u_j = sp.v[j] + sp.w[j].cross(centre - sp.x[j]);
-    const auto r = models::parallel_bond(b.section[k], n_ij, u_j - u_i, sp.w[j] - sp.w[i],
-                                         0.5 * (sp.w[i] + sp.w[j]), s.dt, b.state[k]);
+    const auto r = models::parallel_bond(b.section[k], n_ij, u_j - u_i, sp.w[j] - sp.w[i], 0.5 * (sp.w[i] + sp.w[j]),
+                                         s.dt, b.state[k]);
     if (r.breaks) {
       b.intact[k] = 0;
       b.break_time[k] = s.t;

@@ -36,8 +36,7 @@ void CellGrid::build(const std::vector<Vec3>& x, double cell_size) {
   for (int i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = i;
 }
 
-std::vector<std::pair<int, int>> pairs_within(const std::vector<Vec3>& x, const std::vector<double>& r,
-                                              double reach) {
+std::vector<std::pair<int, int>> pairs_within(const std::vector<Vec3>& x, const std::vector<double>& r, double reach) {
   std::vector<std::pair<int, int>> out;
   if (x.empty()) return out;
   const double r_max = *std::max_element(r.begin(), r.end());

@@ -13,9 +13,9 @@ struct CellGrid {
   Vec3 origin = Vec3::Zero();
   double cell = 1.0;
   Eigen::Vector3i dims = Eigen::Vector3i::Ones();
-  std::vector<int> cell_start;   // size cells + 1
-  std::vector<int> sorted;       // sphere ids, cell by cell
-  std::vector<int> cell_of;      // per sphere
+  std::vector<int> cell_start;  // size cells + 1
+  std::vector<int> sorted;      // sphere ids, cell by cell
+  std::vector<int> cell_of;     // per sphere
 
   void build(const std::vector<Vec3>& x, double cell_size);
   Eigen::Vector3i coords(const Vec3& p) const {
@@ -44,7 +44,6 @@ struct CellGrid {
 };
 
 // All pairs (a < b) with |x_a - x_b| < r_a + r_b + reach, sorted.
-std::vector<std::pair<int, int>> pairs_within(const std::vector<Vec3>& x, const std::vector<double>& r,
-                                              double reach);
+std::vector<std::pair<int, int>> pairs_within(const std::vector<Vec3>& x, const std::vector<double>& r, double reach);
 
 }  // namespace ricecal::core::detail

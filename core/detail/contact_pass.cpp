@@ -132,8 +132,8 @@ inline bool wall_contact_geometry(State& s, int i, int k, WallContactGeometry& g
   const WallState& wall = s.walls[w.wall_part[k] / 8];
   const Vec3& origin = wall.origin;
   // a wall that only translates needs no rotation (most walls; the pendulum head rotates)
-  const Vec3 x0 = wall.rotates ? Vec3(wall.rot.transpose() * (sp.x[i] - origin) + wall.pivot)
-                               : Vec3(sp.x[i] - wall.displacement);
+  const Vec3 x0 =
+      wall.rotates ? Vec3(wall.rot.transpose() * (sp.x[i] - origin) + wall.pivot) : Vec3(sp.x[i] - wall.displacement);
   WallTouch touch;
   if (!wall_touch(wall.shape, w.wall_part[k] % 8, x0, sp.r[i], touch)) {
     if (w.touching[k]) {
@@ -204,10 +204,10 @@ void wall_pairs(State& s, int i, Vec3& f_sum, Vec3& t_sum, double& power_sum) {
 // Touching sphere-wall candidates of a block: geometry found one at a time
 // (the shapes differ), the law then four at a time like the pairs.
 struct WallScratch {
-  std::vector<int> entry, sphere, wall, first;  // per slot; per sphere of the block: first slot
-  std::vector<double> delta, lever;             // overlap; centre-to-surface distance (the moment arm)
+  std::vector<int> entry, sphere, wall, first;     // per slot; per sphere of the block: first slot
+  std::vector<double> delta, lever;                // overlap; centre-to-surface distance (the moment arm)
   std::vector<Vec3> normal, point, wall_velocity;  // world frame
-  std::vector<Vec3> force, torque;              // i side per slot
+  std::vector<Vec3> force, torque;                 // i side per slot
   std::vector<double> power;
 };
 
@@ -274,7 +274,8 @@ template <RollingKind Rolling>
   const V3<Pack> n = (1.0 / dist) * d;  // one division, not three
   const Pack delta = (ri + rj) - dist;
   const Pack cri = ri - 0.5 * delta, crj = rj - 0.5 * delta;
-  const V3<Pack> v_rel = (pack_of(sp.v.data(), I) - cri * cross(wi, n)) - (pack_of(sp.v.data(), J) + crj * cross(wj, n));
+  const V3<Pack> v_rel =
+      (pack_of(sp.v.data(), I) - cri * cross(wi, n)) - (pack_of(sp.v.data(), J) + crj * cross(wj, n));
   const V3<Pack> v_damp = (pack_of(sp.v_end.data(), I) - cri * cross(pack_of(sp.w_end.data(), I), n)) -
                           (pack_of(sp.v_end.data(), J) + crj * cross(pack_of(sp.w_end.data(), J), n));
   const auto c = models::hertz_mindlin_law<Pack>(hm, delta, n, v_rel, v_damp, s.dt, spring);
@@ -392,8 +393,8 @@ inline void block_wall_geometry(State& s, const int* active, int a0, int a1, Wal
 // thread's range, so evaluated by now) are finished here (finish_sphere.hpp);
 // the others are listed in `unfinished` for apply_body_forces.
 template <RollingKind Rolling>
-[[gnu::always_inline]] inline void block_contacts(State& s, int a0, int a1, PairScratch& b,
-                                                  int range_first, bool kick, std::vector<int>& unfinished) {
+[[gnu::always_inline]] inline void block_contacts(State& s, int a0, int a1, PairScratch& b, int range_first, bool kick,
+                                                  std::vector<int>& unfinished) {
   auto& sp = s.sp;
   auto& p = s.pairs;
   const int* __restrict active = sp.active.data();
@@ -472,8 +473,8 @@ template <RollingKind Rolling>
 #if defined(__x86_64__) && defined(__GNUC__)
 #define RICECAL_PACKED_CONTACTS 1
 template <RollingKind Rolling>
-__attribute__((target("avx2"))) void block_contacts_avx2(State& s, int a0, int a1, PairScratch& b,
-                                                          int range_first, bool kick, std::vector<int>& unfinished) {
+__attribute__((target("avx2"))) void block_contacts_avx2(State& s, int a0, int a1, PairScratch& b, int range_first,
+                                                         bool kick, std::vector<int>& unfinished) {
   block_contacts<Rolling>(s, a0, a1, b, range_first, kick, unfinished);
 }
 #endif
@@ -549,10 +550,16 @@ void compute_contacts(State& s, bool kick_free_spheres) {
   s.all_unfinished = true;  // the one-at-a-time path leaves every sphere to apply_body_forces
   switch (s.rolling) {
     case RollingKind::none:
-      if (packed) all_contacts_in_packs<RollingKind::none>(s, kick_free_spheres); else all_contacts<RollingKind::none>(s);
+      if (packed)
+        all_contacts_in_packs<RollingKind::none>(s, kick_free_spheres);
+      else
+        all_contacts<RollingKind::none>(s);
       break;
     case RollingKind::cdt:
-      if (packed) all_contacts_in_packs<RollingKind::cdt>(s, kick_free_spheres); else all_contacts<RollingKind::cdt>(s);
+      if (packed)
+        all_contacts_in_packs<RollingKind::cdt>(s, kick_free_spheres);
+      else
+        all_contacts<RollingKind::cdt>(s);
       break;
     case RollingKind::epsd: all_contacts<RollingKind::epsd>(s); break;
   }

@@ -39,8 +39,8 @@ void update_clump_spheres(State& s, int c, bool predict, bool all = false) {
   const Vec3 omega = clump_omega(cl, c, rot);
   const double half = 0.5 * s.dt;
   const Vec3 v_end = cl.v[c] + (half / cl.m[c]) * cl.f[c];
-  const Vec3 omega_end = predict ? Vec3(rot * (rot.transpose() * (cl.L[c] + half * cl.t[c])).cwiseQuotient(cl.inertia[c]))
-                                 : Vec3::Zero();
+  const Vec3 omega_end =
+      predict ? Vec3(rot * (rot.transpose() * (cl.L[c] + half * cl.t[c])).cwiseQuotient(cl.inertia[c])) : Vec3::Zero();
   auto one = [&](int k) {
     clump_sphere_motion(cl, c, rot, omega, sp.body_offset[k], sp.x[k], sp.v[k]);
     sp.w[k] = omega;

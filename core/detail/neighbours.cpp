@@ -146,7 +146,8 @@ double max_clump_sphere_move(const State& s) {
   for (int c = 0; c < cl.size(); ++c) {
     if (cl.fixed[c]) continue;
     const double dot = std::min(1.0, std::abs(cl.q[c].dot(cl.q_at_build[c])));
-    m = std::max(m, (cl.x[c] - cl.x_at_build[c]).norm() + 2.0 * std::sqrt(std::max(0.0, 1.0 - dot * dot)) * cl.extent[c]);
+    m = std::max(m,
+                 (cl.x[c] - cl.x_at_build[c]).norm() + 2.0 * std::sqrt(std::max(0.0, 1.0 - dot * dot)) * cl.extent[c]);
   }
   return m;
 }
@@ -162,14 +163,16 @@ void rebuild(State& s) {
   // sphere pairs
   auto& p = s.pairs;
   std::vector<int> off, items;
-  build_lists(s, [&s](int i, auto&& visit) { candidates(s, i, visit); }, off, items);
+  build_lists(
+      s, [&s](int i, auto&& visit) { candidates(s, i, visit); }, off, items);
   // history and the touching flags: a pair that separates in this step is then
   // seen to separate (and its history cleared), as without a rebuild
   std::vector<Vec3> shear, rolling;
   std::vector<unsigned char> touching;
   const Vec3 zero = Vec3::Zero();
   carry_history(s, p.offsets, p.partner, p.shear, off, items, shear, zero);
-  if (s.rolling == models::RollingKind::epsd) carry_history(s, p.offsets, p.partner, p.rolling, off, items, rolling, zero);
+  if (s.rolling == models::RollingKind::epsd)
+    carry_history(s, p.offsets, p.partner, p.rolling, off, items, rolling, zero);
   carry_history(s, p.offsets, p.partner, p.touching, off, items, touching, static_cast<unsigned char>(0));
   p.offsets = std::move(off);
   p.partner = std::move(items);
@@ -209,11 +212,13 @@ void rebuild(State& s) {
   // sphere-wall pairs
   auto& w = s.wc;
   std::vector<int> woff, witems;
-  build_lists(s, [&s](int i, auto&& visit) { wall_candidates(s, i, visit); }, woff, witems);
+  build_lists(
+      s, [&s](int i, auto&& visit) { wall_candidates(s, i, visit); }, woff, witems);
   std::vector<Vec3> wshear, wrolling;
   std::vector<unsigned char> wtouching;
   carry_history(s, w.offsets, w.wall_part, w.shear, woff, witems, wshear, zero);
-  if (s.rolling == models::RollingKind::epsd) carry_history(s, w.offsets, w.wall_part, w.rolling, woff, witems, wrolling, zero);
+  if (s.rolling == models::RollingKind::epsd)
+    carry_history(s, w.offsets, w.wall_part, w.rolling, woff, witems, wrolling, zero);
   carry_history(s, w.offsets, w.wall_part, w.touching, woff, witems, wtouching, static_cast<unsigned char>(0));
   w.offsets = std::move(woff);
   w.wall_part = std::move(witems);

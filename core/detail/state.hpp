@@ -14,17 +14,17 @@
 namespace ricecal::core::detail {
 
 struct SphereStore {
-  std::vector<Vec3> x, v, w;          // position, velocity, angular velocity (clump spheres: rigid-body values)
-  std::vector<Vec3> v_end, w_end;     // velocities predicted at the end of the step (v + dt/2 a_old), for dashpots
-  std::vector<Vec3> f, t;             // total force, torque about the centre (last step)
-  std::vector<Vec3> f_ext;            // user loads
-  std::vector<Vec3> body_offset;      // clump spheres: centre in the clump body frame
-  std::vector<Vec3> x_at_build;       // position at the last neighbour rebuild
-  std::vector<double> r, mass;        // radius, own mass
-  std::vector<double> contact_mass;   // mass used in m* (clump mass for clump spheres, 0 = infinite)
-  std::vector<double> inv_mass;       // 1 / m (a multiplication in the kicks, not a division)
-  std::vector<double> inv_inertia;    // free spheres: 1 / (0.4 m r^2)
-  std::vector<double> power;          // dissipation of the step, per sphere (fixed-order sum)
+  std::vector<Vec3> x, v, w;         // position, velocity, angular velocity (clump spheres: rigid-body values)
+  std::vector<Vec3> v_end, w_end;    // velocities predicted at the end of the step (v + dt/2 a_old), for dashpots
+  std::vector<Vec3> f, t;            // total force, torque about the centre (last step)
+  std::vector<Vec3> f_ext;           // user loads
+  std::vector<Vec3> body_offset;     // clump spheres: centre in the clump body frame
+  std::vector<Vec3> x_at_build;      // position at the last neighbour rebuild
+  std::vector<double> r, mass;       // radius, own mass
+  std::vector<double> contact_mass;  // mass used in m* (clump mass for clump spheres, 0 = infinite)
+  std::vector<double> inv_mass;      // 1 / m (a multiplication in the kicks, not a division)
+  std::vector<double> inv_inertia;   // free spheres: 1 / (0.4 m r^2)
+  std::vector<double> power;         // dissipation of the step, per sphere (fixed-order sum)
   std::vector<int> material, clump;
   std::vector<unsigned char> fixed;
   // The spheres the per-step passes visit, ascending: free and fixed spheres,
@@ -38,30 +38,30 @@ struct SphereStore {
 };
 
 struct ClumpStore {
-  std::vector<Vec3> x, v, L;          // centre of mass, velocity, angular momentum (world)
-  std::vector<Vec3> f, t;             // force, torque about the centre
-  std::vector<Vec3> inertia;          // principal moments
-  std::vector<Quat> q;                // body to world
+  std::vector<Vec3> x, v, L;  // centre of mass, velocity, angular momentum (world)
+  std::vector<Vec3> f, t;     // force, torque about the centre
+  std::vector<Vec3> inertia;  // principal moments
+  std::vector<Quat> q;        // body to world
   std::vector<double> m;
   std::vector<int> first, count;
-  std::vector<unsigned char> fixed;   // moves at constant velocity; its spheres are marked fixed too
+  std::vector<unsigned char> fixed;            // moves at constant velocity; its spheres are marked fixed too
   std::vector<int> live_offsets, live_sphere;  // per clump: its active spheres, ascending (set at rebuild)
-  std::vector<Vec3> x_at_build;       // centre at the last rebuild
-  std::vector<Quat> q_at_build;       // orientation at the last rebuild
-  std::vector<double> extent;         // max |body offset| + 0: bounds a sphere's move by the clump's
+  std::vector<Vec3> x_at_build;                // centre at the last rebuild
+  std::vector<Quat> q_at_build;                // orientation at the last rebuild
+  std::vector<double> extent;                  // max |body offset| + 0: bounds a sphere's move by the clump's
   int size() const { return static_cast<int>(x.size()); }
 };
 
 // Candidate sphere pairs (i < j) within reach + skin: a half list in CSR form.
 struct PairStore {
-  std::vector<int> offsets;                 // per i: [offsets[i], offsets[i+1])
-  std::vector<int> partner;                 // j, ascending within each i
-  std::vector<int> owner;                   // i of each entry
-  std::vector<int> rev_offsets;             // per j: [rev_offsets[j], rev_offsets[j+1]) the slots of the entries naming j
-  std::vector<double> r_star, m_star;       // R* and m* of the pair (mixed once per rebuild, not per step)
-  std::vector<Vec3> shear, rolling;         // history: tangential spring, rolling spring (epsd only)
-  std::vector<int> rev_slot;                // per entry k: its slot among the entries naming partner[k] (ascending k)
-  std::vector<int> first_rev_owner;         // per j: the lowest sphere with an entry naming j (INT_MAX if none)
+  std::vector<int> offsets;            // per i: [offsets[i], offsets[i+1])
+  std::vector<int> partner;            // j, ascending within each i
+  std::vector<int> owner;              // i of each entry
+  std::vector<int> rev_offsets;        // per j: [rev_offsets[j], rev_offsets[j+1]) the slots of the entries naming j
+  std::vector<double> r_star, m_star;  // R* and m* of the pair (mixed once per rebuild, not per step)
+  std::vector<Vec3> shear, rolling;    // history: tangential spring, rolling spring (epsd only)
+  std::vector<int> rev_slot;           // per entry k: its slot among the entries naming partner[k] (ascending k)
+  std::vector<int> first_rev_owner;    // per j: the lowest sphere with an entry naming j (INT_MAX if none)
   // The j side for the reduction, stored at the pair's reverse slot (so j sums
   // a contiguous run -- scattered writes here are cheaper than scattered reads
   // there): force on i (j gets -force), torque on j. Zero while not touching.
@@ -72,10 +72,10 @@ struct PairStore {
 
 // Candidate sphere-wall pairs, grouped by sphere.
 struct WallContactStore {
-  std::vector<int> offsets;                 // per sphere
-  std::vector<int> wall_part;               // wall * 8 + part
+  std::vector<int> offsets;    // per sphere
+  std::vector<int> wall_part;  // wall * 8 + part
   std::vector<Vec3> shear, rolling;
-  std::vector<Vec3> force, wall_torque;     // on the sphere; torque on the wall about its reference point
+  std::vector<Vec3> force, wall_torque;  // on the sphere; torque on the wall about its reference point
   std::vector<unsigned char> touching;
   int size() const { return static_cast<int>(wall_part.size()); }
 };
@@ -86,38 +86,38 @@ struct BondStore {
   std::vector<models::ParallelBondState> state;
   std::vector<unsigned char> intact;
   std::vector<double> break_time;
-  std::vector<Vec3> force, torque_i, torque_j;   // on i (j: -force)
-  std::vector<int> sphere_offsets, sphere_entry; // per sphere: entries 2*bond + (0 if it is i, 1 if j)
+  std::vector<Vec3> force, torque_i, torque_j;    // on i (j: -force)
+  std::vector<int> sphere_offsets, sphere_entry;  // per sphere: entries 2*bond + (0 if it is i, 1 if j)
   int size() const { return static_cast<int>(i.size()); }
 };
 
 struct WallState {
-  WallShape shape;                  // at time 0, normalised
+  WallShape shape;  // at time 0, normalised
   MaterialId material = 0;
   WallMotion motion;
-  int owner = -1;                   // hinged body, or -1
+  int owner = -1;  // hinged body, or -1
   int parts = 1;
-  Vec3 reference = Vec3::Zero();    // torque reference at time 0 (hinge point for hinged walls)
-  double extent = 0.0;              // for rotating walls
+  Vec3 reference = Vec3::Zero();  // torque reference at time 0 (hinge point for hinged walls)
+  double extent = 0.0;            // for rotating walls
   // pose: x_world = rot (x0 - pivot) + pivot + displacement
   Mat3 rot = Mat3::Identity();
   Vec3 pivot = Vec3::Zero();
   Vec3 displacement = Vec3::Zero(), velocity = Vec3::Zero(), omega = Vec3::Zero();
-  bool overridden = false;          // set_wall_velocity called
+  bool overridden = false;  // set_wall_velocity called
   double override_t0 = 0.0;
   Vec3 override_d0 = Vec3::Zero(), override_v = Vec3::Zero();
   Vec3 displacement_at_build = Vec3::Zero();
   double angle_at_build = 0.0;
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   // per step, from the pose (update_wall_poses): what every contact with the wall would recompute
-  bool rotates = false;             // hinged: rot is not the identity
-  Vec3 origin = Vec3::Zero();       // pivot + displacement
+  bool rotates = false;                 // hinged: rot is not the identity
+  Vec3 origin = Vec3::Zero();           // pivot + displacement
   Vec3 reference_world = Vec3::Zero();  // the torque reference point, moved with the wall
 };
 
 struct HingedState {
   HingedBody body;
-  double theta = 0.0, theta_dot = 0.0, alpha = 0.0;   // angle, rate, acceleration of the last force pass
+  double theta = 0.0, theta_dot = 0.0, alpha = 0.0;  // angle, rate, acceleration of the last force pass
   double inertia = 0.0, contact_torque = 0.0;
   bool released = false;
 };
@@ -146,7 +146,8 @@ struct State {
   int threads = 1;
   double skin = 0.0;
   bool rebuild_needed = true;
-  double max_sphere_move2 = 0.0;  // largest squared move since the rebuild of a sphere not in a moving clump (drift pass)
+  double max_sphere_move2 =
+      0.0;  // largest squared move since the rebuild of a sphere not in a moving clump (drift pass)
   int rebuilds = 0;
   double dissipated = 0.0;
   double wall_seconds = 0.0;
@@ -159,7 +160,7 @@ struct State {
   std::vector<WallState> walls;
   std::vector<HingedState> hinged;
   std::vector<MaterialPairConstants> pair_table;  // materials^2
-  std::vector<models::HertzMindlinPair> hm_pair;   // materials^2, radius and mass parts left out
+  std::vector<models::HertzMindlinPair> hm_pair;  // materials^2, radius and mass parts left out
   int materials = 0;
   CellGrid grid;
   // Active spheres the contact pass left unfinished (finish_sphere.hpp) for
@@ -181,17 +182,17 @@ inline Vec3 clump_omega(const ClumpStore& cl, int c, const Mat3& rot) {
 }
 
 // The passes of Simulation::step, one file each.
-void update_wall_poses(State& s);                 // integrator.cpp
-void integrate_first_half(State& s);              // integrator.cpp: kick, drift
+void update_wall_poses(State& s);                                // integrator.cpp
+void integrate_first_half(State& s);                             // integrator.cpp: kick, drift
 void integrate_second_half(State& s, bool free_spheres_kicked);  // integrator.cpp: kick (free spheres: unless done)
-void refresh_clump_spheres(State& s);             // integrator.cpp: x, v, w, v_end, w_end of every clump sphere
-void update_neighbours(State& s, bool force);     // neighbours.cpp
-void compute_bonds(State& s);                     // bond_pass.cpp (before the contacts: spheres are finished there)
+void refresh_clump_spheres(State& s);          // integrator.cpp: x, v, w, v_end, w_end of every clump sphere
+void update_neighbours(State& s, bool force);  // neighbours.cpp
+void compute_bonds(State& s);                  // bond_pass.cpp (before the contacts: spheres are finished there)
 void compute_contacts(State& s, bool kick_free_spheres);   // contact_pass.cpp; finishes the spheres it can
 void apply_body_forces(State& s, bool kick_free_spheres);  // body_forces.cpp: the other spheres finished, clump,
-                                                   // wall and hinge sums, dissipation; kick_free_spheres: the
-                                                   // closing half kick of free spheres is done in finish_sphere
-double elastic_energy(const State& s);            // contact_pass.cpp
+                                                           // wall and hinge sums, dissipation; kick_free_spheres: the
+                                                           // closing half kick of free spheres is done in finish_sphere
+double elastic_energy(const State& s);                     // contact_pass.cpp
 void rotate_free_rigid_body(Quat& q, Vec3& pi, const Vec3& inertia, double dt);  // integrator.cpp (NO_SQUISH)
 
 }  // namespace ricecal::core::detail

@@ -5,9 +5,9 @@
 namespace ricecal::core::detail {
 
 struct WallTouch {
-  double distance = 0.0;          // from the surface to the sphere centre (overlap = radius - distance)
-  Vec3 normal = Vec3::UnitZ();    // unit, from the surface toward the sphere centre
-  Vec3 point = Vec3::Zero();      // closest surface point
+  double distance = 0.0;        // from the surface to the sphere centre (overlap = radius - distance)
+  Vec3 normal = Vec3::UnitZ();  // unit, from the surface toward the sphere centre
+  Vec3 point = Vec3::Zero();    // closest surface point
 };
 
 // Number of independent contact parts of a shape (6 for a box container, else 1).

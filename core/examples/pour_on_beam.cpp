@@ -32,12 +32,16 @@ int main(int argc, char** argv) {
   const double r = 1e-3;
   std::vector<SphereId> beam;
   for (int k = 0; k < 21; ++k) beam.push_back(scene.add_sphere({-0.02 + 2 * r * k, 0, 0.01}, r, grain));
-  scene.add_bonds_by_proximity(1e-7, {.normal_stiffness_pa_per_m = 2e10, .shear_stiffness_pa_per_m = 1e10,
-                                      .critical_normal_stress_pa = 3e6, .critical_shear_stress_pa = 3e6},
+  scene.add_bonds_by_proximity(1e-7,
+                               {.normal_stiffness_pa_per_m = 2e10,
+                                .shear_stiffness_pa_per_m = 1e10,
+                                .critical_normal_stress_pa = 3e6,
+                                .critical_shear_stress_pa = 3e6},
                                beam);
 
   // 3. falling spheres and clumps (a 3-sphere "grain", mass of the union)
-  const ClumpTemplate rod = make_clump_template({{{-0.8e-3, 0, 0}, 0.7e-3}, {{0, 0, 0}, 0.8e-3}, {{0.8e-3, 0, 0}, 0.7e-3}}, 1200);
+  const ClumpTemplate rod =
+      make_clump_template({{{-0.8e-3, 0, 0}, 0.7e-3}, {{0, 0, 0}, 0.8e-3}, {{0.8e-3, 0, 0}, 0.7e-3}}, 1200);
   int placed = 0;
   for (int iz = 0; iz < 10; ++iz)
     for (int iy = 0; iy < 6; ++iy)
@@ -50,11 +54,14 @@ int main(int argc, char** argv) {
       }
 
   // 4. walls: a box container, two supports, a probe that waits, descends, retracts
-  scene.add_wall({.name = "box", .shape = Box{.centre = {0, 0, 0.03}, .half_extents_m = {0.025, 0.012, 0.03}, .inside = true},
+  scene.add_wall({.name = "box",
+                  .shape = Box{.centre = {0, 0, 0.03}, .half_extents_m = {0.025, 0.012, 0.03}, .inside = true},
                   .material = steel});
   for (double x : {-0.017, 0.017})
-    scene.add_wall({.name = "support", .shape = Cylinder{.base = {x, -0.012, 0.008}, .axis = {0, 1, 0}, .length_m = 0.024, .radius_m = 1e-3},
-                    .material = steel});
+    scene.add_wall(
+        {.name = "support",
+         .shape = Cylinder{.base = {x, -0.012, 0.008}, .axis = {0, 1, 0}, .length_m = 0.024, .radius_m = 1e-3},
+         .material = steel});
   const WallId probe = scene.add_wall(
       {.name = "probe",
        .shape = Cylinder{.base = {0, -0.012, 0.062}, .axis = {0, 1, 0}, .length_m = 0.024, .radius_m = 2e-3},
@@ -69,9 +76,10 @@ int main(int argc, char** argv) {
   for (int frame = 0; frame <= 55; ++frame) {
     write_vtk(sim, folder + "/pob", frame);
     csv.record(sim);
-    std::printf("t = %.3f s  contacts %d  intact bonds %d  probe at z %.4f m, peak force %.3g N, beam middle z %.4f m\n",
-                sim.time(), sim.contact_count(), sim.intact_bond_count(),
-                std::get<Cylinder>(sim.wall_shape(probe)).base.z(), peak, sim.position(beam[10]).z());
+    std::printf(
+        "t = %.3f s  contacts %d  intact bonds %d  probe at z %.4f m, peak force %.3g N, beam middle z %.4f m\n",
+        sim.time(), sim.contact_count(), sim.intact_bond_count(), std::get<Cylinder>(sim.wall_shape(probe)).base.z(),
+        peak, sim.position(beam[10]).z());
     peak = 0.0;
     const double until = sim.time() + 0.01;
     while (sim.time() < until) {

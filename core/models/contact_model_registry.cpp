@@ -5,9 +5,10 @@
 namespace ricecal::core::models {
 
 static const ModelEntry<ContactKind> kContactModels[] = {
-    {"hertz_mindlin", ContactKind::hertz_mindlin, "Hertz-Mindlin no-slip with Tsuji damping (EDEM, LIGGGHTS)",
-     {.elastic_material = true, .density = true, .pair_restitution = true, .pair_friction = true,
-      .history_doubles = 3},
+    {"hertz_mindlin",
+     ContactKind::hertz_mindlin,
+     "Hertz-Mindlin no-slip with Tsuji damping (EDEM, LIGGGHTS)",
+     {.elastic_material = true, .density = true, .pair_restitution = true, .pair_friction = true, .history_doubles = 3},
      {.tangential_stiffness = true, .elastic_normal_force = true}},
 };
 

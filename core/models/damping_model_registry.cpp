@@ -20,8 +20,8 @@ const ModelEntry<Kind>& find_model(std::span<const ModelEntry<Kind>> table, std:
     if (entry.name == name) return entry;
     known += (known.empty() ? "'" : ", '") + std::string(entry.name) + "'";
   }
-  throw CoreError("core.model.201", std::string(what) + " = '" + std::string(name) +
-                                        "' is not a known model; choose one of " + known);
+  throw CoreError("core.model.201",
+                  std::string(what) + " = '" + std::string(name) + "' is not a known model; choose one of " + known);
 }
 
 template const ModelEntry<ContactKind>& find_model(std::span<const ModelEntry<ContactKind>>, std::string_view,

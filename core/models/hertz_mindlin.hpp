@@ -23,12 +23,12 @@ namespace ricecal::core::models {
 // double for one contact or Pack for four (lanes.hpp).
 template <class R>
 struct HertzMindlinPairOf {
-  R e_star = 0.0;    // E* [Pa]
-  R g_star = 0.0;    // G* [Pa]
-  R r_star = 0.0;    // R* [m]
-  R m_star = 0.0;    // m* [kg]
-  R beta = 0.0;      // from the restitution coefficient, <= 0
-  R friction = 0.0;  // mu_s
+  R e_star = 0.0;           // E* [Pa]
+  R g_star = 0.0;           // G* [Pa]
+  R r_star = 0.0;           // R* [m]
+  R m_star = 0.0;           // m* [kg]
+  R beta = 0.0;             // from the restitution coefficient, <= 0
+  R friction = 0.0;         // mu_s
   R damping_ratio_t = 0.0;  // gamma_t / gamma_n = sqrt(S_t / S_n) = 2 sqrt(G*/E*) (saves a sqrt per contact)
 };
 using HertzMindlinPair = HertzMindlinPairOf<double>;
@@ -40,11 +40,11 @@ HertzMindlinPair mix_hertz_mindlin(const Material& mi, const Material& mj, doubl
 // The outcome of one contact evaluation. Forces act on i; j gets the opposite.
 template <class R>
 struct HertzMindlinResult {
-  V3<R> normal_force;                    // (F_el - gamma_n v_n) n
+  V3<R> normal_force;  // (F_el - gamma_n v_n) n
   V3<R> tangential_force;
-  R elastic_normal_force = 0.0;          // F_el = 4/3 E* sqrt(R*) delta^{3/2} (used by rolling laws)
-  R tangential_stiffness = 0.0;          // S_t (used by epsd)
-  R dissipated_power = 0.0;              // >= 0: damping and sliding
+  R elastic_normal_force = 0.0;  // F_el = 4/3 E* sqrt(R*) delta^{3/2} (used by rolling laws)
+  R tangential_stiffness = 0.0;  // S_t (used by epsd)
+  R dissipated_power = 0.0;      // >= 0: damping and sliding
 };
 
 // The law. n: unit normal from j to i; delta > 0: overlap; v_rel: velocity of
@@ -67,7 +67,7 @@ template <class R>
   const R gamma_n = kDampingFactor * p.beta * sqrt_of(s_n * p.m_star);
   const R gamma_t = gamma_n * p.damping_ratio_t;  // = -2 sqrt(5/6) beta sqrt(S_t m*)
 
-  const R v_n = dot(v_damp, n);              // > 0: separating
+  const R v_n = dot(v_damp, n);  // > 0: separating
   const V3<R> v_t_damp = v_damp - v_n * n;
   const V3<R> v_t = v_rel - dot(v_rel, n) * n;
   out.elastic_normal_force = (2.0 / 3.0) * s_n * delta;  // = 4/3 E* sqrt(R*) delta^{3/2}
@@ -76,7 +76,7 @@ template <class R>
   out.tangential_stiffness = s_t;
 
   shear = shear + dt * v_t;
-  shear = shear - dot(shear, n) * n;         // keep the spring in the tangent plane (LIGGGHTS)
+  shear = shear - dot(shear, n) * n;  // keep the spring in the tangent plane (LIGGGHTS)
   const V3<R> f_spring = -(s_t * shear);
   const R f_t_spring2 = dot(f_spring, f_spring);
   const R f_t_max = p.friction * abs_of(f_n);

@@ -35,17 +35,17 @@ struct PackMask {
   Mask4 v;
 };
 
-#define RICECAL_PACK_OP(op)                                                                   \
-  [[gnu::always_inline]] inline Pack operator op(const Pack& a, const Pack& b) { return Pack(a.v op b.v); }           \
-  [[gnu::always_inline]] inline Pack operator op(const Pack& a, double b) { return a op Pack(b); }                    \
+#define RICECAL_PACK_OP(op)                                                                                 \
+  [[gnu::always_inline]] inline Pack operator op(const Pack& a, const Pack& b) { return Pack(a.v op b.v); } \
+  [[gnu::always_inline]] inline Pack operator op(const Pack& a, double b) { return a op Pack(b); }          \
   [[gnu::always_inline]] inline Pack operator op(double a, const Pack& b) { return Pack(a) op b; }
 RICECAL_PACK_OP(+)
 RICECAL_PACK_OP(-)
 RICECAL_PACK_OP(*)
 RICECAL_PACK_OP(/)
 #undef RICECAL_PACK_OP
-#define RICECAL_PACK_CMP(op)                                                                     \
-  [[gnu::always_inline]] inline PackMask operator op(const Pack& a, const Pack& b) { return PackMask{a.v op b.v}; }     \
+#define RICECAL_PACK_CMP(op)                                                                                        \
+  [[gnu::always_inline]] inline PackMask operator op(const Pack& a, const Pack& b) { return PackMask{a.v op b.v}; } \
   [[gnu::always_inline]] inline PackMask operator op(const Pack& a, double b) { return a op Pack(b); }
 RICECAL_PACK_CMP(<)
 RICECAL_PACK_CMP(>)
@@ -59,7 +59,9 @@ RICECAL_PACK_CMP(>)
   return r;
 }
 [[gnu::always_inline]] inline double select(bool m, double a, double b) { return m ? a : b; }
-[[gnu::always_inline]] inline Pack select(const PackMask& m, const Pack& a, const Pack& b) { return Pack(m.v ? a.v : b.v); }
+[[gnu::always_inline]] inline Pack select(const PackMask& m, const Pack& a, const Pack& b) {
+  return Pack(m.v ? a.v : b.v);
+}
 [[gnu::always_inline]] inline bool both(bool a, bool b) { return a && b; }
 [[gnu::always_inline]] inline PackMask both(const PackMask& a, const PackMask& b) { return PackMask{a.v & b.v}; }
 [[gnu::always_inline]] inline double abs_of(double x) { return std::abs(x); }
@@ -70,15 +72,32 @@ template <class R>
 struct V3 {
   R x, y, z;
 };
-template <class R> [[gnu::always_inline]] inline V3<R> operator+(const V3<R>& a, const V3<R>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <class R> [[gnu::always_inline]] inline V3<R> operator-(const V3<R>& a, const V3<R>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <class R> [[gnu::always_inline]] inline V3<R> operator-(const V3<R>& a) { return {-a.x, -a.y, -a.z}; }
-template <class R, class S> [[gnu::always_inline]] inline V3<R> operator*(const S& s, const V3<R>& a) { return {s * a.x, s * a.y, s * a.z}; }
-template <class R> [[gnu::always_inline]] inline R dot(const V3<R>& a, const V3<R>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <class R> [[gnu::always_inline]] inline V3<R> cross(const V3<R>& a, const V3<R>& b) {
+template <class R>
+[[gnu::always_inline]] inline V3<R> operator+(const V3<R>& a, const V3<R>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class R>
+[[gnu::always_inline]] inline V3<R> operator-(const V3<R>& a, const V3<R>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class R>
+[[gnu::always_inline]] inline V3<R> operator-(const V3<R>& a) {
+  return {-a.x, -a.y, -a.z};
+}
+template <class R, class S>
+[[gnu::always_inline]] inline V3<R> operator*(const S& s, const V3<R>& a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+template <class R>
+[[gnu::always_inline]] inline R dot(const V3<R>& a, const V3<R>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class R>
+[[gnu::always_inline]] inline V3<R> cross(const V3<R>& a, const V3<R>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-template <class R> [[gnu::always_inline]] inline V3<R> select(const decltype(R() < R())& m, const V3<R>& a, const V3<R>& b) {
+template <class R>
+[[gnu::always_inline]] inline V3<R> select(const decltype(R() < R())& m, const V3<R>& a, const V3<R>& b) {
   return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }
 

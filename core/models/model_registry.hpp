@@ -19,17 +19,17 @@ enum class DampingKind { local, none };
 
 // What a model needs and provides.
 struct Needs {
-  bool elastic_material = false;        // E and nu of each material
-  bool density = false;                 // rho of each sphere material
-  bool pair_restitution = false;        // pair table: restitution
-  bool pair_friction = false;           // pair table: friction
-  bool pair_rolling_friction = false;   // pair table: rolling_friction
-  bool tangential_stiffness = false;    // S_t from the contact model
-  int history_doubles = 0;              // per-contact (or per-bond) history it keeps
+  bool elastic_material = false;       // E and nu of each material
+  bool density = false;                // rho of each sphere material
+  bool pair_restitution = false;       // pair table: restitution
+  bool pair_friction = false;          // pair table: friction
+  bool pair_rolling_friction = false;  // pair table: rolling_friction
+  bool tangential_stiffness = false;   // S_t from the contact model
+  int history_doubles = 0;             // per-contact (or per-bond) history it keeps
 };
 struct Provides {
-  bool tangential_stiffness = false;    // contact model computes S_t
-  bool elastic_normal_force = false;    // contact model computes F_el (for rolling laws)
+  bool tangential_stiffness = false;  // contact model computes S_t
+  bool elastic_normal_force = false;  // contact model computes F_el (for rolling laws)
 };
 
 template <typename Kind>

@@ -5,8 +5,8 @@
 
 namespace ricecal::core::models {
 
-ParallelBondSection make_parallel_bond_section(double radius, double s_n, double s_t, double sigma_c,
-                                               double tau_c, bool unbreakable) {
+ParallelBondSection make_parallel_bond_section(double radius, double s_n, double s_t, double sigma_c, double tau_c,
+                                               bool unbreakable) {
   ParallelBondSection b;
   const double pi = std::numbers::pi;
   b.radius = radius;

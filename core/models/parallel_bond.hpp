@@ -26,29 +26,29 @@
 namespace ricecal::core::models {
 
 struct ParallelBondSection {
-  double radius = 0.0, area = 0.0, inertia = 0.0, polar = 0.0;   // R, A, I, J
-  double s_n = 0.0, s_t = 0.0;                                    // per unit area [N/m^3]
+  double radius = 0.0, area = 0.0, inertia = 0.0, polar = 0.0;  // R, A, I, J
+  double s_n = 0.0, s_t = 0.0;                                  // per unit area [N/m^3]
   double sigma_c = 0.0, tau_c = 0.0;
   bool unbreakable = false;
 };
 
-ParallelBondSection make_parallel_bond_section(double radius, double s_n, double s_t, double sigma_c,
-                                               double tau_c, bool unbreakable);
+ParallelBondSection make_parallel_bond_section(double radius, double s_n, double s_t, double sigma_c, double tau_c,
+                                               bool unbreakable);
 
 // The state a bond carries between steps (the "history").
 struct ParallelBondState {
-  Vec3 axis = Vec3::UnitX();          // n at the previous step
-  double normal_force = 0.0;          // F_n, tension positive
-  Vec3 shear_force = Vec3::Zero();    // on i
-  double twist_moment = 0.0;          // M_n . n, on i
-  Vec3 bending_moment = Vec3::Zero(); // on i
+  Vec3 axis = Vec3::UnitX();           // n at the previous step
+  double normal_force = 0.0;           // F_n, tension positive
+  Vec3 shear_force = Vec3::Zero();     // on i
+  double twist_moment = 0.0;           // M_n . n, on i
+  Vec3 bending_moment = Vec3::Zero();  // on i
 };
 
 struct ParallelBondResult {
-  Vec3 force_on_i = Vec3::Zero();     // F_n n + F_t
-  Vec3 moment_on_i = Vec3::Zero();    // M_n n + M_t (pure moment; the arm of the force is added by the caller)
-  double normal_stress = 0.0;         // sigma
-  double shear_stress = 0.0;          // tau
+  Vec3 force_on_i = Vec3::Zero();   // F_n n + F_t
+  Vec3 moment_on_i = Vec3::Zero();  // M_n n + M_t (pure moment; the arm of the force is added by the caller)
+  double normal_stress = 0.0;       // sigma
+  double shear_stress = 0.0;        // tau
   bool breaks = false;
 };
 

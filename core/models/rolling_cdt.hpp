@@ -34,8 +34,8 @@ template <class R>
 inline RollingTorque rolling_cdt(double mu_r, double r_star, double elastic_normal_force, const Vec3& n,
                                  const Vec3& omega_rel) {
   RollingTorque out;
-  out.torque_on_i = vec3(rolling_cdt_law<double>(mu_r, r_star, elastic_normal_force, v3(n), v3(omega_rel),
-                                                 out.dissipated_power));
+  out.torque_on_i =
+      vec3(rolling_cdt_law<double>(mu_r, r_star, elastic_normal_force, v3(n), v3(omega_rel), out.dissipated_power));
   return out;
 }
 

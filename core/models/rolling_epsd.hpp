@@ -18,13 +18,13 @@
 
 namespace ricecal::core::models {
 
-inline RollingTorque rolling_epsd(double mu_r, double r_star, double elastic_normal_force,
-                                  double tangential_stiffness, double rolling_inertia, double eta_r,
-                                  const Vec3& n, const Vec3& omega_rel, double dt, Vec3& spring_moment) {
+inline RollingTorque rolling_epsd(double mu_r, double r_star, double elastic_normal_force, double tangential_stiffness,
+                                  double rolling_inertia, double eta_r, const Vec3& n, const Vec3& omega_rel, double dt,
+                                  Vec3& spring_moment) {
   RollingTorque out;
   const Vec3 w_t = omega_rel - omega_rel.dot(n) * n;
   const double k_r = tangential_stiffness * r_star * r_star;
-  spring_moment -= spring_moment.dot(n) * n;     // keep the spring in the tangent plane
+  spring_moment -= spring_moment.dot(n) * n;  // keep the spring in the tangent plane
   const Vec3 before = spring_moment;
   spring_moment -= k_r * dt * w_t;
   const double m_max = mu_r * r_star * elastic_normal_force;

@@ -4,10 +4,16 @@
 namespace ricecal::core::models {
 
 static const ModelEntry<RollingKind> kRollingModels[] = {
-    {"cdt", RollingKind::cdt, "constant directional torque (EDEM type A, LIGGGHTS cdt)",
-     {.pair_rolling_friction = true}, {}},
-    {"epsd", RollingKind::epsd, "elastic-plastic spring-dashpot (Ai et al. 2011, LIGGGHTS epsd/epsd2)",
-     {.pair_rolling_friction = true, .tangential_stiffness = true, .history_doubles = 3}, {}},
+    {"cdt",
+     RollingKind::cdt,
+     "constant directional torque (EDEM type A, LIGGGHTS cdt)",
+     {.pair_rolling_friction = true},
+     {}},
+    {"epsd",
+     RollingKind::epsd,
+     "elastic-plastic spring-dashpot (Ai et al. 2011, LIGGGHTS epsd/epsd2)",
+     {.pair_rolling_friction = true, .tangential_stiffness = true, .history_doubles = 3},
+     {}},
     {"none", RollingKind::none, "no rolling resistance", {}, {}},
 };
 

@@ -2,8 +2,8 @@
 
 namespace ricecal::doe::detail {
 
-Design assemble(std::string kind, std::vector<Coding> coding, const Eigen::MatrixXd& points,
-                std::size_t centre_points, std::vector<std::string> notes) {
+Design assemble(std::string kind, std::vector<Coding> coding, const Eigen::MatrixXd& points, std::size_t centre_points,
+                std::vector<std::string> notes) {
   Design d;
   d.kind = std::move(kind);
   const Eigen::Index n = points.rows() + static_cast<Eigen::Index>(centre_points);

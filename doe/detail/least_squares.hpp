@@ -8,10 +8,10 @@
 namespace ricecal::doe::detail {
 
 struct OrderedQr {
-  Eigen::VectorXd scale;    // column norms of X (X = Xs · diag(scale))
-  Eigen::MatrixXd r;        // p × p upper triangle of Xs
-  Eigen::VectorXd qty;      // first p entries of Qᵀy
-  Eigen::VectorXd r_diag;   // |R_jj|
+  Eigen::VectorXd scale;   // column norms of X (X = Xs · diag(scale))
+  Eigen::MatrixXd r;       // p × p upper triangle of Xs
+  Eigen::VectorXd qty;     // first p entries of Qᵀy
+  Eigen::VectorXd r_diag;  // |R_jj|
 };
 
 OrderedQr ordered_qr(const Eigen::MatrixXd& x, const Eigen::VectorXd& y);

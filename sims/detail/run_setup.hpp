@@ -32,12 +32,14 @@ inline double physical_stable_step(const core::Simulation& sim, double density_s
 }
 
 // A warning when the article's step exceeds the stable step of the model it describes.
-inline void check_article_step(std::vector<std::string>& warnings, double article_dt, const core::Simulation& sim, double density_scale) {
+inline void check_article_step(std::vector<std::string>& warnings, double article_dt, const core::Simulation& sim,
+                               double density_scale) {
   const double stable = physical_stable_step(sim, density_scale);
   if (article_dt > stable) {
     char buf[400];
     std::snprintf(buf, sizeof buf,
-                  "the article's time step %.3g s exceeds this model's stable step %.3g s (limited by %s) by %.0fx and would be unstable; "
+                  "the article's time step %.3g s exceeds this model's stable step %.3g s (limited by %s) by %.0fx and "
+                  "would be unstable; "
                   "running at %.3g s%s",
                   article_dt, stable, sim.time_step_estimate().limited_by.c_str(), article_dt / stable, sim.time_step(),
                   density_scale != 1 ? " (with density scaling)" : "");
@@ -49,13 +51,16 @@ inline void check_article_step(std::vector<std::string>& warnings, double articl
 // the figures and the ways to make it cheaper.
 inline void check_budget(const core::Simulation& sim, long steps, const RunOptions& run, const std::string& cheaper) {
   // Cost in element-steps: bonds (bonded tests) or spheres (granular tests), whichever is more.
-  const double cost = static_cast<double>(std::max({1, sim.bond_count(), sim.sphere_count()})) * static_cast<double>(steps);
+  const double cost =
+      static_cast<double>(std::max({1, sim.bond_count(), sim.sphere_count()})) * static_cast<double>(steps);
   if (cost <= run.max_bond_steps) return;
   char buf[600];
   std::snprintf(buf, sizeof buf,
-                "this run needs %.3g steps of %.3g s over %d bonds / %d spheres = %.3g element-steps (about %.3g h at ~3e6 per s), above max_bond_steps %.3g; %s, "
+                "this run needs %.3g steps of %.3g s over %d bonds / %d spheres = %.3g element-steps (about %.3g h at "
+                "~3e6 per s), above max_bond_steps %.3g; %s, "
                 "or raise run.max_bond_steps",
-                static_cast<double>(steps), sim.time_step(), sim.bond_count(), sim.sphere_count(), cost, cost / 3e6 / 3600, run.max_bond_steps, cheaper.c_str());
+                static_cast<double>(steps), sim.time_step(), sim.bond_count(), sim.sphere_count(), cost,
+                cost / 3e6 / 3600, run.max_bond_steps, cheaper.c_str());
   throw SimsError("sims.run.310", "/run/max_bond_steps", buf);
 }
 

@@ -8,10 +8,14 @@
 namespace ricecal::sims::detail {
 
 inline Part stalk_part(const std::string& s) {
-  return s == "primary_stalk" ? Part::primary_stalk : s == "secondary_stalk" ? Part::secondary_stalk : Part::tertiary_stalk;
+  return s == "primary_stalk"     ? Part::primary_stalk
+         : s == "secondary_stalk" ? Part::secondary_stalk
+                                  : Part::tertiary_stalk;
 }
 inline BondClass stalk_bond_class(const std::string& s) {
-  return s == "primary_stalk" ? BondClass::primary_stalks : s == "secondary_stalk" ? BondClass::secondary_stalks : BondClass::tertiary_stalks;
+  return s == "primary_stalk"     ? BondClass::primary_stalks
+         : s == "secondary_stalk" ? BondClass::secondary_stalks
+                                  : BondClass::tertiary_stalks;
 }
 
 }  // namespace ricecal::sims::detail

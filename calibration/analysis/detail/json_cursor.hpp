@@ -33,10 +33,10 @@ class JsonCursor {
   void require_array() const;
   bool is_null() const { return json_->is_null(); }
 
-  double number() const;       // finite number; "NaN"/"Inf" strings give analyze.schema.105
-  std::string text() const;    // a string
+  double number() const;     // finite number; "NaN"/"Inf" strings give analyze.schema.105
+  std::string text() const;  // a string
   bool boolean() const;
-  long long integer() const;   // a number with no fractional part
+  long long integer() const;            // a number with no fractional part
   std::vector<double> numbers() const;  // array of finite numbers
 
   [[noreturn]] void fail(const std::string& id, const std::string& message) const;

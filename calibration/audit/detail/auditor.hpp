@@ -23,7 +23,8 @@ class Auditor {
   FileAudit run();
 
  private:
-  int explain(BlockComparison& b, const std::string& kind, const std::string& text, const std::vector<std::size_t>& cells);
+  int explain(BlockComparison& b, const std::string& kind, const std::string& text,
+              const std::vector<std::size_t>& cells);
   std::vector<int> hints() const;
   // (e) targets against the measurements they stand for, as comparison blocks of their own.
   void add_target_blocks();
