@@ -1,0 +1,55 @@
+// The built-in virtual tests of sims/ behind the calibration's simulator
+// interface. This is the only file of calibration/ that includes sims/.
+#include "calibration/error.hpp"
+#include "calibration/runner/simulator.hpp"
+
+#include <sims_error.hpp>
+#include <virtual_tests.hpp>
+
+#include <chrono>
+#include <stdexcept>
+
+namespace ricecal::calibration {
+namespace {
+
+class BuiltinSimulator final : public Simulator {
+ public:
+  explicit BuiltinSimulator(std::string test) : test_(std::move(test)) {}
+  std::string identity() const override { return "ricecal-sims/" RICECAL_VERSION ":" + test_; }
+  nlohmann::json default_settings() const override { return sims::find_virtual_test(test_)->defaults(); }
+  RunOutput run(const nlohmann::json& settings, std::uint64_t seed) const override {
+    RunOutput out;
+    nlohmann::json s = settings;
+    s["run"]["seed"] = seed;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      nlohmann::json r = sims::run_virtual_test(test_, s);
+      out.responses = r.at("responses");
+      r.erase("responses");
+      out.detail = std::move(r);
+      out.ok = true;
+    } catch (const std::exception& e) {
+      out.error = e.what();
+    }
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
+
+ private:
+  std::string test_;
+};
+
+}  // namespace
+
+std::unique_ptr<Simulator> make_simulator(const nlohmann::json& spec, const std::string& path) {
+  if (!spec.is_object() || !spec.contains("test") || !spec["test"].is_string())
+    throw Error("study.schema.103", path, "a simulator is {\"test\": NAME} (`ricecal sim --list` names them)");
+  const std::string test = spec["test"].get<std::string>();
+  const sims::VirtualTest* t = sims::find_virtual_test(test);
+  if (!t || !t->runs)
+    throw Error("study.schema.107", path + "/test",
+                "\"" + test + "\" is not a built-in virtual test that runs; `ricecal sim --list` names them");
+  return std::make_unique<BuiltinSimulator>(test);
+}
+
+}  // namespace ricecal::calibration
