@@ -36,6 +36,7 @@ include(Catch)
 
 include(cmake/ricecal_warnings.cmake)
 
+add_subdirectory(base)
 add_subdirectory(core)
 add_subdirectory(doe)
 add_subdirectory(sims)
