@@ -22,12 +22,16 @@ add_library(ricecal_calibration
   audit/comparison.cpp
   audit/scale_factor.cpp
   audit/slips.cpp
+  diagnosis/measurements.cpp
+  diagnosis/measurements_csv.cpp
   regression/check.cpp
   runner/runner.cpp
   study/builtin_simulator.cpp
 )
 target_include_directories(ricecal_calibration PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ricecal_calibration PUBLIC ricecal_doe nlohmann_json::nlohmann_json PRIVATE ricecal_sims ricecal_options)
+# The measurements reader reads its files through base/json_text.hpp.
+target_link_libraries(ricecal_calibration PRIVATE ricecal_base)
 target_compile_definitions(ricecal_calibration PRIVATE RICECAL_VERSION="${PROJECT_VERSION}")
 # GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O3 (GCC bug 105329).
 target_compile_options(ricecal_calibration PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
@@ -52,3 +56,5 @@ ricecal_add_test(NAME calibration_tests
   SOURCES analysis/analyze_file_test.cpp audit/audit_test.cpp audit/slips_test.cpp regression/check_test.cpp
   LIBS ricecal_calibration)
 target_compile_options(calibration_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# The measurements reader's tests (tag [calibration]).
+target_sources(calibration_tests PRIVATE diagnosis/measurements_test.cpp)

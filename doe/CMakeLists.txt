@@ -17,11 +17,14 @@ add_library(ricecal_doe
   factorial.cpp
   fit.cpp
   fit_summary.cpp
+  levenberg_marquardt.cpp
   model.cpp
+  model_selection.cpp
   optimize.cpp
   plackett_burman.cpp
   report.cpp
   run_order.cpp
+  score_test.cpp
   steepest_path.cpp
   term.cpp
 )
@@ -48,11 +51,14 @@ ricecal_add_test(NAME doe_tests
     factorial_test.cpp
     fit_summary_test.cpp
     fit_test.cpp
+    levenberg_marquardt_test.cpp
+    model_selection_test.cpp
     model_test.cpp
     optimize_test.cpp
     plackett_burman_test.cpp
     report_test.cpp
     run_order_test.cpp
+    score_test_test.cpp
     steepest_path_test.cpp
   LIBS ricecal_doe)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

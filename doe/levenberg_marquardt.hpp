@@ -1,0 +1,77 @@
+#pragma once
+// Bounded nonlinear least squares by Levenberg–Marquardt with finite-difference
+// sensitivities evaluated in batches.
+//
+// The caller supplies whitened residuals r(θ) = (y − f(θ))/σ for several θ at once, so the
+// p (or 2p) finite-difference points of one Jacobian can run in parallel as one batch of
+// simulations. The search minimises χ²(θ) = rᵀr over the box lower ≤ θ ≤ upper:
+//   step      (JᵀJ + λ·D²) δ = −Jᵀr on the free parameters, solved as the least-squares problem
+//             [J; √λ·D] δ ≈ [−r; 0] by QR (never the normal equations); D = the largest column
+//             norms of J seen so far (Moré 1978, "The Levenberg–Marquardt algorithm:
+//             implementation and theory", §3); the trial point is projected onto the box.
+//   damping   the first step is Gauss–Newton (λ = 0, so a linear model is solved in one
+//             step); λ becomes 1e-3 when a step fails or gains little (ρ < 1/4, ρ = actual/
+//             predicted χ² decrease); then λ ← λ·max(1/3, 1 − (2ρ − 1)³) on success and
+//             λ ← λ·ν, ν ← 2ν on failure (Nielsen 1999, IMM-REP-1999-05; Madsen, Nielsen &
+//             Tingleff 2004, §3.2).
+//   bounds    a parameter on a bound whose descent direction points out of the box is held
+//             there for the step (projected gradient); the others move.
+//   stopping  converged when (a) the Gauss–Newton step at θ predicts a relative χ² decrease
+//             ≤ tolerance (χ² = 0 included), or (b) an accepted step with ρ > 1/4 lowered χ² by
+//             ≤ tolerance·χ², or (c) an accepted step moved θ by ‖Δθ‖ ≤ tolerance·(tolerance + ‖θ‖);
+//             not converged after max_iterations accepted steps, or when no damping lowers χ²
+//             (then converged only if θ is already a minimum to rounding).
+// Covariance (JᵀJ)⁻¹ at the estimate, from the QR of the column-scaled J. It assumes σ is
+// absolute; when σ is relative, multiply by chi2/dof. A parameter on a bound has a standard
+// error computed as if it were free: it is flagged in at_bound and stop_reason says its SE is
+// not meaningful.
+//
+// Errors (doe::Error; location "theta[i]" is the 0-based parameter index):
+//   doe.lsq.401  bad problem: empty or mismatched bounds/start, lower >= upper, a non-finite
+//                bound, start outside the box, no evaluate function
+//   doe.lsq.402  bad options (relative_step outside (0, 0.25], max_iterations < 1, tolerance < 0)
+//   doe.lsq.403  a residual is NaN or infinite (names the parameter vector and the entry)
+//   doe.lsq.404  the residuals do not depend on a parameter (its Jacobian column is zero)
+//   doe.lsq.405  a parameter's effect is a combination of others' (dependent Jacobian columns)
+//   doe.lsq.406  evaluate returned the wrong number of vectors, vectors of different lengths,
+//                or fewer residuals than parameters
+#include <Eigen/Dense>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ricecal::doe {
+
+struct LeastSquaresProblem {
+  Eigen::VectorXd lower, upper, start;  // bounds and start (the caller's coded units)
+  // Whitened residual vectors r(θ) = (y − f(θ))/σ for several θ at once.
+  std::function<std::vector<Eigen::VectorXd>(const std::vector<Eigen::VectorXd>& thetas)> evaluate;
+};
+
+struct LeastSquaresOptions {
+  double relative_step = 1e-3;  // forward-difference step, as a fraction of (upper − lower)
+  int max_iterations = 50;
+  double tolerance = 1e-8;  // relative change of χ² and of θ that ends the search
+  bool central_differences = false;
+};
+
+struct LeastSquaresFit {
+  Eigen::VectorXd estimate, standard_errors, residuals;  // residuals at the estimate (whitened)
+  Eigen::MatrixXd covariance, jacobian;                  // (JᵀJ)⁻¹ at the estimate; J = ∂r/∂θ (whitened)
+  double chi2 = 0;
+  int dof = 0;
+  int evaluations = 0;
+  int iterations = 0;
+  bool converged = false;
+  std::string stop_reason;     // in words
+  std::vector<bool> at_bound;  // estimate on a bound: its SE is not meaningful (say so)
+};
+
+// Finite differences: step h_i = relative_step·(upper_i − lower_i). Forward differences use
+// θ + h·e_i (θ − h·e_i when that would leave the box); central differences use θ ± h·e_i, and
+// the second-order one-sided formula (−3r₀ + 4r₁ − r₂)/(2h) next to a bound. Every point of one
+// Jacobian is passed to evaluate in one call; so is every trial point (one per call).
+LeastSquaresFit levenberg_marquardt(const LeastSquaresProblem& problem, const LeastSquaresOptions& options = {});
+
+}  // namespace ricecal::doe

@@ -1,0 +1,239 @@
+#include "doe/levenberg_marquardt.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "doe/testdata/nist_nonlinear.hpp"
+#include "doe/testdata/test_support.hpp"
+
+using namespace ricecal::doe;
+using ricecal::doe::testing::error_id;
+using ricecal::doe::testing::NistProblem;
+
+namespace {
+using Eigen::VectorXd;
+
+// Straight line y = a + b·x on five points; by hand: Sxx = 10, Sxy = 19.9, b = 1.99, a = 0.05,
+// residuals (0.06, −0.13, 0.18, −0.21, 0.10), RSS = 0.107, s² = RSS/3,
+// SE(b) = s/√Sxx = 0.0597216, SE(a) = s·√(1/5 + x̄²/Sxx) = 0.198074.
+const double kx[5] = {1, 2, 3, 4, 5};
+const double ky[5] = {2.1, 3.9, 6.2, 7.8, 10.1};
+
+LeastSquaresProblem line(double lo_b = -10, double hi_b = 10) {
+  LeastSquaresProblem pr;
+  pr.lower = VectorXd::Constant(2, -10);
+  pr.upper = VectorXd::Constant(2, 10);
+  pr.lower(1) = lo_b;
+  pr.upper(1) = hi_b;
+  pr.start = VectorXd::Zero(2);
+  pr.start(1) = std::clamp(0.0, lo_b, hi_b);
+  pr.evaluate = [](const std::vector<VectorXd>& thetas) {
+    std::vector<VectorXd> out;
+    for (const VectorXd& t : thetas) {
+      VectorXd r(5);
+      for (int i = 0; i < 5; ++i) r(i) = ky[i] - (t(0) + t(1) * kx[i]);
+      out.push_back(r);
+    }
+    return out;
+  };
+  return pr;
+}
+
+LeastSquaresProblem nist(const NistProblem& np, const std::vector<double>& start, const std::vector<double>& lo,
+                         const std::vector<double>& hi) {
+  const int p = static_cast<int>(start.size());
+  LeastSquaresProblem pr;
+  pr.start = Eigen::Map<const VectorXd>(start.data(), p);
+  pr.lower = Eigen::Map<const VectorXd>(lo.data(), p);
+  pr.upper = Eigen::Map<const VectorXd>(hi.data(), p);
+  const bool rational = p == 7;
+  pr.evaluate = [np, rational](const std::vector<VectorXd>& thetas) {
+    std::vector<VectorXd> out;
+    for (const VectorXd& b : thetas) {
+      VectorXd r(static_cast<Eigen::Index>(np.x.size()));
+      for (std::size_t i = 0; i < np.x.size(); ++i) {
+        const double x = np.x[i];
+        const double f = rational
+                             ? (b(0) + x * (b(1) + x * (b(2) + x * b(3)))) / (1 + x * (b(4) + x * (b(5) + x * b(6))))
+                             : b(0) * (1 - std::exp(-b(1) * x));
+        r(static_cast<Eigen::Index>(i)) = np.y[i] - f;
+      }
+      out.push_back(r);
+    }
+    return out;
+  };
+  return pr;
+}
+
+void check_certified(const NistProblem& np, const LeastSquaresFit& fit, double rel_estimate, double rel_se) {
+  INFO(np.name << ": " << fit.stop_reason << " after " << fit.iterations << " iterations");
+  INFO("start " << fit.evaluations << " evaluations");
+  REQUIRE(fit.converged);
+  CHECK(fit.dof == np.dof);
+  CHECK(std::abs(fit.chi2 - np.residual_sum_of_squares) <= rel_estimate * np.residual_sum_of_squares);
+  const double s = std::sqrt(fit.chi2 / fit.dof);  // NIST's SEs are scaled by the residual SD
+  for (std::size_t i = 0; i < np.certified.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    INFO("b" << i + 1 << " = " << fit.estimate(k) << " se " << s * fit.standard_errors(k));
+    CHECK(std::abs(fit.estimate(k) - np.certified[i]) <= rel_estimate * std::abs(np.certified[i]));
+    CHECK(std::abs(s * fit.standard_errors(k) - np.certified_se[i]) <= rel_se * np.certified_se[i]);
+  }
+}
+}  // namespace
+
+TEST_CASE("A linear least-squares problem is solved exactly in one step with the OLS standard errors", "[doe]") {
+  const LeastSquaresFit fit = levenberg_marquardt(line());
+  REQUIRE(fit.converged);
+  CHECK(fit.iterations == 1);
+  CHECK(fit.evaluations == 1 + 2 + 1 + 2);  // start, Jacobian, one step, Jacobian at the estimate
+  CHECK(fit.estimate(0) == Approx(0.05).epsilon(1e-9));
+  CHECK(fit.estimate(1) == Approx(1.99).epsilon(1e-10));
+  CHECK(fit.chi2 == Approx(0.107).epsilon(1e-9));
+  CHECK(fit.dof == 3);
+  const double s = std::sqrt(fit.chi2 / fit.dof);
+  CHECK(s * fit.standard_errors(1) == Approx(std::sqrt(0.107 / 3 / 10)).epsilon(1e-7));
+  CHECK(s * fit.standard_errors(0) == Approx(std::sqrt(0.107 / 3 * 1.1)).epsilon(1e-7));
+  // J = ∂r/∂θ = −[1, x]; covariance (JᵀJ)⁻¹ = [[1.1, −0.3], [−0.3, 0.1]] for x = 1..5.
+  CHECK(fit.jacobian(3, 1) == Approx(-4).epsilon(1e-6));
+  CHECK(fit.covariance(0, 1) == Approx(-0.3).epsilon(1e-6));
+  CHECK(fit.residuals(3) == Approx(-0.21).epsilon(1e-8));
+  CHECK(fit.at_bound == std::vector<bool>{false, false});
+}
+
+TEST_CASE("Every point of one Jacobian is evaluated in one batch", "[doe]") {
+  for (bool central : {false, true}) {
+    LeastSquaresProblem pr = line();
+    std::vector<std::size_t> batches;
+    const auto inner = pr.evaluate;
+    pr.evaluate = [&](const std::vector<VectorXd>& t) {
+      batches.push_back(t.size());
+      return inner(t);
+    };
+    LeastSquaresOptions o;
+    o.central_differences = central;
+    const LeastSquaresFit fit = levenberg_marquardt(pr, o);
+    const std::size_t jac = central ? 4 : 2;
+    CHECK(batches == std::vector<std::size_t>{1, jac, 1, jac});
+    CHECK(fit.evaluations == static_cast<int>(2 + 2 * jac));
+  }
+}
+
+TEST_CASE("NIST StRD nonlinear problems reach their certified values from both NIST starts", "[doe]") {
+  // Central differences with a step of 1e-7 of the box. Achieved on this machine (max relative
+  // error over the parameters, both starts): Misra1a estimates 5e-10, SEs 2e-9; BoxBOD 3.4e-9,
+  // 3.8e-9; Thurber 5e-8, 2.3e-7; RSS 4e-11 for all (the certified values have 11 digits).
+  // Tolerances: estimates 1e-8 (Thurber 2e-7), SEs 1e-8 (Thurber 1e-6), RSS 1e-10.
+  LeastSquaresOptions o;
+  o.central_differences = true;
+  o.relative_step = 1e-7;
+  o.tolerance = 1e-15;
+  o.max_iterations = 200;
+  const NistProblem m = ricecal::doe::testing::misra1a();
+  for (const auto& s : {m.start1, m.start2})
+    check_certified(m, levenberg_marquardt(nist(m, s, {0, 0}, {1000, 0.01}), o), 1e-8, 1e-8);
+  const NistProblem b = ricecal::doe::testing::boxbod();
+  for (const auto& s : {b.start1, b.start2})
+    check_certified(b, levenberg_marquardt(nist(b, s, {0, 0}, {1000, 10}), o), 1e-8, 1e-8);
+  const NistProblem t = ricecal::doe::testing::thurber();
+  for (const auto& s : {t.start1, t.start2})
+    check_certified(t, levenberg_marquardt(nist(t, s, {0, 0, 0, 0, 0, 0, 0}, {5000, 5000, 2000, 500, 5, 2, 0.5}), o),
+                    2e-7, 1e-6);
+}
+
+TEST_CASE("With the default options a hard NIST problem ends near the optimum, or says why it stopped", "[doe]") {
+  // Forward differences with a step of 1e-3 of the box are too coarse to reach 1e-8 on Thurber
+  // (their bias moves the optimum by ~0.08 SE); the search must still end within 0.1 standard
+  // error of the certified values and, if it did not converge, say what to change.
+  const NistProblem t = ricecal::doe::testing::thurber();
+  for (const auto& s : {t.start1, t.start2}) {
+    const LeastSquaresFit fit =
+        levenberg_marquardt(nist(t, s, {0, 0, 0, 0, 0, 0, 0}, {5000, 5000, 2000, 500, 5, 2, 0.5}));
+    INFO(fit.stop_reason);
+    CHECK(std::abs(fit.chi2 - t.residual_sum_of_squares) <= 1e-3 * t.residual_sum_of_squares);
+    for (std::size_t i = 0; i < t.certified.size(); ++i)
+      CHECK(std::abs(fit.estimate(static_cast<Eigen::Index>(i)) - t.certified[i]) <= 0.1 * t.certified_se[i]);
+    if (!fit.converged)
+      CHECK_THAT(fit.stop_reason, Catch::Contains("try a larger relative_step or central differences"));
+  }
+}
+
+TEST_CASE("An active bound holds the parameter there and says its standard error is not meaningful", "[doe]") {
+  // Slope limited to 1.5: the intercept is then ȳ − 1.5·x̄ = 6.02 − 4.5 = 1.52.
+  const LeastSquaresFit hi = levenberg_marquardt(line(-10, 1.5));
+  REQUIRE(hi.converged);
+  CHECK(hi.estimate(1) == 1.5);
+  CHECK(hi.estimate(0) == Approx(1.52).epsilon(1e-9));
+  CHECK(hi.at_bound == std::vector<bool>{false, true});
+  CHECK_THAT(hi.stop_reason, Catch::Contains("theta[1] is on its upper bound") && Catch::Contains("not meaningful"));
+  // Slope at least 2.5: intercept 6.02 − 7.5 = −1.48.
+  const LeastSquaresFit lo = levenberg_marquardt(line(2.5, 10));
+  CHECK(lo.estimate(1) == 2.5);
+  CHECK(lo.estimate(0) == Approx(-1.48).epsilon(1e-9));
+  CHECK(lo.at_bound == std::vector<bool>{false, true});
+  CHECK_THAT(lo.stop_reason, Catch::Contains("theta[1] is on its lower bound"));
+}
+
+TEST_CASE("A parameter the residuals do not depend on is refused by name", "[doe]") {
+  LeastSquaresProblem pr = line();
+  pr.start = VectorXd::Zero(3);
+  pr.lower = VectorXd::Constant(3, -1);
+  pr.upper = VectorXd::Constant(3, 1);
+  const auto inner = line().evaluate;
+  pr.evaluate = [inner](const std::vector<VectorXd>& t) {
+    std::vector<VectorXd> two;
+    for (const VectorXd& v : t) two.push_back(v.head(2));  // theta[2] is ignored
+    return inner(two);
+  };
+  std::string what;
+  CHECK(error_id([&] { levenberg_marquardt(pr); }, &what) == "doe.lsq.404");
+  CHECK_THAT(what, Catch::StartsWith("[doe.lsq.404] theta[2]: the residuals do not depend on this parameter"));
+
+  // Two parameters that act only through their sum: the second is named with the first.
+  pr.evaluate = [inner](const std::vector<VectorXd>& t) {
+    std::vector<VectorXd> two;
+    for (const VectorXd& v : t) two.push_back(Eigen::Vector2d(v(0) + v(1), v(2)));
+    return inner(two);
+  };
+  CHECK(error_id([&] { levenberg_marquardt(pr); }, &what) == "doe.lsq.405");
+  CHECK_THAT(what,
+             Catch::StartsWith("[doe.lsq.405] theta[1]:") && Catch::Contains("combination of the effects of theta[0]"));
+}
+
+TEST_CASE("Least-squares input errors name the parameter or the parameter vector", "[doe]") {
+  std::string what;
+  LeastSquaresProblem pr = line();
+  pr.upper(0) = -10;
+  CHECK(error_id([&] { levenberg_marquardt(pr); }, &what) == "doe.lsq.401");
+  CHECK_THAT(what, Catch::StartsWith("[doe.lsq.401] theta[0]: lower -10 must be less than upper -10"));
+  pr = line();
+  pr.start(1) = 11;
+  CHECK(error_id([&] { levenberg_marquardt(pr); }, &what) == "doe.lsq.401");
+  CHECK_THAT(what, Catch::Contains("start 11 lies outside [-10, 10]"));
+  pr = line();
+  pr.lower.resize(1);
+  CHECK(error_id([&] { levenberg_marquardt(pr); }) == "doe.lsq.401");
+  LeastSquaresOptions o;
+  o.relative_step = 0.5;
+  CHECK(error_id([&] { levenberg_marquardt(line(), o); }) == "doe.lsq.402");
+
+  pr = line();
+  const auto inner = pr.evaluate;
+  pr.evaluate = [inner](const std::vector<VectorXd>& t) {
+    auto r = inner(t);
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k](0) != 0) r[k](2) = std::nan("");
+    return r;
+  };
+  CHECK(error_id([&] { levenberg_marquardt(pr); }, &what) == "doe.lsq.403");
+  CHECK_THAT(what, Catch::StartsWith("[doe.lsq.403] theta = (0.02, 0): residual 2 is nan"));
+
+  pr.evaluate = [inner](const std::vector<VectorXd>& t) {
+    auto r = inner(t);
+    r.pop_back();
+    return r;
+  };
+  CHECK(error_id([&] { levenberg_marquardt(pr); }, &what) == "doe.lsq.406");
+  pr.evaluate = [](const std::vector<VectorXd>& t) { return std::vector<VectorXd>(t.size(), VectorXd::Ones(1)); };
+  CHECK(error_id([&] { levenberg_marquardt(pr); }, &what) == "doe.lsq.406");
+  CHECK_THAT(what, Catch::Contains("1 residuals cannot determine 2 parameters"));
+}
