@@ -229,7 +229,9 @@ LeastSquaresFit levenberg_marquardt(const LeastSquaresProblem& pr, const LeastSq
       reason = chi2 == 0 ? "the residuals are zero"
                          : "the Gauss–Newton step predicts a relative chi2 decrease of " + num(predicted_gn / chi2) +
                                " (tolerance " + num(o.tolerance) + ")";
-      if (free.size() < static_cast<std::size_t>(p)) reason += "; the other parameters are held on their bounds";
+      if (free.size() < static_cast<std::size_t>(p))
+        reason += "; " + std::to_string(p - static_cast<Eigen::Index>(free.size())) +
+                  " parameter(s) held on their bounds by a gradient pointing out of the box";
       break;
     }
     if (iterations >= o.max_iterations) {
@@ -298,8 +300,8 @@ LeastSquaresFit levenberg_marquardt(const LeastSquaresProblem& pr, const LeastSq
                      num(o.tolerance) + ")";
           } else if (moved.norm() <= o.tolerance * (o.tolerance + theta.norm())) {
             converged = true;
-            reason = "the last step moved theta by a relative " + num(moved.norm() / theta.norm()) + " (tolerance " +
-                     num(o.tolerance) + ")";
+            reason = "the last step moved theta by a relative " + num(moved.norm() / (o.tolerance + theta.norm())) +
+                     " (tolerance " + num(o.tolerance) + ")";
           }
         } else {
           fail_step();

@@ -173,6 +173,34 @@ TEST_CASE("An active bound holds the parameter there and says its standard error
   CHECK_THAT(lo.stop_reason, Catch::Contains("theta[1] is on its lower bound"));
 }
 
+TEST_CASE("Central differences next to a bound use the second-order one-sided formula", "[doe]") {
+  // f = θ²·x with θ ≤ 1 and data wanting θ ≈ 1.4: the estimate sits on the upper bound, where
+  // ∂r/∂θ = −2θx = −2x. The one-sided formula (3r₀ − 4r₋₁ + r₋₂)/(2h) is exact for a quadratic;
+  // the first-order backward difference is off by h·x.
+  LeastSquaresProblem pr;
+  pr.lower = VectorXd::Constant(1, 0);
+  pr.upper = VectorXd::Constant(1, 1);
+  pr.start = VectorXd::Constant(1, 0.5);
+  pr.evaluate = [](const std::vector<VectorXd>& thetas) {
+    std::vector<VectorXd> out;
+    for (const VectorXd& t : thetas) {
+      VectorXd r(3);
+      for (int i = 0; i < 3; ++i) r(i) = 2.0 * (i + 1) - t(0) * t(0) * (i + 1);
+      out.push_back(r);
+    }
+    return out;
+  };
+  LeastSquaresOptions o;
+  o.central_differences = true;
+  const LeastSquaresFit c = levenberg_marquardt(pr, o);
+  REQUIRE(c.estimate(0) == 1.0);
+  CHECK(c.at_bound[0]);
+  for (int i = 0; i < 3; ++i) CHECK(c.jacobian(i, 0) == Approx(-2.0 * (i + 1)).epsilon(1e-12));
+  const LeastSquaresFit f = levenberg_marquardt(pr);
+  const double h = 1e-3;
+  for (int i = 0; i < 3; ++i) CHECK(f.jacobian(i, 0) == Approx(-(2.0 - h) * (i + 1)).epsilon(1e-9));
+}
+
 TEST_CASE("A parameter the residuals do not depend on is refused by name", "[doe]") {
   LeastSquaresProblem pr = line();
   pr.start = VectorXd::Zero(3);

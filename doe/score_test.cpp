@@ -110,6 +110,9 @@ ScoreTest score_test(const VectorXd& r, const MatrixXd& J, const MatrixXd& g, co
                  "base parameter absorbs the effect completely, so these data cannot test it; add a condition "
                  "that the effect changes differently";
   }
+  if (t.reason.empty() && q > n - p)
+    t.reason = "the effect has " + std::to_string(q) + " parameters but only " + std::to_string(n - p) +
+               " residual degrees of freedom remain after the base fit; test fewer effect parameters at once";
   if (t.reason.empty() && q > 1) {
     const MatrixXd rg = unit_column_r(mg);
     for (Index j = 1; j < q && t.reason.empty(); ++j)

@@ -26,7 +26,7 @@
 //
 // Not testable (testable = false, `reason` in words, lm = 0, p_value = 1, γ̂₁ empty) when a
 // column of g is zero, lies inside span(J) (‖Mg_j‖ ≤ 1e-8·‖g_j‖) or inside span(J and the
-// earlier columns of g). A zero column has no ρ² (nullopt).
+// earlier columns of g), or when q > n − p. A zero column has no ρ² (nullopt).
 //
 // Errors (doe::Error):
 //   doe.score.411  mismatched sizes (r, J, g rows), no column in g, or n ≤ p

@@ -156,6 +156,12 @@ TEST_CASE("A degenerate candidate is reported in words, not as NaN", "[doe]") {
   const ScoreTest dup = score_test(r, j, two);
   CHECK_FALSE(dup.testable);
   CHECK_THAT(dup.reason, Catch::StartsWith("column 1 of g is, once the base parameters are projected out"));
+
+  MatrixXd three(4, 3);  // 3 effect parameters, 2 degrees of freedom left
+  three << 0, 1, 0, 1, 0, 0, 4, 0, 1, 9, 1, 0;
+  const ScoreTest many = score_test(r, j, three);
+  CHECK_FALSE(many.testable);
+  CHECK_THAT(many.reason, Catch::StartsWith("the effect has 3 parameters but only 2 residual degrees of freedom"));
 }
 
 TEST_CASE("Score test input errors name the array and entry", "[doe]") {
