@@ -22,6 +22,7 @@ add_library(ricecal_calibration
   audit/comparison.cpp
   audit/scale_factor.cpp
   audit/slips.cpp
+  diagnosis/covariate_settings.cpp
   diagnosis/measurements.cpp
   diagnosis/measurements_csv.cpp
   regression/check.cpp

@@ -20,7 +20,9 @@
 //             ≤ tolerance (χ² = 0 included), or (b) an accepted step with ρ > 1/4 lowered χ² by
 //             ≤ tolerance·χ², or (c) an accepted step moved θ by ‖Δθ‖ ≤ tolerance·(tolerance + ‖θ‖);
 //             not converged after max_iterations accepted steps, or when no damping lowers χ²
-//             (then converged only if θ is already a minimum to rounding).
+//             (then converged only if the Gauss–Newton prediction is at rounding level, a
+//             relative decrease ≤ √ε ≈ 1.5e-8). Every Jacobian (the start's and one after each
+//             accepted step) is checked for full rank (doe.lsq.404/405).
 // Covariance (JᵀJ)⁻¹ at the estimate, from the QR of the column-scaled J. It assumes σ is
 // absolute; when σ is relative, multiply by chi2/dof. A parameter on a bound has a standard
 // error computed as if it were free: it is flagged in at_bound and stop_reason says its SE is
