@@ -4,7 +4,6 @@
 
 # --- the library --------------------------------------------------------------
 add_library(ricecal_calibration
-  error.cpp
   analysis/analysis.cpp
   analysis/analyze_file.cpp
   analysis/atomic_write.cpp
@@ -27,7 +26,7 @@ add_library(ricecal_calibration
   study/builtin_simulator.cpp
 )
 target_include_directories(ricecal_calibration PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ricecal_calibration PUBLIC ricecal_doe nlohmann_json::nlohmann_json PRIVATE ricecal_sims ricecal_options)
+target_link_libraries(ricecal_calibration PUBLIC ricecal_base ricecal_doe nlohmann_json::nlohmann_json PRIVATE ricecal_sims ricecal_options)
 target_compile_definitions(ricecal_calibration PRIVATE RICECAL_VERSION="${PROJECT_VERSION}")
 # GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O3 (GCC bug 105329).
 target_compile_options(ricecal_calibration PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)

@@ -1,8 +1,8 @@
 #pragma once
-// ricecal::calibration::Error — the one error type of the calibration layer
-// (analyze-files, reports, the audit, regression checks, the CLI verbs).
-//
-// what() reads "[analyze.schema.104] /factors/2/high: 0.3 must be greater than low 0.8":
+// ricecal::calibration::Error — the error type of the calibration layer (analyze-files,
+// reports, the audit, regression checks, the CLI verbs), in the shape every layer
+// shares (base/error.hpp). what() reads
+//   [analyze.schema.104] /factors/2/high: 0.3 must be greater than low 0.8
 // a stable id, the location (a JSON pointer into the file, or a file name) and the
 // message with the fix. Tests and callers may match on id().
 //
@@ -19,23 +19,13 @@
 //                        wraps the statistics layer's doe::Error and names the response
 //   check.input.401      a result/golden file for `ricecal check` is malformed
 //   design.input.501     a bad `ricecal design` option (factor text, alpha, design rules)
-#include <stdexcept>
-#include <string>
+#include "base/error.hpp"
 
 namespace ricecal::calibration {
 
-class Error : public std::runtime_error {
+class Error : public ricecal::Error {
  public:
-  Error(std::string id, std::string location, std::string message);
-
-  const std::string& id() const noexcept { return id_; }
-  const std::string& location() const noexcept { return location_; }
-  const std::string& message() const noexcept { return message_; }
-
- private:
-  std::string id_;
-  std::string location_;
-  std::string message_;
+  using ricecal::Error::Error;
 };
 
 }  // namespace ricecal::calibration

@@ -1,5 +1,6 @@
 # ricecal_doe: designs, models, least squares, ANOVA, elimination, optimisation
-# (../shared/DESIGN.md §2, §4). Depends on Eigen, GSL and NLopt only.
+# (../shared/DESIGN.md §2, §4). Depends on Eigen, GSL, NLopt and ricecal_base (the error
+# shape) only.
 add_library(ricecal_doe
   anova.cpp
   box_behnken.cpp
@@ -8,12 +9,14 @@ add_library(ricecal_doe
   coding.cpp
   desirability.cpp
   design.cpp
+  design_by_name.cpp
+  design_writer.cpp
   detail/assemble.cpp
+  detail/collinearity.cpp
   detail/distributions.cpp
   detail/least_squares.cpp
   elimination.cpp
   equation.cpp
-  error.cpp
   factorial.cpp
   fit.cpp
   fit_summary.cpp
@@ -27,7 +30,8 @@ add_library(ricecal_doe
 )
 # Headers are included as "doe/xxx.hpp" from the project root.
 target_include_directories(ricecal_doe PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ricecal_doe PUBLIC Eigen3::Eigen GSL::gsl NLopt::nlopt PRIVATE ricecal_options)
+target_link_libraries(ricecal_doe PUBLIC ricecal_base Eigen3::Eigen GSL::gsl NLopt::nlopt
+  PRIVATE nlohmann_json::nlohmann_json ricecal_options)
 # GCC 12 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string`
 # (GCC bugs 105329 and 105651, fixed in GCC 13); it is not a defect of our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -69,9 +69,18 @@ AnovaTable anova(const Fit& fit, SumOfSquaresType type) {
   const double df_res = n - p;
   const double ss_cor = (fit.y.array() - fit.y.mean()).matrix().squaredNorm();
   const double mse = df_res > 0.0 ? ss_res / df_res : 0.0;
+  if (fit.constant_response)
+    t.test_note = "F and p are undefined: the response is constant (there is no variation to explain)";
+  else if (df_res <= 0.0)
+    t.test_note = "F and p are undefined: the model is saturated (residual df 0, no estimate of the error)";
+  else if (!(mse > 0.0))
+    t.test_note = "F and p are undefined: the residual is zero (the model reproduces every run exactly)";
+  const bool tests = t.test_note.empty();
 
-  AnovaRow model = make_row("Model", ss_cor - ss_res, p - 1.0);
-  test_against(model, mse, df_res);
+  const double ss_model =
+      fit.constant_response ? 0.0 : (fit.diagnostics.fitted.array() - fit.y.mean()).matrix().squaredNorm();
+  AnovaRow model = make_row("Model", ss_model, p - 1.0);
+  if (tests) test_against(model, mse, df_res);
   t.rows.push_back(model);
 
   Eigen::VectorXd sequential;
@@ -81,11 +90,12 @@ AnovaTable anova(const Fit& fit, SumOfSquaresType type) {
   for (std::size_t j = 1; j < fit.model.size(); ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
     // Type III for a 1-df term: b_j² / [(XᵀX)⁻¹]_jj = SS_res(without j) − SS_res (doe_anchors §1.1).
-    const double ss = type == SumOfSquaresType::sequential_type_i
+    const double ss = fit.constant_response ? 0.0
+                      : type == SumOfSquaresType::sequential_type_i
                           ? sequential(jj)
                           : fit.beta(jj) * fit.beta(jj) / fit.xtx_inverse(jj, jj);
     AnovaRow r = make_row(fit.model.terms[j].label(), ss, 1.0);
-    test_against(r, mse, df_res);
+    if (tests) test_against(r, mse, df_res);
     t.rows.push_back(r);
   }
   t.rows.push_back(make_row("Residual", ss_res, df_res));

@@ -1,9 +1,9 @@
 #include "doe/coding.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "doe/error.hpp"
+#include "doe/report.hpp"
 
 namespace ricecal::doe {
 
@@ -15,23 +15,19 @@ void check_finite(const std::string& name, const char* what, double v) {
   }
 }
 void check_order(const std::string& name, double low, double high) {
-  if (!(low < high)) {
-    std::ostringstream os;
-    os.precision(12);
-    os << "high " << high << " must be greater than low " << low;
-    throw Error("doe.coding.101", "factor " + name + "/high", os.str());
-  }
+  if (!(low < high))
+    throw Error("doe.coding.101", "factor " + name + "/high",
+                "high " + shortest_text(high) + " must be greater than low " + shortest_text(low));
 }
 }  // namespace
 
 std::string Coding::asymmetry_note() const {
   if (!stated_centre) return "";
-  std::ostringstream os;
-  os.precision(12);
-  os << "factor " << name << ": stated centre level " << *stated_centre << " is not the midpoint " << centre
-     << " of low " << low() << " and high " << high()
-     << "; coded 0 is the midpoint (coded value of the stated centre: " << to_coded(*stated_centre) << ")";
-  return os.str();
+  // Levels without the round-off of centre ± half-range; the coded value to 6 digits.
+  return "factor " + name + ": stated centre level " + shortest_text(*stated_centre) + " is not the midpoint " +
+         rounded_text(centre) + " of low " + rounded_text(low()) + " and high " + rounded_text(high()) +
+         "; coded 0 is the midpoint (coded value of the stated centre: " + format_number(to_coded(*stated_centre), 6) +
+         ")";
 }
 
 Coding coding_from_range(std::string name, std::string unit, double low, double high) {

@@ -3,13 +3,14 @@
 #include <cmath>
 
 #include "doe/error.hpp"
+#include "doe/report.hpp"
 
 namespace ricecal::doe {
 
 std::vector<std::string> EliminationOptions::validate() const {
   std::vector<std::string> m;
   if (!(alpha_out > 0.0 && alpha_out < 1.0))
-    m.push_back("alpha_out = " + std::to_string(alpha_out) + " must be in (0, 1)");
+    m.push_back("alpha_out = " + shortest_text(alpha_out) + " must be in (0, 1), e.g. 0.05 or 0.10");
   for (auto& s : fit.validate()) m.push_back("fit." + s);
   return m;
 }

@@ -2,8 +2,8 @@
 // Backward elimination by p-value: refit, remove the removable term with the largest
 // p-value if it exceeds alpha_out, repeat. With hierarchy on, a term that divides a kept
 // higher-order term (A for AB or A^2) is never removable. The intercept is never removed.
-// alpha_out defaults to 0.10 (Design-Expert's documented default is UNVERIFIED, doe_anchors §1.7;
-// 0.10 is the value commonly used for p-value backward selection).
+// alpha_out defaults to 0.10, the level commonly used for p-value backward selection (the
+// Design-Expert documentation consulted does not state its default; doe_anchors §1.7).
 #include <string>
 #include <vector>
 
@@ -16,6 +16,7 @@ struct EliminationOptions {
   bool hierarchy = true;          // keep parents of kept higher-order terms
   std::vector<Term> always_keep;  // terms never removed (besides the intercept)
   FitOptions fit;                 // options for every refit
+  // Messages begin with the field's name ("alpha_out = 1.5 ...", "fit.confidence = ...").
   std::vector<std::string> validate() const;
 };
 

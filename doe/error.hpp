@@ -1,9 +1,9 @@
 #pragma once
-// ricecal::doe::Error — the one error type of the statistics layer.
-//
-// what() reads "[doe.fit.201] fit/term AB: singular design: ..." : a stable id,
-// a location (which factor, term, run or option) and the message with the fix.
-// Ids are stable; tests and callers may match on id().
+// ricecal::doe::Error — the error type of the statistics layer, in the shape every
+// layer shares (base/error.hpp). what() reads
+//   [doe.fit.201] term AB: singular design: ...
+// a stable id, a location (which factor, term, run or option) and the message with
+// the fix. Ids are stable; tests and callers may match on id().
 //
 //   doe.coding.101   low >= high (or half-range <= 0)
 //   doe.coding.102   a level is NaN/Inf
@@ -14,6 +14,7 @@
 //   doe.design.115   central composite: bad alpha option
 //   doe.design.116   steepest path: bad options (zero coefficients, base factor out of range ...)
 //   doe.design.117   mismatched dimensions (design vs coding, corner lengths ...)
+//   doe.design.118   a design named by a type that does not exist (design_by_name.hpp)
 //   doe.model.121    unknown factor name in a term
 //   doe.model.122    malformed term text
 //   doe.model.123    duplicate term in a model
@@ -26,23 +27,13 @@
 //   doe.fit.207      canonical analysis of a model with terms of degree > 2
 //   doe.optimize.301 bad response goal (limits, weight, importance)
 //   doe.optimize.302 bad optimiser options / mismatched fits
-#include <stdexcept>
-#include <string>
+#include "base/error.hpp"
 
 namespace ricecal::doe {
 
-class Error : public std::runtime_error {
+class Error : public ricecal::Error {
  public:
-  Error(std::string id, std::string location, std::string message);
-
-  const std::string& id() const noexcept { return id_; }              // e.g. "doe.fit.201"
-  const std::string& location() const noexcept { return location_; }  // e.g. "term AB", "run 7"
-  const std::string& message() const noexcept { return message_; }    // text without id/location
-
- private:
-  std::string id_;
-  std::string location_;
-  std::string message_;
+  using ricecal::Error::Error;
 };
 
 }  // namespace ricecal::doe

@@ -1,13 +1,13 @@
 #include "doe/fit.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
+#include "doe/detail/collinearity.hpp"
 #include "doe/detail/distributions.hpp"
 #include "doe/detail/least_squares.hpp"
 #include "doe/error.hpp"
+#include "doe/report.hpp"
 
 namespace ricecal::doe {
 
@@ -48,47 +48,132 @@ void check_inputs(const Model& model, const Eigen::MatrixXd& coded, const Eigen:
   }
 }
 
-// DX label, plus the label with names when the names are not the letters: "AB (kn*ks)".
-std::string describe(const Term& t, const std::vector<std::string>& names) {
-  const std::string letters = t.label(), named = t.label(names);
-  std::string plain = named;
-  plain.erase(std::remove(plain.begin(), plain.end(), '*'), plain.end());
-  return plain == letters ? letters : letters + " (" + named + ")";
-}
-
 // Name the first aliased term and what it is aliased with.
 [[noreturn]] void throw_singular(const Model& model, const std::vector<std::string>& names, const Eigen::MatrixXd& x,
                                  Eigen::Index j) {
-  const Eigen::MatrixXd earlier = x.leftCols(j);
-  const Eigen::VectorXd c = j > 0 ? Eigen::VectorXd(earlier.colPivHouseholderQr().solve(x.col(j))) : Eigen::VectorXd();
-  const double big = c.size() ? std::max(1.0, c.cwiseAbs().maxCoeff()) : 1.0;
-  std::string with, combination;
-  for (Eigen::Index i = 0; i < c.size(); ++i) {
-    if (std::abs(c(i)) <= 1e-8 * big) continue;
-    const std::string label = model.terms[static_cast<std::size_t>(i)].label();
-    with += (with.empty() ? "" : ", ") + describe(model.terms[static_cast<std::size_t>(i)], names);
-    std::ostringstream os;
-    os.precision(4);
-    os << (c(i) < 0 ? (combination.empty() ? "-" : " - ") : (combination.empty() ? "" : " + "));
-    if (std::abs(std::abs(c(i)) - 1.0) > 1e-9) os << std::abs(c(i)) << "*";
-    os << label;
-    combination += os.str();
-  }
+  std::vector<Eigen::Index> earlier;
+  for (Eigen::Index i = 0; i < j; ++i) earlier.push_back(i);
+  std::vector<Eigen::Index> involved;
+  const std::string combination = detail::combination_text(model, x, j, earlier, &involved);
+  std::string with;
+  for (auto i : involved)
+    with += (with.empty() ? "" : ", ") + detail::describe_term(model.terms[static_cast<std::size_t>(i)], names);
   const Term& t = model.terms[static_cast<std::size_t>(j)];
   if (!combination.empty()) with += " (on these runs " + t.label() + " = " + combination + ")";
   throw Error("doe.fit.201", "term " + t.label(),
-              "singular design: term " + describe(t, names) + " is aliased with " +
+              "singular design: term " + detail::describe_term(t, names) + " is aliased with " +
                   (with.empty() ? "nothing estimable (its column is zero)" : with) + "; remove " + t.label() +
                   " from the model or add runs that separate it");
+}
+
+// The response does not vary: max − min within rounding of its magnitude (exactly equal
+// values included), so there is nothing for a model to explain.
+bool is_constant(const Eigen::VectorXd& y) {
+  const double scale = y.cwiseAbs().maxCoeff();
+  return y.maxCoeff() - y.minCoeff() <= 8.0 * std::numeric_limits<double>::epsilon() * scale;
+}
+
+std::string list_runs(const std::vector<Eigen::Index>& runs) {
+  std::string s;
+  for (auto i : runs) s += (s.empty() ? "" : ", ") + std::to_string(i + 1);
+  return s;
+}
+
+// Residual diagnostics and the fit statistics, with the reason for every undefined one.
+void statistics(Fit& f, const detail::OrderedQr& qr) {
+  const auto n = static_cast<Eigen::Index>(f.runs());
+  const auto p = static_cast<Eigen::Index>(f.model.size());
+  const double dfr = static_cast<double>(f.df_residual);
+  const double s = std::sqrt(f.ms_residual);
+  Diagnostics& d = f.diagnostics;
+  d.leverage = qr.q.rowwise().squaredNorm();
+  d.studentized_internal.resize(n);
+  d.studentized_external.resize(n);
+  d.cooks_distance.resize(n);
+  double press = 0.0;
+  std::vector<Eigen::Index> leverage_one;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double h = d.leverage(i), e = d.residual(i);
+    const bool one = 1.0 - h <= f.options.leverage_one_tolerance;
+    if (one) leverage_one.push_back(i);
+    const double ri = one ? nan : e / (s * std::sqrt(1.0 - h));
+    d.studentized_internal(i) = ri;
+    const double dfe = dfr - 1.0;
+    d.studentized_external(i) = (dfe > 0.0 && dfr - ri * ri > 0.0) ? ri * std::sqrt(dfe / (dfr - ri * ri)) : nan;
+    d.cooks_distance(i) = one ? nan : ri * ri * h / (static_cast<double>(p) * (1.0 - h));
+    press += one ? nan : (e / (1.0 - h)) * (e / (1.0 - h));
+  }
+
+  FitStatistics& st = f.statistics;
+  const double ss_res = d.residual.squaredNorm();
+  const double ss_cor = (f.y.array() - st.mean).matrix().squaredNorm();
+  st.std_dev = s;
+  st.cv_pct = 100.0 * s / st.mean;
+  st.r2 = 1.0 - ss_res / ss_cor;
+  st.adj_r2 = 1.0 - (ss_res / dfr) / (ss_cor / static_cast<double>(n - 1));
+  st.press = press;
+  st.pred_r2 = 1.0 - press / ss_cor;
+  st.adeq_precision = (d.fitted.maxCoeff() - d.fitted.minCoeff()) /
+                      std::sqrt(static_cast<double>(p) * f.ms_residual / static_cast<double>(n));
+
+  auto undefined = [&](double& field, const char* name, const std::string& why) {
+    field = nan;
+    st.undefined.emplace(name, why);  // the first reason given is the one that applies
+  };
+  const std::string constant = "the response is constant (every run is " + rounded_text(st.mean) +
+                               "): there is no variation for a model to explain";
+  const std::string saturated = "the model is saturated: " + std::to_string(n) + " runs for " + std::to_string(p) +
+                                " terms leave no residual degrees of freedom to estimate the error";
+  if (f.constant_response) {
+    for (auto [field, name] : {std::pair{&st.r2, "r2"},
+                               {&st.adj_r2, "adj_r2"},
+                               {&st.pred_r2, "pred_r2"},
+                               {&st.adeq_precision, "adeq_precision"}})
+      undefined(*field, name, constant);
+    f.warnings.push_back(constant + "; R², adjusted and predicted R², Adeq Precision, F, t and p are undefined");
+  }
+  if (f.saturated()) {
+    for (auto [field, name] : {std::pair{&st.std_dev, "std_dev"},
+                               {&st.cv_pct, "cv_pct"},
+                               {&st.adj_r2, "adj_r2"},
+                               {&st.press, "press"},
+                               {&st.pred_r2, "pred_r2"},
+                               {&st.adeq_precision, "adeq_precision"}})
+      undefined(*field, name, saturated);
+    f.warnings.push_back(saturated +
+                         "; the standard deviation, adjusted and predicted R², F, t, p and the "
+                         "intervals are undefined. Remove terms or add runs (replicates give pure error)");
+  } else if (!leverage_one.empty()) {
+    const std::string why = "run" + std::string(leverage_one.size() > 1 ? "s " : " ") + list_runs(leverage_one) +
+                            (leverage_one.size() > 1 ? " have" : " has") +
+                            " leverage 1 (the model passes through it exactly: it alone determines a coefficient), "
+                            "so its deleted residual is undefined";
+    undefined(st.press, "press", why);
+    undefined(st.pred_r2, "pred_r2", why);
+    f.warnings.push_back(why + "; PRESS and predicted R² are undefined. Add runs near it");
+  }
+  if (!std::isfinite(st.cv_pct)) undefined(st.cv_pct, "cv_pct", "the mean response is 0");
+  if (!std::isfinite(st.adeq_precision))
+    undefined(st.adeq_precision, "adeq_precision", "the residual is zero (the model reproduces every run exactly)");
+
+  if (f.saturated())
+    f.inference_note = "standard errors, t, p and intervals are undefined: " + saturated;
+  else if (f.constant_response)
+    f.inference_note = "t and p are undefined: " + constant;
+  else if (!(f.ms_residual > 0.0))
+    f.inference_note = "t and p are undefined: the residual is zero (the model reproduces every run exactly)";
 }
 }  // namespace
 
 std::vector<std::string> FitOptions::validate() const {
   std::vector<std::string> m;
   if (!(confidence > 0.0 && confidence < 1.0))
-    m.push_back("confidence = " + std::to_string(confidence) + " must be in (0, 1)");
+    m.push_back("confidence = " + shortest_text(confidence) + " must be in (0, 1), e.g. 0.95");
   if (!(replicate_tolerance >= 0.0)) m.push_back("replicate_tolerance must be >= 0");
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) m.push_back("rank_tolerance must be in (0, 1)");
+  if (!(near_alias_vif > 1.0)) m.push_back("near_alias_vif must be > 1");
+  if (!(leverage_one_tolerance >= 0.0 && leverage_one_tolerance < 1.0))
+    m.push_back("leverage_one_tolerance must be in [0, 1)");
   return m;
 }
 
@@ -104,7 +189,7 @@ Prediction Fit::predict_interval(const Eigen::VectorXd& p, double confidence) co
   const Eigen::VectorXd x0 = model.row(p);
   Prediction out;
   out.mean = x0.dot(beta);
-  const double v = x0.dot(xtx_inverse * x0);
+  const double v = (covariance_factor.transpose() * x0).squaredNorm();
   const double s = std::sqrt(ms_residual);
   out.se_mean = s * std::sqrt(v);
   out.se_pred = s * std::sqrt(1.0 + v);
@@ -136,72 +221,44 @@ Fit fit_model(const Model& model, const Eigen::MatrixXd& coded, const Eigen::Vec
   f.coded = coded;
   f.y = y;
   f.options = options;
-  // β_s = R⁻¹ Qᵀy on scaled columns; β = S⁻¹ β_s; (XᵀX)⁻¹ = S⁻¹ R⁻¹ R⁻ᵀ S⁻¹.
+  f.constant_response = is_constant(y);
+  f.statistics.mean = y.mean();
+  // β_s = R⁻¹ Qᵀy on scaled columns; β = S⁻¹ β_s; (XᵀX)⁻¹ = W Wᵀ with W = S⁻¹ R⁻¹.
   const auto r = qr.r.triangularView<Eigen::Upper>();
-  const Eigen::VectorXd beta_s = r.solve(qr.qty);
-  const Eigen::MatrixXd rinv = r.solve(Eigen::MatrixXd::Identity(p, p));
   const Eigen::VectorXd sinv = qr.scale.cwiseInverse();
-  f.beta = beta_s.cwiseProduct(sinv);
-  f.xtx_inverse = sinv.asDiagonal() * (rinv * rinv.transpose()) * sinv.asDiagonal();
-
+  f.covariance_factor = sinv.asDiagonal() * r.solve(Eigen::MatrixXd::Identity(p, p));
+  f.xtx_inverse = f.covariance_factor * f.covariance_factor.transpose();
   Diagnostics& d = f.diagnostics;
-  d.fitted = x * f.beta;
+  if (f.constant_response) {
+    // The exact least-squares solution: the intercept at the mean, every other term 0.
+    f.beta = Eigen::VectorXd::Zero(p);
+    f.beta(0) = f.statistics.mean;
+    d.fitted = Eigen::VectorXd::Constant(n, f.statistics.mean);
+  } else {
+    f.beta = r.solve(qr.qty).cwiseProduct(sinv);
+    d.fitted = qr.q * qr.qty;  // the projection of y, free of the cancellation in X·β
+  }
   d.residual = y - d.fitted;
   f.df_residual = static_cast<std::size_t>(n - p);
-  const double ss_res = d.residual.squaredNorm();
   const double dfr = static_cast<double>(f.df_residual);
-  f.ms_residual = f.df_residual > 0 ? ss_res / dfr : nan;
+  f.ms_residual = f.df_residual > 0 ? d.residual.squaredNorm() / dfr : nan;
   const double s = std::sqrt(f.ms_residual);
-  d.leverage = (x * f.xtx_inverse).cwiseProduct(x).rowwise().sum();
-  d.studentized_internal.resize(n);
-  d.studentized_external.resize(n);
-  d.cooks_distance.resize(n);
-  double press = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double h = d.leverage(i);
-    const double e = d.residual(i);
-    const double ri = (h < 1.0 - 1e-12) ? e / (s * std::sqrt(1.0 - h)) : nan;
-    d.studentized_internal(i) = ri;
-    const double dfe = dfr - 1.0;
-    d.studentized_external(i) = (dfe > 0.0 && dfr - ri * ri > 0.0) ? ri * std::sqrt(dfe / (dfr - ri * ri)) : nan;
-    d.cooks_distance(i) = ri * ri * h / (static_cast<double>(p) * (1.0 - h));
-    press += (h < 1.0 - 1e-12) ? (e / (1.0 - h)) * (e / (1.0 - h)) : nan;
-  }
+  statistics(f, qr);
 
-  FitStatistics& st = f.statistics;
-  st.mean = y.mean();
-  const double ss_cor = (y.array() - st.mean).matrix().squaredNorm();
-  st.std_dev = s;
-  st.cv_pct = 100.0 * s / st.mean;
-  st.r2 = 1.0 - ss_res / ss_cor;
-  st.adj_r2 = 1.0 - (ss_res / dfr) / (ss_cor / static_cast<double>(n - 1));
-  st.press = press;
-  st.pred_r2 = 1.0 - press / ss_cor;
-  st.adeq_precision = (d.fitted.maxCoeff() - d.fitted.minCoeff()) /
-                      std::sqrt(static_cast<double>(p) * f.ms_residual / static_cast<double>(n));
-
-  // VIF: diagonal of the inverse correlation matrix of the non-intercept columns.
-  Eigen::VectorXd vif = Eigen::VectorXd::Ones(p);
-  if (p > 2) {
-    Eigen::MatrixXd z = x.rightCols(p - 1);
-    z.rowwise() -= z.colwise().mean();
-    for (Eigen::Index j = 0; j < z.cols(); ++j) {
-      const double nj = z.col(j).norm();
-      if (nj > 0.0) z.col(j) /= nj;
-    }
-    const Eigen::MatrixXd corr = z.transpose() * z;
-    vif.tail(p - 1) = corr.ldlt().solve(Eigen::MatrixXd::Identity(p - 1, p - 1)).diagonal();
-  }
+  const detail::Collinearity col =
+      detail::collinearity(model, names, x, options.near_alias_vif, options.rank_tolerance);
+  f.warnings.insert(f.warnings.end(), col.warnings.begin(), col.warnings.end());
   const double tq = f.df_residual > 0 ? detail::t_quantile(0.5 + 0.5 * options.confidence, dfr) : nan;
+  const bool no_t = !f.inference_note.empty();
   for (Eigen::Index j = 0; j < p; ++j) {
     Coefficient c;
     c.term = model.terms[static_cast<std::size_t>(j)].label();
     c.name_term = model.terms[static_cast<std::size_t>(j)].label(names);
     c.estimate = f.beta(j);
-    c.std_error = s * std::sqrt(f.xtx_inverse(j, j));
-    c.t = c.estimate / c.std_error;
-    c.p = f.df_residual > 0 ? detail::t_two_sided_p(c.t, dfr) : nan;
-    c.vif = vif(j);
+    c.std_error = s * f.covariance_factor.row(j).norm();
+    c.t = no_t ? nan : c.estimate / c.std_error;
+    c.p = no_t || f.df_residual == 0 ? nan : detail::t_two_sided_p(c.t, dfr);
+    c.vif = col.vif(j);
     c.ci_low = c.estimate - tq * c.std_error;
     c.ci_high = c.estimate + tq * c.std_error;
     f.coefficients.push_back(c);

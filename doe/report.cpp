@@ -1,14 +1,38 @@
 #include "doe/report.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 
 namespace ricecal::doe {
 
+std::string shortest_text(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string rounded_text(double v, int significant) {
+  if (!std::isfinite(v)) return "N/A";
+  char buf[64];
+  auto text = [&](double x, int digits) {
+    const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, digits);
+    return std::string(buf, r.ptr);
+  };
+  const double rounded = std::strtod(text(v, significant).c_str(), nullptr);
+  for (int p = 1; p < significant; ++p) {
+    const std::string t = text(rounded, p);
+    if (std::strtod(t.c_str(), nullptr) == rounded) return t;
+  }
+  return shortest_text(rounded);
+}
+
 std::string format_number(double v, int significant) {
-  if (std::isnan(v)) return "N/A";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  // An undefined statistic is NaN inside doe; it is never printed as "nan" or "inf".
+  if (!std::isfinite(v)) return "N/A";
   std::ostringstream os;
   const double a = std::abs(v);
   if (a != 0.0 && (a < 1e-4 || a >= 1e6)) {
@@ -33,12 +57,13 @@ std::string p_text(double p) {
   return os.str();
 }
 
-// Pads to w display columns (UTF-8 aware, so "R²" counts as two columns).
+// Pads to w display columns (UTF-8 aware, so "R²" counts as two columns). A cell wider
+// than its column still keeps one space from its neighbour ("8.988e+09 4.504e+15", never
+// "8.988e+094.504e+15"): right-aligned cells get a space before, left-aligned ones after.
 std::string pad(const std::string& s, std::size_t w, bool left = false) {
   std::size_t width = 0;
   for (unsigned char c : s) width += (c & 0xC0) != 0x80;
-  if (width >= w) return s;
-  std::string fill(w - width, ' ');
+  std::string fill(width >= w ? (s.empty() ? 0 : 1) : w - width, ' ');
   if (left) return s + fill;
   fill += s;
   return fill;
@@ -59,11 +84,27 @@ std::string format_anova(const Fit& fit, const std::string& title) {
       os << (*r.p < 0.05 ? "  significant" : "  not significant");
     os << "\n";
   }
+  if (!fit.anova.test_note.empty()) os << fit.anova.test_note << "\n";
   if (!fit.anova.lack_of_fit_note.empty()) os << "Lack of Fit: " << fit.anova.lack_of_fit_note << "\n";
   os << "Factor coding is Coded.\nSum of squares is "
      << (fit.anova.type == SumOfSquaresType::partial_type_iii ? "Type III - Partial" : "Type I - Sequential") << "\n";
   return os.str();
 }
+
+namespace {
+// The printed name of a FitStatistics field.
+std::string statistic_label(const std::string& field) {
+  if (field == "std_dev") return "Std. Dev.";
+  if (field == "mean") return "Mean";
+  if (field == "cv_pct") return "C.V. %";
+  if (field == "r2") return "R²";
+  if (field == "adj_r2") return "Adjusted R²";
+  if (field == "pred_r2") return "Predicted R²";
+  if (field == "press") return "PRESS";
+  if (field == "adeq_precision") return "Adeq Precision";
+  return field;
+}
+}  // namespace
 
 std::string format_fit_statistics(const Fit& fit) {
   const auto& s = fit.statistics;
@@ -76,6 +117,16 @@ std::string format_fit_statistics(const Fit& fit) {
      << format_number(s.pred_r2) << "\n"
      << pad("PRESS", 16, true) << pad(format_number(s.press), 12) << "    " << pad("Adeq Precision", 19, true)
      << format_number(s.adeq_precision) << "\n";
+  // The reasons behind every N/A, each once.
+  std::vector<std::string> said;
+  for (const auto& [name, why] : s.undefined) {
+    if (std::find(said.begin(), said.end(), why) != said.end()) continue;
+    said.push_back(why);
+    std::string names;
+    for (const auto& [n, w] : s.undefined)
+      if (w == why) names += (names.empty() ? "" : ", ") + statistic_label(n);
+    os << "N/A (" << names << "): " << why << "\n";
+  }
   return os.str();
 }
 
@@ -88,7 +139,14 @@ std::string format_coefficients(const Fit& fit) {
        << pad(format_number(c.std_error), 12) << pad(format_number(c.ci_low), 12) << pad(format_number(c.ci_high), 12)
        << pad(c.term == "Intercept" ? "" : format_number(c.vif), 8) << "\n";
   }
+  if (!fit.inference_note.empty()) os << "N/A: " << fit.inference_note << "\n";
   return os.str();
+}
+
+std::string format_warnings(const Fit& fit) {
+  std::string out;
+  for (const auto& w : fit.warnings) out += "Warning: " + w + "\n";
+  return out;
 }
 
 std::string format_equation(const Polynomial& eq, const std::vector<std::string>& names, const std::string& response) {
@@ -105,7 +163,7 @@ std::string format_equation(const Polynomial& eq, const std::vector<std::string>
 
 std::string format_elimination(const Elimination& e) {
   std::ostringstream os;
-  if (e.steps.empty()) os << "Backward elimination: no term removed\n";
+  if (e.steps.empty()) os << "Backward elimination: no term removed; the final model is the full model\n";
   for (const auto& s : e.steps) os << "Removed " << s.removed << " (p = " << format_number(s.p) << ")\n";
   return os.str();
 }

@@ -75,9 +75,7 @@ Analysis analyze(const AnalyzeFile& file) {
   a.coded = file.runs_coded ? levels : doe::to_coded(levels, a.coding);
   const doe::Model model = file_model(file);
 
-  doe::FitOptions fit_options;
-  fit_options.ss_type = file.options.ss_type;
-  fit_options.confidence = file.options.confidence;
+  const doe::FitOptions& fit_options = file.options.fit();
   for (std::size_t i = 0; i < file.responses.size(); ++i) {
     const ResponseSpec& r = file.responses[i];
     const Eigen::VectorXd y =
@@ -86,11 +84,7 @@ Analysis analyze(const AnalyzeFile& file) {
       ResponseAnalysis ra{r.name, doe::fit_model(model, a.coded, y, a.coding, fit_options), std::nullopt, {}, {}, {},
                           {}};
       if (file.options.eliminate) {
-        doe::EliminationOptions eo;
-        eo.alpha_out = file.options.alpha_out;
-        eo.hierarchy = file.options.hierarchy;
-        eo.fit = fit_options;
-        ra.reduced = doe::backward_eliminate(model, a.coded, y, a.coding, eo);
+        ra.elimination = doe::backward_eliminate(model, a.coded, y, a.coding, file.options.elimination);
       }
       ra.coded_full = doe::coded_equation(ra.full);
       ra.actual_full = doe::actual_equation(ra.full);
@@ -115,7 +109,7 @@ Analysis analyze(const AnalyzeFile& file) {
     oo.seed = file.optimizer.seed;
     oo.random_starts = file.optimizer.random_starts;
     oo.max_solutions = file.optimizer.max_solutions;
-    oo.confidence = file.options.confidence;
+    oo.confidence = fit_options.confidence;
     try {
       o.solutions = doe::optimize(fits, o.goals, oo);
     } catch (const doe::Error& e) {

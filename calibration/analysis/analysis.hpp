@@ -17,12 +17,14 @@ namespace ricecal::calibration {
 
 struct ResponseAnalysis {
   std::string response;
-  doe::Fit full;                              // the model of the file, all terms
-  std::optional<doe::Elimination> reduced;    // after backward elimination (options.eliminate)
-  doe::Polynomial coded_full, actual_full;    // equations of the full fit
-  doe::Polynomial coded_final, actual_final;  // of the final fit (reduced, or full)
+  doe::Fit full;                                // the model of the file, all terms
+  std::optional<doe::Elimination> elimination;  // backward elimination, when the file asks for it
+  doe::Polynomial coded_full, actual_full;      // equations of the full fit
+  doe::Polynomial coded_final, actual_final;    // of the final fit (reduced, or full)
 
-  const doe::Fit& final_fit() const { return reduced ? reduced->fit : full; }
+  // True when elimination removed at least one term (the final model is then "reduced").
+  bool reduced() const { return elimination && !elimination->steps.empty(); }
+  const doe::Fit& final_fit() const { return elimination ? elimination->fit : full; }
 };
 
 struct OptimumResult {

@@ -1,11 +1,10 @@
 #include "calibration/analysis/analyze_file.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <regex>
 #include <set>
-#include <sstream>
 
+#include "base/json_text.hpp"
 #include "calibration/analysis/detail/json_cursor.hpp"
 #include "calibration/analysis/term_label.hpp"
 #include "calibration/error.hpp"
@@ -24,13 +23,6 @@ const char* kind_name(PrintedBlock::Kind kind) {
     case PrintedBlock::Kind::path: return "path";
   }
   return "?";
-}
-
-std::vector<std::string> AnalyzeOptions::validate() const {
-  std::vector<std::string> m;
-  if (!(alpha_out > 0.0 && alpha_out < 1.0)) m.push_back("options.alpha_out must be in (0, 1)");
-  if (!(confidence > 0.0 && confidence < 1.0)) m.push_back("options.confidence must be in (0, 1)");
-  return m;
 }
 
 std::vector<std::string> AnalyzeFile::factor_names() const {
@@ -178,26 +170,26 @@ void read_model(const JsonCursor& c, AnalyzeFile& f) {
 
 void read_options(const JsonCursor& c, AnalyzeFile& f) {
   c.require_object({"ss_type", "eliminate", "alpha_out", "hierarchy", "confidence"});
+  AnalyzeOptions& o = f.options;
   if (auto s = c.find("ss_type")) {
     const std::string t = s->text();
     if (t == "III")
-      f.options.ss_type = doe::SumOfSquaresType::partial_type_iii;
+      o.fit().ss_type = doe::SumOfSquaresType::partial_type_iii;
     else if (t == "I")
-      f.options.ss_type = doe::SumOfSquaresType::sequential_type_i;
+      o.fit().ss_type = doe::SumOfSquaresType::sequential_type_i;
     else
       s->fail("analyze.schema.104", "\"" + t + "\" must be \"III\" (partial) or \"I\" (sequential)");
   }
-  if (auto e = c.find("eliminate")) f.options.eliminate = e->boolean();
-  if (auto a = c.find("alpha_out")) {
-    f.options.alpha_out = a->number();
-    if (!(f.options.alpha_out > 0 && f.options.alpha_out < 1))
-      a->fail("analyze.schema.104", "must be in (0, 1), e.g. 0.05");
-  }
-  if (auto h = c.find("hierarchy")) f.options.hierarchy = h->boolean();
-  if (auto cf = c.find("confidence")) {
-    f.options.confidence = cf->number();
-    if (!(f.options.confidence > 0 && f.options.confidence < 1))
-      cf->fail("analyze.schema.104", "must be in (0, 1), e.g. 0.95");
+  if (auto e = c.find("eliminate")) o.eliminate = e->boolean();
+  if (auto a = c.find("alpha_out")) o.elimination.alpha_out = a->number();
+  if (auto h = c.find("hierarchy")) o.elimination.hierarchy = h->boolean();
+  if (auto cf = c.find("confidence")) o.fit().confidence = cf->number();
+  // Ranges are doe's; a message names its field, which is also the JSON key.
+  for (const auto& m : o.validate()) {
+    std::string field = m.substr(0, m.find_first_of(" ="));
+    if (field.rfind("fit.", 0) == 0) field = field.substr(4);
+    if (auto at = c.find(field)) at->fail("analyze.schema.104", m);
+    c.fail("analyze.schema.104", m);
   }
 }
 
@@ -296,11 +288,7 @@ AnalyzeFile parse_analyze_file(const std::string& text, const std::string& name)
 }
 
 AnalyzeFile read_analyze_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("analyze.io.100", path.string(), "cannot open the file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_analyze_file(ss.str(), path.string());
+  return parse_analyze_file(ricecal::read_text_file(path.string(), "analyze.io.100"), path.string());
 }
 
 }  // namespace ricecal::calibration

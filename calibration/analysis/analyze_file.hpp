@@ -13,6 +13,7 @@
 #include "calibration/analysis/printed_value.hpp"
 #include "doe/anova.hpp"
 #include "doe/desirability.hpp"
+#include "doe/elimination.hpp"
 
 namespace ricecal::calibration {
 
@@ -38,13 +39,16 @@ struct ModelSpec {
   std::vector<std::string> terms;  // custom term labels
 };
 
+// The file's "options": doe's own option structs, so that every default and range is
+// written once (in doe). JSON keys: ss_type, confidence -> elimination.fit; alpha_out,
+// hierarchy -> elimination; eliminate.
 struct AnalyzeOptions {
-  doe::SumOfSquaresType ss_type = doe::SumOfSquaresType::partial_type_iii;  // "III" (DX default) or "I"
-  bool eliminate = false;    // backward elimination by p-value after the full fit
-  double alpha_out = 0.10;   // remove terms with p > alpha_out (elimination only), in (0, 1)
-  bool hierarchy = true;     // elimination keeps parents of kept higher-order terms
-  double confidence = 0.95;  // coefficient CI and prediction-interval level, in (0, 1)
-  std::vector<std::string> validate() const;
+  bool eliminate = false;               // backward elimination by p-value after the full fit
+  doe::EliminationOptions elimination;  // alpha_out, hierarchy, and `fit` (ss_type, confidence) for every fit
+  const doe::FitOptions& fit() const { return elimination.fit; }
+  doe::FitOptions& fit() { return elimination.fit; }
+  // doe's validation; messages begin with the field ("alpha_out = ...", "fit.confidence = ...").
+  std::vector<std::string> validate() const { return elimination.validate(); }
 };
 
 // A laboratory measurement a target should come from (mean of n replicates).

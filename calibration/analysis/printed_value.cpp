@@ -1,6 +1,5 @@
 #include "calibration/analysis/printed_value.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 
@@ -52,12 +51,6 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 }  // namespace
-
-std::string shortest_text(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::optional<PrintedValue> parse_printed(const std::string& raw) {
   std::string s = trim(raw);

@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 
+#include "doe/report.hpp"
+
 namespace ricecal::calibration {
 
 struct PrintedValue {
@@ -33,6 +35,6 @@ std::optional<PrintedValue> parse_printed(const std::string& text);
 // From a double read from JSON (shortest round-trip decimal form).
 PrintedValue printed_from_double(double v);
 // Shortest decimal text that round-trips `v` ("0.4217", "8.91703e-12").
-std::string shortest_text(double v);
+using doe::shortest_text;
 
 }  // namespace ricecal::calibration

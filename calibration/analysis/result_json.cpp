@@ -1,5 +1,7 @@
 #include "calibration/analysis/result_json.hpp"
 
+#include <cmath>
+
 #include "calibration/analysis/term_label.hpp"
 #include "doe/error.hpp"
 
@@ -35,9 +37,28 @@ Json anova_json(const doe::AnovaTable& t, const std::vector<FactorSpec>& factors
   return rows;
 }
 
+// A number, or null when it is undefined (NaN inside doe; the reason is given beside it).
+Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
 Json fit_json(const doe::FitStatistics& s) {
-  return {{"std_dev", s.std_dev}, {"mean", s.mean},       {"cv_pct", s.cv_pct}, {"r2", s.r2},
-          {"adj_r2", s.adj_r2},   {"pred_r2", s.pred_r2}, {"press", s.press},   {"adeq_precision", s.adeq_precision}};
+  return {{"std_dev", number(s.std_dev)}, {"mean", number(s.mean)},
+          {"cv_pct", number(s.cv_pct)},   {"r2", number(s.r2)},
+          {"adj_r2", number(s.adj_r2)},   {"pred_r2", number(s.pred_r2)},
+          {"press", number(s.press)},     {"adeq_precision", number(s.adeq_precision)}};
+}
+
+// Why the nulls of this model are null: {"fit": {statistic: reason}, "anova": reason,
+// "coefficient_details": reason}; only the parts that have a null.
+Json undefined_json(const doe::Fit& fit) {
+  Json u = Json::object();
+  if (!fit.statistics.undefined.empty()) {
+    Json f = Json::object();
+    for (const auto& [name, why] : fit.statistics.undefined) f[name] = why;
+    u["fit"] = f;
+  }
+  if (!fit.anova.test_note.empty()) u["anova"] = fit.anova.test_note;
+  if (!fit.inference_note.empty()) u["coefficient_details"] = fit.inference_note;
+  return u;
 }
 
 Json polynomial_json(const doe::Polynomial& p, const std::vector<FactorSpec>& factors) {
@@ -55,18 +76,20 @@ Json model_json(const doe::Fit& fit, const doe::Polynomial& coded, const doe::Po
   m["anova"] = anova_json(fit.anova, factors);
   if (!fit.anova.lack_of_fit_note.empty()) m["lack_of_fit_note"] = fit.anova.lack_of_fit_note;
   m["fit"] = fit_json(fit.statistics);
+  if (Json u = undefined_json(fit); !u.empty()) m["undefined"] = u;
+  m["warnings"] = fit.warnings;
   m["coefficients"] = {{"coded", polynomial_json(coded, factors)}, {"actual", polynomial_json(actual, factors)}};
   Json details = Json::array();
   for (std::size_t i = 0; i < fit.coefficients.size(); ++i) {
     const auto& c = fit.coefficients[i];
     details.push_back({{"term", term_name(fit.model.terms[i], factors)},
-                       {"estimate", c.estimate},
-                       {"std_error", c.std_error},
-                       {"t", c.t},
-                       {"p", c.p},
-                       {"vif", c.vif},
-                       {"ci_low", c.ci_low},
-                       {"ci_high", c.ci_high}});
+                       {"estimate", number(c.estimate)},
+                       {"std_error", number(c.std_error)},
+                       {"t", number(c.t)},
+                       {"p", number(c.p)},
+                       {"vif", number(c.vif)},
+                       {"ci_low", number(c.ci_low)},
+                       {"ci_high", number(c.ci_high)}});
   }
   m["coefficient_details"] = details;
   return m;
@@ -81,8 +104,10 @@ Json result_json(const AnalyzeFile& file, const Analysis& a) {
   Json factors = Json::array();
   for (std::size_t i = 0; i < file.factors.size(); ++i) {
     const auto& c = a.coding[i];
-    Json f = {{"name", file.factors[i].name}, {"unit", file.factors[i].unit}, {"low", c.low()}, {"high", c.high()},
-              {"centre", c.centre},           {"half_range", c.half_range}};
+    // low, high and a stated centre are the file's own numbers; centre and half-range are
+    // the coding computed from them.
+    Json f = {{"name", file.factors[i].name}, {"unit", file.factors[i].unit}, {"low", file.factors[i].low},
+              {"high", file.factors[i].high}, {"centre", c.centre},           {"half_range", c.half_range}};
     if (c.stated_centre) f["stated_centre"] = *c.stated_centre;
     factors.push_back(f);
   }
@@ -92,15 +117,16 @@ Json result_json(const AnalyzeFile& file, const Analysis& a) {
     Json j = model_json(r.final_fit(), r.coded_final, r.actual_final, file.factors);
     Json o;
     o["name"] = r.response;
-    o["model"] = r.reduced ? "reduced" : "full";
+    o["model"] = r.reduced() ? "reduced" : "full";
     for (auto it = j.begin(); it != j.end(); ++it) o[it.key()] = it.value();
-    if (r.reduced) {
+    if (r.elimination) {
+      // An empty list: elimination ran and removed nothing (the model is the full one).
       Json steps = Json::array();
-      for (const auto& s : r.reduced->steps)
+      for (const auto& s : r.elimination->steps)
         steps.push_back({{"removed", source_name(s.removed, file.factors)}, {"p", s.p}});
       o["elimination"] = steps;
-      o["full_model"] = model_json(r.full, r.coded_full, r.actual_full, file.factors);
     }
+    if (r.reduced()) o["full_model"] = model_json(r.full, r.coded_full, r.actual_full, file.factors);
     responses.push_back(o);
   }
   if (!responses.empty()) {
@@ -119,10 +145,10 @@ Json result_json(const AnalyzeFile& file, const Analysis& a) {
         actual[file.factors[i].name] = s.actual(static_cast<Eigen::Index>(i));
       }
       for (std::size_t g = 0; g < s.responses.size(); ++g)
-        pred[a.optimum->goals[g].response] = {{"mean", s.responses[g].mean},
-                                              {"pi_low", s.responses[g].pi_low},
-                                              {"pi_high", s.responses[g].pi_high},
-                                              {"d", s.d[g]}};
+        pred[a.optimum->goals[g].response] = {{"mean", number(s.responses[g].mean)},
+                                              {"pi_low", number(s.responses[g].pi_low)},
+                                              {"pi_high", number(s.responses[g].pi_high)},
+                                              {"d", number(s.d[g])}};
       sols.push_back({{"coded", coded}, {"actual", actual}, {"predicted", pred}, {"desirability", s.desirability}});
     }
     Json goals = Json::array();

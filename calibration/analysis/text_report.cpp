@@ -10,7 +10,8 @@ namespace {
 void model_section(std::ostringstream& os, const doe::Fit& fit, const doe::Polynomial& coded,
                    const doe::Polynomial& actual, const AnalyzeFile& file, const std::string& response,
                    const std::string& what) {
-  os << doe::format_anova(fit, response + " (" + what + ")") << "\n";
+  os << doe::format_anova(fit, response + " (" + what + ")");
+  os << doe::format_warnings(fit) << "\n";
   os << doe::format_fit_statistics(fit) << "\n";
   os << doe::format_coefficients(fit) << "\n";
   std::vector<std::string> letters;
@@ -28,20 +29,17 @@ std::string text_report(const AnalyzeFile& file, const Analysis& a) {
   if (!file.source.empty()) os << "   source: " << file.source << "\n";
   os << "   " << file.runs.size() << " runs, " << file.factors.size() << " factors:";
   for (std::size_t i = 0; i < file.factors.size(); ++i)
-    os << " " << doe::factor_letter(i) << "=" << file.factors[i].name << " ["
-       << doe::format_number(a.coding[i].low(), 6) << ", " << doe::format_number(a.coding[i].high(), 6) << "]"
+    os << " " << doe::factor_letter(i) << "=" << file.factors[i].name << " [" << shortest_text(file.factors[i].low)
+       << ", " << shortest_text(file.factors[i].high) << "]"
        << (file.factors[i].unit.empty() ? "" : " " + file.factors[i].unit);
   os << "\n";
   for (const auto& n : a.notes) os << "   note: " << n << "\n";
   os << "\n";
   for (const auto& r : a.responses) {
-    if (r.reduced) {
-      model_section(os, r.full, r.coded_full, r.actual_full, file, r.response, "full model");
-      os << doe::format_elimination(*r.reduced) << "\n";
-      model_section(os, r.reduced->fit, r.coded_final, r.actual_final, file, r.response, "reduced model");
-    } else {
-      model_section(os, r.full, r.coded_full, r.actual_full, file, r.response, "full model");
-    }
+    model_section(os, r.full, r.coded_full, r.actual_full, file, r.response, "full model");
+    if (r.elimination) os << doe::format_elimination(*r.elimination) << "\n";
+    if (r.reduced())
+      model_section(os, r.elimination->fit, r.coded_final, r.actual_final, file, r.response, "reduced model");
   }
   if (a.optimum) {
     std::vector<doe::Fit> fits;

@@ -70,6 +70,7 @@ Auditor::Auditor(const AnalyzeFile& file, const Analysis& a, const std::vector<L
 FileAudit Auditor::run() {
   add_target_blocks();
   add_level_blocks();
+  add_centre_blocks();
   for (auto& b : audit_.blocks) {
     if (b.agreeing() == b.cells.size()) continue;
     switch (b.block ? b.block->kind : PrintedBlock::Kind::path) {
@@ -84,6 +85,9 @@ FileAudit Auditor::run() {
       case PrintedBlock::Kind::optimum: optimum(b); break;
       default: break;
     }
+    if (auto it = centre_findings_.find(static_cast<std::size_t>(&b - audit_.blocks.data()));
+        it != centre_findings_.end())
+      explain(b, "centre_level", it->second, {0});
     if (!b.block) levels(b);
     slips(b);
     unexplained(b);

@@ -11,6 +11,8 @@
 //   (f) other definitions of a printed relative error; a printed optimum that only reaches
 //       its target on the printed (not the data's) equation; levels of a design that are
 //       not the steps of the path they were taken from;
+//   (g) a printed centre level that is not the midpoint of the factor's ±1 levels (coded 0
+//       is the midpoint), with the equations refitted at the printed centre as evidence;
 // and "unexplained", listing the cells, when nothing fits.
 #include <string>
 #include <vector>
@@ -22,7 +24,7 @@ namespace ricecal::calibration {
 
 struct Explanation {
   std::string kind;       // scale_factor, label, coding, sign, power_of_ten, digit, last_digit, target,
-                          // relative_error, optimum, levels, model_terms, unexplained
+                          // relative_error, optimum, levels, centre_level, model_terms, unexplained
   std::string block;      // title of the block it concerns
   std::string text;       // the finding with its evidence
   std::size_t cells = 0;  // disagreeing cells it explains

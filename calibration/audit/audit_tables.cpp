@@ -1,5 +1,6 @@
 // The audit, part 1: targets against measurements, design levels against the path they
-// came from, (a) a uniform scale factor across an ANOVA table, (b) misplaced term labels.
+// came from and printed centre levels against the midpoint, (a) a uniform scale factor
+// across an ANOVA table, (b) misplaced term labels.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -11,6 +12,7 @@
 #include "calibration/audit/detail/auditor.hpp"
 #include "calibration/audit/scale_factor.hpp"
 #include "calibration/audit/slips.hpp"
+#include "doe/error.hpp"
 #include "doe/report.hpp"
 
 namespace ricecal::calibration {
@@ -102,6 +104,61 @@ void Auditor::add_level_blocks() {
       }
     }
     if (!bc.cells.empty()) audit_.blocks.push_back(std::move(bc));
+  }
+}
+
+// (g)
+void Auditor::add_centre_blocks() {
+  for (std::size_t f = 0; f < file_.factors.size(); ++f) {
+    const doe::Coding& c = a_.coding[f];
+    if (!c.stated_centre) continue;
+    const FactorSpec& fs = file_.factors[f];
+    BlockComparison bc;
+    bc.title = "factor " + fs.name + ": printed centre level vs the midpoint of its -1/+1 levels";
+    // A level is a setting, not a rounded result: it agrees only within the coding's own
+    // asymmetry tolerance (1e-9 of the range; doe::coding_from_levels), which it failed.
+    PrintedValue p = printed_from_double(*c.stated_centre);
+    p.half_unit = 1e-9 * (fs.high - fs.low);
+    bc.cells.push_back({fs.name, "centre", p, c.centre, std::nullopt, false, -1});
+    audit_.blocks.push_back(std::move(bc));
+    const double coded_centre = c.to_coded(*c.stated_centre);
+    std::ostringstream os;
+    os << "the printed centre level " << p.text << " of " << fs.name << " is not the midpoint "
+       << doe::rounded_text(c.centre) << " of its -1/+1 levels " << shortest_text(fs.low) << " and "
+       << shortest_text(fs.high) << " (on that scale it is coded " << fmt(coded_centre, 4)
+       << "); coded 0 is the midpoint (Design-Expert's coding), so the analysis treats the runs at the middle level "
+          "as made at "
+       << doe::rounded_text(c.centre);
+    // Refit every printed actual-unit equation's model with those runs at the printed centre.
+    Eigen::MatrixXd moved = a_.coded;
+    for (Eigen::Index r = 0; r < moved.rows(); ++r)
+      if (moved(r, static_cast<Eigen::Index>(f)) == 0.0) moved(r, static_cast<Eigen::Index>(f)) = coded_centre;
+    bool midpoint_reproduces = false;
+    for (const auto& cmp : audit_.blocks) {
+      const PrintedBlock* eq = cmp.block;
+      if (!eq || eq->kind != PrintedBlock::Kind::coefficients || !eq->actual_units) continue;
+      const doe::Fit& fit = block_fit(*eq, file_, a_);
+      std::size_t at_centre = 0;
+      try {
+        const doe::Fit refit = doe::fit_model(fit.model, moved, fit.y, a_.coding, fit.options);
+        const doe::Polynomial actual = doe::actual_equation(refit);
+        for (const auto& cell : cmp.cells)
+          if (cell.term && std::find(actual.terms.begin(), actual.terms.end(), *cell.term) != actual.terms.end())
+            at_centre += cell.printed.agrees(actual.coefficient(*cell.term));
+      } catch (const doe::Error&) {
+        continue;  // the moved design cannot carry the model: no evidence either way
+      }
+      os << "; " << eq->source << " is reproduced in " << cmp.agreeing() << " of " << cmp.cells.size()
+         << " printed terms with those runs coded 0, and in " << at_centre << " of " << cmp.cells.size()
+         << " with them at the printed centre (coded " << fmt(coded_centre, 4) << ")";
+      midpoint_reproduces = midpoint_reproduces || cmp.agreeing() > at_centre;
+    }
+    if (midpoint_reproduces)
+      os << ": the printed equations were computed as if the middle-level runs had been made at the midpoint "
+         << doe::rounded_text(c.centre) << ", not at the printed " << p.text
+         << " — either the printed centre level is not the one the runs used, or the analysis coded them as 0 "
+            "regardless";
+    centre_findings_[audit_.blocks.size() - 1] = os.str();
   }
 }
 

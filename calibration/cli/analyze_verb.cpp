@@ -7,7 +7,7 @@
 #include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/result_json.hpp"
 #include "calibration/analysis/text_report.hpp"
-#include "verb.hpp"
+#include "calibration/cli/verb.hpp"
 
 namespace ricecal::cli {
 

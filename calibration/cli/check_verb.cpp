@@ -2,27 +2,13 @@
 // ANOVA value, coefficient and fit statistic that moved; 0 when none did; 2 when an
 // input is malformed.
 #include <cmath>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
-#include "calibration/analysis/detail/json_cursor.hpp"
 #include "calibration/analysis/printed_value.hpp"
-#include "calibration/error.hpp"
+#include "calibration/cli/verb.hpp"
 #include "calibration/regression/check.hpp"
-#include "verb.hpp"
 
 namespace ricecal::cli {
-
-namespace {
-nlohmann::ordered_json load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw calibration::Error("check.input.401", path, "cannot open the file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return calibration::detail::parse_json(ss.str(), path, "check.input.401");
-}
-}  // namespace
 
 void add_check_verb(CLI::App& app, int& exit_code) {
   auto* sub = app.add_subcommand(
@@ -38,7 +24,7 @@ void add_check_verb(CLI::App& app, int& exit_code) {
   sub->callback([args, &exit_code] {
     calibration::CheckOptions o;
     o.rtol = args->rtol;
-    const auto moved = calibration::check_result(load(args->result), load(args->golden), o);
+    const auto moved = calibration::check_result_files(args->result, args->golden, o);
     for (const auto& m : moved) {
       std::cout << "moved: " << m.path << ": golden " << m.golden << ", result " << m.result;
       if (std::isfinite(m.relative)) std::cout << " (relative change " << calibration::shortest_text(m.relative) << ")";

@@ -1,28 +1,23 @@
 // `ricecal design`: a design matrix (Plackett–Burman, Box–Behnken, central composite,
 // full or fractional factorial) as CSV or JSON, in coded or actual units, in standard
-// order or in a run order randomised from a seed. The JSON form carries "runs" ready to
-// paste into an analyze-file.
+// order or in a run order randomised from a seed. The design itself and both layouts
+// come from doe (design_by_name.hpp, design_writer.hpp); this verb reads the options.
 #include <iostream>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
+#include "calibration/cli/verb.hpp"
 #include "calibration/error.hpp"
-#include "doe/box_behnken.hpp"
-#include "doe/central_composite.hpp"
+#include "doe/design_by_name.hpp"
+#include "doe/design_writer.hpp"
 #include "doe/error.hpp"
-#include "doe/factorial.hpp"
-#include "doe/plackett_burman.hpp"
-#include "doe/run_order.hpp"
-#include "verb.hpp"
 
 namespace ricecal::cli {
 
 namespace {
-doe::Coding parse_factor(const std::string& text) {
-  // NAME:LOW:HIGH[:UNIT]
+// NAME:LOW:HIGH[:UNIT]; the range itself is checked by doe (low < high, finite).
+doe::FactorRange parse_factor(const std::string& text) {
   std::vector<std::string> parts;
   std::stringstream ss(text);
   std::string p;
@@ -37,11 +32,18 @@ doe::Coding parse_factor(const std::string& text) {
                                std::string(what) + " \"" + s + "\" is not a finite number");
     return v->value;
   };
-  const double low = number(parts[1], "low"), high = number(parts[2], "high");
-  if (!(high > low))
-    throw calibration::Error("design.input.501", "--factor " + text,
-                             "high " + parts[2] + " must be greater than low " + parts[1]);
-  return doe::coding_from_range(parts[0], parts.size() == 4 ? parts[3] : "", low, high);
+  return {parts[0], parts.size() == 4 ? parts[3] : "", number(parts[1], "low"), number(parts[2], "high")};
+}
+
+// The command-line option a DesignSpec field (a doe::Error location) was given with.
+std::string option_of(const std::string& location, const std::vector<std::string>& factor_texts,
+                      const doe::DesignSpec& spec) {
+  for (std::size_t i = 0; i < spec.factors.size(); ++i)
+    if (location.rfind("factor " + spec.factors[i].name + "/", 0) == 0) return "--factor " + factor_texts[i];
+  if (location == "runs") return "--runs";
+  if (location == "alpha") return "--alpha";
+  if (location == "generators" || location.rfind("generator", 0) == 0) return "--generator";
+  return "--type " + spec.type;
 }
 }  // namespace
 
@@ -60,9 +62,10 @@ void add_design_verb(CLI::App& app, int& exit_code) {
     std::string output;
   };
   auto args = std::make_shared<Args>();
+  std::vector<std::string> names(doe::design_names().begin(), doe::design_names().end());
   sub->add_option("-t,--type", args->type, "pb | bbd | ccd | factorial | fractional")
       ->required()
-      ->check(CLI::IsMember({"pb", "bbd", "ccd", "factorial", "fractional"}));
+      ->check(CLI::IsMember(names));
   sub->add_option("-f,--factor", args->factors, "NAME:LOW:HIGH[:UNIT], once per factor, in order")->required();
   sub->add_option("--runs", args->runs, "Plackett-Burman run count: 12, 20 or 24 (default 12)");
   auto* centre = sub->add_option("-c,--centre", args->centre, "centre points (default: bbd 5, ccd 6, others 0)");
@@ -81,85 +84,26 @@ void add_design_verb(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"coded", "actual"}));
   sub->add_option("-o,--output", args->output, "write to this file (atomically) instead of stdout");
   sub->callback([args, centre, &exit_code] {
-    std::vector<doe::Coding> coding;
-    for (const auto& f : args->factors) coding.push_back(parse_factor(f));
-    const bool given = centre->count() > 0;
+    doe::DesignSpec spec;
+    spec.type = args->type;
+    for (const auto& f : args->factors) spec.factors.push_back(parse_factor(f));
+    spec.runs = args->runs;
+    if (centre->count() > 0) spec.centre_points = args->centre;
+    spec.generators = args->generators;
+    spec.alpha = args->alpha;
+    if (args->seed >= 0) spec.seed = static_cast<std::uint64_t>(args->seed);
     doe::Design d;
     try {
-      if (args->type == "pb")
-        d = doe::plackett_burman(coding, args->runs, given ? args->centre : 0);
-      else if (args->type == "bbd")
-        d = doe::box_behnken(coding, given ? args->centre : 5);
-      else if (args->type == "factorial")
-        d = doe::full_factorial(coding, given ? args->centre : 0);
-      else if (args->type == "fractional")
-        d = doe::fractional_factorial(coding, args->generators, given ? args->centre : 0);
-      else {
-        doe::CentralCompositeOptions o;
-        if (given) o.centre_points = args->centre;
-        if (args->alpha == "face")
-          o.alpha = doe::CcdAlpha::face_centred;
-        else if (args->alpha == "rotatable")
-          o.alpha = doe::CcdAlpha::rotatable;
-        else if (args->alpha == "orthogonal")
-          o.alpha = doe::CcdAlpha::orthogonal;
-        else {
-          auto v = calibration::parse_printed(args->alpha);
-          if (!v || v->kind != calibration::PrintedValue::Kind::exact || !(v->value > 0))
-            throw calibration::Error(
-                "design.input.501", "--alpha",
-                "\"" + args->alpha + "\" must be face, rotatable, orthogonal or a positive number");
-          o.alpha = doe::CcdAlpha::custom;
-          o.custom_alpha = v->value;
-        }
-        o.generators = args->generators;
-        d = doe::central_composite(coding, o);
-      }
-      if (args->seed >= 0) d = doe::randomise(d, static_cast<std::uint64_t>(args->seed));
+      d = doe::make_design(spec);
     } catch (const doe::Error& e) {
-      throw calibration::Error("design.input.501", "--type " + args->type, e.what());
+      throw calibration::Error("design.input.501", option_of(e.location(), args->factors, spec), e.what());
     }
-    const bool coded = args->units == "coded";
-    const Eigen::MatrixXd m = coded ? d.coded : d.actual();
-    std::vector<std::size_t> order(d.runs());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = d.run_order.empty() ? i : d.run_order[i];
-    std::ostringstream out;
-    if (args->format == "csv") {
-      out << "run,std";
-      for (const auto& c : d.coding) out << "," << c.name;
-      out << "\n";
-      for (std::size_t i = 0; i < order.size(); ++i) {
-        out << (i + 1) << "," << d.std_order[order[i]];
-        for (Eigen::Index j = 0; j < m.cols(); ++j)
-          out << "," << calibration::shortest_text(m(static_cast<Eigen::Index>(order[i]), j));
-        out << "\n";
-      }
-    } else {
-      nlohmann::ordered_json j;
-      j["format"] = "ricecal-design/1";
-      j["kind"] = d.kind;
-      nlohmann::ordered_json fs = nlohmann::ordered_json::array();
-      for (const auto& c : d.coding)
-        fs.push_back({{"name", c.name}, {"unit", c.unit}, {"low", c.low()}, {"high", c.high()}});
-      j["factors"] = fs;
-      nlohmann::ordered_json levels = nlohmann::ordered_json::array(), std_order = nlohmann::ordered_json::array();
-      for (std::size_t i : order) {
-        nlohmann::ordered_json row = nlohmann::ordered_json::array();
-        for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(static_cast<Eigen::Index>(i), c));
-        levels.push_back(row);
-        std_order.push_back(d.std_order[i]);
-      }
-      j["runs"] = {{"units", args->units}, {"levels", levels}};
-      j["std_order"] = std_order;
-      if (args->seed >= 0) j["seed"] = args->seed;
-      j["centre_points"] = d.centre_points;
-      j["notes"] = d.notes;
-      out << j.dump(1) << "\n";
-    }
+    const auto units = args->units == "coded" ? doe::LevelUnits::coded : doe::LevelUnits::actual;
+    const std::string out = args->format == "csv" ? doe::design_csv(d, spec, units) : doe::design_json(d, spec, units);
     if (args->output.empty())
-      std::cout << out.str();
+      std::cout << out;
     else
-      calibration::write_file_atomically(args->output, out.str());
+      calibration::write_file_atomically(args->output, out);
     exit_code = kOk;
   });
 }

@@ -12,8 +12,8 @@
 #include "calibration/analysis/text_report.hpp"
 #include "calibration/audit/audit.hpp"
 #include "calibration/audit/audit_json.hpp"
+#include "calibration/cli/verb.hpp"
 #include "calibration/error.hpp"
-#include "verb.hpp"
 
 namespace ricecal::cli {
 

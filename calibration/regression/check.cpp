@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/json_text.hpp"
+#include "calibration/analysis/detail/json_cursor.hpp"
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/error.hpp"
 
@@ -141,6 +143,19 @@ std::vector<MovedValue> check_result(const Json& result, const Json& golden, con
       c.model(name + "/full_model", g["full_model"], r->contains("full_model") ? &(*r)["full_model"] : nullptr);
   }
   return c.moved;
+}
+
+namespace {
+// Read through base/json_text.hpp, in the file's key order (moved values are listed as the
+// golden lists them).
+Json load(const std::string& path) {
+  return detail::parse_json(ricecal::read_text_file(path, "check.input.401"), path, "check.input.401");
+}
+}  // namespace
+
+std::vector<MovedValue> check_result_files(const std::string& result_path, const std::string& golden_path,
+                                           const CheckOptions& options) {
+  return check_result(load(result_path), load(golden_path), options);
 }
 
 }  // namespace ricecal::calibration

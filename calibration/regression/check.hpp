@@ -30,4 +30,9 @@ struct CheckOptions {
 std::vector<MovedValue> check_result(const nlohmann::ordered_json& result, const nlohmann::ordered_json& golden,
                                      const CheckOptions& options = {});
 
+// Reads both files (through base/json_text.hpp; check.input.401 when one cannot be read or
+// is not JSON, naming file:line:column) and checks them.
+std::vector<MovedValue> check_result_files(const std::string& result_path, const std::string& golden_path,
+                                           const CheckOptions& options = {});
+
 }  // namespace ricecal::calibration

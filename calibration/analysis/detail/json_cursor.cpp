@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "base/json_text.hpp"
 #include "calibration/error.hpp"
 
 namespace ricecal::calibration::detail {
@@ -110,25 +111,8 @@ std::vector<double> JsonCursor::numbers() const {
 }
 
 Json parse_json(const std::string& text, const std::string& what, const std::string& error_id) {
-  try {
-    return Json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // Translate the byte offset into line:column for the message.
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    std::string msg = e.what();
-    const auto pos = msg.find("syntax error");
-    if (pos != std::string::npos) msg = msg.substr(pos);
-    throw Error(error_id, what + ":" + std::to_string(line) + ":" + std::to_string(col),
-                "not valid JSON (" + msg + "); NaN and Inf are not JSON numbers — write a finite value");
-  }
+  ricecal::parse_json(text, what, error_id);
+  return Json::parse(text);
 }
 
 }  // namespace ricecal::calibration::detail

@@ -49,7 +49,10 @@ class JsonCursor {
 // Escape a key for use in a JSON pointer (RFC 6901: ~ → ~0, / → ~1).
 std::string pointer_escape(const std::string& key);
 
-// Parse text as JSON; analyze.json.100 (with line and column) on a syntax error.
+// Parse text as JSON in the text's key order. The syntax is checked by base/json_text.hpp
+// (`error_id` with source:line:column on an error, as every verb reports it); base holds
+// objects in sorted key order, so the checked text is then parsed once more, ordered:
+// printed tables and equations are listed as the source printed them.
 // `what` names the input in messages (a file name).
 Json parse_json(const std::string& text, const std::string& what, const std::string& error_id = "analyze.json.100");
 

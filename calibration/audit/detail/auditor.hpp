@@ -32,6 +32,11 @@ class Auditor {
   // the path has the same response and exactly this file's factors, and a chosen step c;
   // low/centre/high should be the steps c−1, c, c+1.
   void add_level_blocks();
+  // (g) a printed centre level that is not the midpoint of the factor's ±1 levels: the
+  // coding puts coded 0 at the midpoint, so the equations treat the runs at the middle
+  // level as made at the midpoint. Evidence: each printed actual-unit equation refitted with
+  // those runs at the printed centre instead.
+  void add_centre_blocks();
   // (a)
   void scale_factor(BlockComparison& b);
   double scaled(const CellComparison& c) const;
@@ -56,6 +61,7 @@ class Auditor {
   double scale_ = 1.0;
   std::map<std::size_t, double> best_values_;
   std::map<std::string, std::vector<doe::Coding>> found_coding_;  // per response, from (c)
+  std::map<std::size_t, std::string> centre_findings_;            // block index → finding, from (g)
 };
 
 }  // namespace ricecal::calibration::detail
