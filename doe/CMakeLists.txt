@@ -46,10 +46,14 @@ ricecal_add_test(NAME doe_tests
     canonical_test.cpp
     central_composite_test.cpp
     coding_test.cpp
+    design_by_name_test.cpp
+    design_writer_test.cpp
     desirability_test.cpp
     elimination_test.cpp
     equation_test.cpp
     factorial_test.cpp
+    fit_collinear_test.cpp
+    fit_degenerate_test.cpp
     fit_summary_test.cpp
     fit_test.cpp
     model_test.cpp

@@ -73,8 +73,8 @@ AnovaTable anova(const Fit& fit, SumOfSquaresType type) {
     t.test_note = "F and p are undefined: the response is constant (there is no variation to explain)";
   else if (df_res <= 0.0)
     t.test_note = "F and p are undefined: the model is saturated (residual df 0, no estimate of the error)";
-  else if (!(mse > 0.0))
-    t.test_note = "F and p are undefined: the residual is zero (the model reproduces every run exactly)";
+  else if (fit.exact_fit || !(mse > 0.0))
+    t.test_note = "F and p are undefined: the residual is zero to within rounding (the model reproduces every run)";
   const bool tests = t.test_note.empty();
 
   const double ss_model =

@@ -2,7 +2,8 @@
 // A Design is data: the coded matrix in standard order plus the coding of every
 // factor, the standard-order index of each row and an optional run order.
 // Generators: factorial.hpp, plackett_burman.hpp, box_behnken.hpp,
-// central_composite.hpp, steepest_path.hpp; randomisation: run_order.hpp.
+// central_composite.hpp, steepest_path.hpp, or one of them by name (design_by_name.hpp);
+// randomisation: run_order.hpp; CSV and JSON tables: design_writer.hpp.
 #include <Eigen/Dense>
 #include <string>
 #include <vector>

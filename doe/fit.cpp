@@ -153,15 +153,17 @@ void statistics(Fit& f, const detail::OrderedQr& qr) {
     f.warnings.push_back(why + "; PRESS and predicted R² are undefined. Add runs near it");
   }
   if (!std::isfinite(st.cv_pct)) undefined(st.cv_pct, "cv_pct", "the mean response is 0");
-  if (!std::isfinite(st.adeq_precision))
-    undefined(st.adeq_precision, "adeq_precision", "the residual is zero (the model reproduces every run exactly)");
+  if (f.exact_fit || !std::isfinite(st.adeq_precision))
+    undefined(st.adeq_precision, "adeq_precision",
+              "the residual is zero to within rounding (the model reproduces every run)");
 
   if (f.saturated())
     f.inference_note = "standard errors, t, p and intervals are undefined: " + saturated;
   else if (f.constant_response)
     f.inference_note = "t and p are undefined: " + constant;
-  else if (!(f.ms_residual > 0.0))
-    f.inference_note = "t and p are undefined: the residual is zero (the model reproduces every run exactly)";
+  else if (f.exact_fit || !(f.ms_residual > 0.0))
+    f.inference_note =
+        "t and p are undefined: the residual is zero to within rounding (the model reproduces every run)";
 }
 }  // namespace
 
@@ -240,6 +242,9 @@ Fit fit_model(const Model& model, const Eigen::MatrixXd& coded, const Eigen::Vec
   }
   d.residual = y - d.fitted;
   f.df_residual = static_cast<std::size_t>(n - p);
+  f.exact_fit =
+      !f.constant_response && f.df_residual > 0 &&
+      d.residual.cwiseAbs().maxCoeff() <= 8.0 * std::numeric_limits<double>::epsilon() * y.cwiseAbs().maxCoeff();
   const double dfr = static_cast<double>(f.df_residual);
   f.ms_residual = f.df_residual > 0 ? d.residual.squaredNorm() / dfr : nan;
   const double s = std::sqrt(f.ms_residual);

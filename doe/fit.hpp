@@ -97,6 +97,9 @@ struct Fit {
   double ms_residual = 0.0;           // s²; NaN when the model is saturated
   std::size_t df_residual = 0;
   bool constant_response = false;  // max − min of y within 8ε of max |y|: nothing to explain
+  // The residual is zero to within rounding (every |e_i| at most 8ε·max|y|, residual df > 0):
+  // the model reproduces every run, and F, t and p would only measure round-off.
+  bool exact_fit = false;
   FitOptions options;
   std::vector<Coefficient> coefficients;  // same order as model.terms
   AnovaTable anova;

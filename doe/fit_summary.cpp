@@ -54,7 +54,7 @@ FitSummary fit_summary(const Eigen::MatrixXd& coded, const Eigen::VectorXd& y, s
       row.ss = ss_prev - ss_res;
       row.df = static_cast<double>(fit->model.size() - previous->model.size());
       row.ms = row.df > 0 ? row.ss / row.df : 0.0;
-      if (row.df > 0 && fit->ms_residual > 0.0) {
+      if (row.df > 0 && fit->anova.test_note.empty()) {  // F is defined (see AnovaTable::test_note)
         row.f = row.ms / fit->ms_residual;
         row.p = detail::f_upper_p(*row.f, row.df, static_cast<double>(fit->df_residual));
         if (*row.p < alpha) suggested = order;

@@ -117,15 +117,18 @@ std::string format_fit_statistics(const Fit& fit) {
      << format_number(s.pred_r2) << "\n"
      << pad("PRESS", 16, true) << pad(format_number(s.press), 12) << "    " << pad("Adeq Precision", 19, true)
      << format_number(s.adeq_precision) << "\n";
-  // The reasons behind every N/A, each once.
+  // The reasons behind every N/A, each once, naming the statistics in the order above.
+  const char* const order[] = {"std_dev", "mean", "cv_pct", "r2", "adj_r2", "pred_r2", "press", "adeq_precision"};
   std::vector<std::string> said;
-  for (const auto& [name, why] : s.undefined) {
-    if (std::find(said.begin(), said.end(), why) != said.end()) continue;
-    said.push_back(why);
+  for (const char* field : order) {
+    const auto it = s.undefined.find(field);
+    if (it == s.undefined.end() || std::find(said.begin(), said.end(), it->second) != said.end()) continue;
+    said.push_back(it->second);
     std::string names;
-    for (const auto& [n, w] : s.undefined)
-      if (w == why) names += (names.empty() ? "" : ", ") + statistic_label(n);
-    os << "N/A (" << names << "): " << why << "\n";
+    for (const char* other : order)
+      if (auto o = s.undefined.find(other); o != s.undefined.end() && o->second == it->second)
+        names += (names.empty() ? "" : ", ") + statistic_label(other);
+    os << "N/A (" << names << "): " << it->second << "\n";
   }
   return os.str();
 }
@@ -139,7 +142,11 @@ std::string format_coefficients(const Fit& fit) {
        << pad(format_number(c.std_error), 12) << pad(format_number(c.ci_low), 12) << pad(format_number(c.ci_high), 12)
        << pad(c.term == "Intercept" ? "" : format_number(c.vif), 8) << "\n";
   }
-  if (!fit.inference_note.empty()) os << "N/A: " << fit.inference_note << "\n";
+  // The table shows no t or p: the note matters only when a shown cell is N/A.
+  bool shown_na = false;
+  for (const auto& c : fit.coefficients)
+    shown_na = shown_na || !std::isfinite(c.std_error) || !std::isfinite(c.ci_low) || !std::isfinite(c.vif);
+  if (shown_na && !fit.inference_note.empty()) os << "N/A: " << fit.inference_note << "\n";
   return os.str();
 }
 

@@ -5,16 +5,20 @@ add_test(NAME "cli: an unknown verb exits 2" COMMAND ricecal no-such-verb)
 set_tests_properties("cli: an unknown verb exits 2" PROPERTIES WILL_FAIL TRUE)
 
 # --- the statistics verbs (analyze, check, design, reproduce) ------------------
-# ricecal_expect(NAME <test> EXIT <code> [MATCH <regex>] ARGS <ricecal args...>)
+# ricecal_expect(NAME <test> EXIT <code> [MATCH <regex>] [REJECT <regex>] ARGS <ricecal args...>)
 function(ricecal_expect)
-  cmake_parse_arguments(T "" "NAME;EXIT;MATCH" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;EXIT;MATCH;REJECT" "ARGS" ${ARGN})
   set(match "")
   if(T_MATCH)
     set(match "-DEXPECT_OUTPUT=${T_MATCH}")
   endif()
+  set(reject "")
+  if(T_REJECT)
+    set(reject "-DREJECT_OUTPUT=${T_REJECT}")
+  endif()
   string(REPLACE ";" "|" args "$<TARGET_FILE:ricecal>;${T_ARGS}")
   add_test(NAME "${T_NAME}"
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${args}" -DEXPECT_EXIT=${T_EXIT} ${match}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${args}" -DEXPECT_EXIT=${T_EXIT} ${match} ${reject}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
@@ -45,6 +49,12 @@ ricecal_expect(NAME "cli: analyze of a singular design exits 2 naming the aliase
 ricecal_expect(NAME "cli: analyze of an unknown model term exits 2" EXIT 2
                MATCH "analyze.schema.107. /model/1: term \"x3\" names no factor" ARGS analyze tests/data/bad/unknown_term.json)
 ricecal_expect(NAME "cli: analyze of a missing file exits 2" EXIT 2 MATCH "analyze.io.100" ARGS analyze tests/data/no_such_file.json)
+ricecal_expect(NAME "cli: analyze of a constant response says so and prints no inf, nan or significance" EXIT 0
+               MATCH "Warning: the response is constant \\(every run is 2.5\\).*N/A.*no term removed; the final model is the full model"
+               REJECT "inf|nan|significant|reduced model|36.0999" ARGS analyze tests/data/constant_response.json)
+ricecal_expect(NAME "cli: analyze --json of a constant response has nulls with the reason" EXIT 0
+               MATCH "\"model\": \"full\".*\"r2\": null.*\"undefined\".*\"r2\": \"the response is constant"
+               REJECT "36.0999" ARGS analyze tests/data/constant_response.json --json)
 add_test(NAME "cli: a failed analyze leaves no output file"
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:ricecal>|analyze|tests/data/bad/nan_value.json|--json|-o|${CMAKE_CURRENT_BINARY_DIR}/failed_result.json"
                  -DEXPECT_EXIT=2 -DOUTPUT_FILE=${CMAKE_CURRENT_BINARY_DIR}/failed_result.json -DEXPECT_NO_FILE=1
@@ -55,12 +65,23 @@ ricecal_expect(NAME "cli: design bbd with 3 factors has 17 runs" EXIT 0 MATCH "\
                ARGS design -t bbd -f x1:0:1 -f x2:0:1 -f x3:0:1 --units coded)
 ricecal_expect(NAME "cli: design pb json with a seed carries a run order" EXIT 0 MATCH "\"kind\": \"plackett_burman\".*\"seed\": 7"
                ARGS design -t pb -f a:0:1 -f b:0:1 -f c:0:1 -f d:0:1 -f e:0:1 --seed 7 --format json)
-ricecal_expect(NAME "cli: design with high below low exits 2" EXIT 2 MATCH "design.input.501.*must be greater than low"
+ricecal_expect(NAME "cli: design with high below low exits 2" EXIT 2
+               MATCH "design.input.501. --factor x1:1:0: .doe.coding.101. high 0 must be greater than low 1"
                ARGS design -t bbd -f x1:1:0 -f x2:0:1 -f x3:0:1)
+ricecal_expect(NAME "cli: design echoes the factor levels as given" EXIT 0 MATCH "\n1,1,36.1,0.3,1.325e\\+12\n"
+               REJECT "36.0999" ARGS design -t bbd -f x4:36.1:38.0 -f x5:0.3:0.55 -f x2:1.2e12:1.45e12)
+ricecal_expect(NAME "cli: design json echoes the factor levels as given" EXIT 0 MATCH "\"low\": 36.1,"
+               REJECT "36.0999" ARGS design -t bbd -f x4:36.1:38.0 -f x5:0.3:0.55 -f x2:1.2e12:1.45e12 --format json)
+ricecal_expect(NAME "cli: design ccd with a bad alpha exits 2 naming --alpha" EXIT 2
+               MATCH "design.input.501. --alpha: .doe.design.115. \"wide\" must be face, rotatable, orthogonal"
+               ARGS design -t ccd -f a:0:1 -f b:0:1 --alpha wide)
 ricecal_expect(NAME "cli: design bbd with 2 factors exits 2" EXIT 2 MATCH "doe.design.111" ARGS design -t bbd -f x1:0:1 -f x2:0:1)
 
 ricecal_expect(NAME "cli: reproduce studies/paper prints verdicts and the audit" EXIT 0
                MATCH "Table 5, y1.*DISAGREES.*scale_factor.*k = 25 = 5\\^2.*target 38.71 differs from the measured mean 39.71 .*label.*x1x4.*x1\\*x5.*reproduce studies/paper: 8 files"
+               ARGS reproduce studies/paper)
+ricecal_expect(NAME "cli: reproduce reports the centre levels that are not the midpoints" EXIT 0
+               MATCH "x1 centre: printed 1e\\+12, computed 1.045e\\+12 +DISAGREES.*centre_level .factor x1.*x5 centre: printed 0.825, computed 0.8700 +DISAGREES.*centre_level .factor x5"
                ARGS reproduce studies/paper)
 ricecal_expect(NAME "cli: reproduce --strict exits 1 while a disagreement stays unexplained" EXIT 1
                MATCH "3 unexplained" ARGS reproduce studies/paper --strict --brief)
@@ -74,7 +95,7 @@ ricecal_expect(NAME "cli: check of a perturbed result exits 1 listing the moved 
                ARGS check tests/data/perturbed_07_pb_threshing.json --against tests/golden/07_pb_threshing.golden.json)
 ricecal_expect(NAME "cli: check with a looser rtol accepts the small move" EXIT 1 MATCH "1 values moved"
                ARGS check tests/data/perturbed_07_pb_threshing.json --against tests/golden/07_pb_threshing.golden.json --rtol 0.001)
-ricecal_expect(NAME "cli: check of malformed JSON exits 2" EXIT 2 MATCH "check.input.401"
+ricecal_expect(NAME "cli: check of malformed JSON exits 2" EXIT 2 MATCH "check.input.401. tests/data/bad/malformed.json:4:1"
                ARGS check tests/data/bad/malformed.json --against tests/golden/07_pb_threshing.golden.json)
 ricecal_expect(NAME "cli: check of an analyze-file instead of a result exits 2" EXIT 2 MATCH "not a ricecal result"
                ARGS check tests/data/small_valid.json --against tests/golden/07_pb_threshing.golden.json)

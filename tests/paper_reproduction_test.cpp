@@ -135,3 +135,20 @@ TEST_CASE("The bending optima meet their targets on the data's reduced models", 
       if (c.row == "y at printed optimum") CHECK(c.agrees);
   }
 }
+
+TEST_CASE("The secondary and tertiary centre levels (1.0e12, 0.825) are not the midpoints that reproduce Eqs 16-17",
+          "[paper]") {
+  // Table 7 prints centre levels that are not the midpoints of the ±1 levels; coded 0 at the
+  // midpoint (1.045e12, 0.87) is what reproduces Eqs 16 and 17 term by term.
+  CHECK(disagreeing(block("05_bbd_bending_secondary.json", "factor x1: printed centre level")) == 1);
+  CHECK(has("05_bbd_bending_secondary.json", "centre_level",
+            "printed centre level 1e+12 of x1 is not the midpoint 1.045e+12"));
+  CHECK(has("05_bbd_bending_secondary.json", "centre_level", "Eq (16) is reproduced in 7 of 7 printed terms"));
+  CHECK(disagreeing(block("06_bbd_bending_tertiary.json", "factor x5: printed centre level")) == 1);
+  CHECK(
+      has("06_bbd_bending_tertiary.json", "centre_level", "printed centre level 0.825 of x5 is not the midpoint 0.87"));
+  CHECK(has("06_bbd_bending_tertiary.json", "centre_level", "Eq (17) is reproduced in 6 of 7 printed terms"));
+  // The other BBD files print centres that are their midpoints.
+  for (const char* f : {"04_bbd_bending_primary.json", "08_bbd_threshing.json"})
+    for (const auto& e : reproduction().audits.at(f).explanations) CHECK(e.kind != "centre_level");
+}

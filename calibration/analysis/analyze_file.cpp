@@ -4,7 +4,6 @@
 #include <regex>
 #include <set>
 
-#include "base/json_text.hpp"
 #include "calibration/analysis/detail/json_cursor.hpp"
 #include "calibration/analysis/term_label.hpp"
 #include "calibration/error.hpp"
@@ -185,10 +184,9 @@ void read_options(const JsonCursor& c, AnalyzeFile& f) {
   if (auto h = c.find("hierarchy")) o.elimination.hierarchy = h->boolean();
   if (auto cf = c.find("confidence")) o.fit().confidence = cf->number();
   // Ranges are doe's; a message names its field, which is also the JSON key.
-  for (const auto& m : o.validate()) {
-    std::string field = m.substr(0, m.find_first_of(" ="));
-    if (field.rfind("fit.", 0) == 0) field = field.substr(4);
-    if (auto at = c.find(field)) at->fail("analyze.schema.104", m);
+  for (std::string m : o.validate()) {
+    if (m.rfind("fit.", 0) == 0) m = m.substr(4);  // the file has one "options" object
+    if (auto at = c.find(m.substr(0, m.find_first_of(" =")))) at->fail("analyze.schema.104", m);
     c.fail("analyze.schema.104", m);
   }
 }
@@ -288,7 +286,7 @@ AnalyzeFile parse_analyze_file(const std::string& text, const std::string& name)
 }
 
 AnalyzeFile read_analyze_file(const std::filesystem::path& path) {
-  return parse_analyze_file(ricecal::read_text_file(path.string(), "analyze.io.100"), path.string());
+  return parse_analyze_file(detail::read_text(path.string(), "analyze.io.100"), path.string());
 }
 
 }  // namespace ricecal::calibration

@@ -1,8 +1,11 @@
 #include <catch2/catch.hpp>
 
+#include <type_traits>
+
 #include "calibration/analysis/analysis.hpp"
 #include "calibration/analysis/term_label.hpp"
 #include "calibration/error.hpp"
+#include "doe/error.hpp"
 
 using namespace ricecal::calibration;
 
@@ -58,4 +61,53 @@ TEST_CASE("A singular design is refused with the response named", "[calibration]
   const AnalyzeFile f = parse_analyze_file(with("[1, 20], [3, 20]", "[1, 10], [3, 10]"), "t.json");
   CHECK_THROWS_WITH(analyze(f),
                     Catch::Contains("analyze.fit.201") && Catch::Contains("(y)") && Catch::Contains("doe.fit.201"));
+}
+
+TEST_CASE("Options take their defaults and ranges from doe and name the JSON path", "[calibration][analyze]") {
+  const AnalyzeFile d = parse_analyze_file(kValid, "t.json");
+  const ricecal::doe::EliminationOptions doe_defaults;
+  CHECK(d.options.elimination.alpha_out == doe_defaults.alpha_out);
+  CHECK(d.options.fit().confidence == doe_defaults.fit.confidence);
+  auto with_options = [](const std::string& o) {
+    std::string s = kValid;
+    s.insert(s.rfind('}'), ", \"options\": " + o);
+    return s;
+  };
+  const AnalyzeFile f =
+      parse_analyze_file(with_options(R"({"alpha_out": 0.05, "ss_type": "I", "confidence": 0.9})"), "t");
+  CHECK(f.options.elimination.alpha_out == 0.05);
+  CHECK(f.options.fit().ss_type == ricecal::doe::SumOfSquaresType::sequential_type_i);
+  CHECK(f.options.elimination.fit.confidence == 0.9);
+  CHECK_THROWS_WITH(parse_analyze_file(with_options(R"({"alpha_out": 1.5})"), "t"),
+                    "[analyze.schema.104] /options/alpha_out: alpha_out = 1.5 must be in (0, 1), e.g. 0.05 or 0.10");
+  CHECK_THROWS_WITH(parse_analyze_file(with_options(R"({"confidence": 0})"), "t"),
+                    "[analyze.schema.104] /options/confidence: confidence = 0 must be in (0, 1), e.g. 0.95");
+}
+
+TEST_CASE("calibration and doe errors are ricecal errors with a stable id", "[calibration][analyze]") {
+  static_assert(std::is_base_of_v<ricecal::Error, Error>);
+  static_assert(std::is_base_of_v<ricecal::Error, ricecal::doe::Error>);
+  try {
+    parse_analyze_file(with("\"high\": 3", "\"high\": 0.5"), "t.json");
+    FAIL("no error");
+  } catch (const ricecal::Error& e) {
+    CHECK(e.id() == "analyze.schema.104");
+    CHECK(e.location() == "/factors/0/high");
+  }
+  const AnalyzeFile f = parse_analyze_file(with("[1, 20], [3, 20]", "[1, 10], [3, 10]"), "t.json");
+  try {
+    analyze(f);
+    FAIL("no error");
+  } catch (const ricecal::Error& e) {
+    CHECK(e.id() == "analyze.fit.201");
+  }
+}
+
+TEST_CASE("A missing analyze-file is analyze.io.100, bad JSON names file:line:column", "[calibration][analyze]") {
+  // Read through base/json_text.hpp, reported as calibration errors with the reader's ids.
+  CHECK_THROWS_AS(read_analyze_file("no/such/file.json"), Error);
+  CHECK_THROWS_WITH(read_analyze_file("no/such/file.json"), Catch::StartsWith("[analyze.io.100] no/such/file.json:"));
+  CHECK_THROWS_AS(parse_analyze_file("{\n  \"format\": 1,\n  ]", "t.json"), Error);
+  CHECK_THROWS_WITH(parse_analyze_file("{\n  \"format\": 1,\n  ]", "t.json"),
+                    Catch::StartsWith("[analyze.json.100] t.json:3:3: not valid JSON"));
 }

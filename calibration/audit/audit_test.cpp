@@ -9,6 +9,7 @@
 #include "calibration/analysis/analysis.hpp"
 #include "calibration/analysis/term_label.hpp"
 #include "calibration/audit/audit.hpp"
+#include "calibration/audit/audit_json.hpp"
 #include "doe/box_behnken.hpp"
 #include "doe/report.hpp"
 
@@ -17,7 +18,7 @@ using namespace ricecal::calibration;
 
 namespace {
 
-enum class Plant { none, scale, swap, coding, power_of_ten, sign, target, digit };
+enum class Plant { none, scale, swap, coding, power_of_ten, sign, target, digit, centre, midpoint_centre };
 
 std::string base_json() {
   // 3-factor Box–Behnken with 5 centre points; y from a known quadratic plus a fixed
@@ -54,6 +55,8 @@ PrintedValue printed(double v, int significant) {
 AnalyzeFile planted(Plant plant, std::vector<LevelSource>& levels) {
   AnalyzeFile f = parse_analyze_file(base_json(), "synthetic.json");
   if (plant == Plant::target) f.goals[0].target = 6.5;
+  if (plant == Plant::centre) f.factors[0].centre = 14.0;           // the midpoint of 10 and 20 is 15
+  if (plant == Plant::midpoint_centre) f.factors[0].centre = 15.0;  // stated and equal to the midpoint
   const Analysis a = analyze(f);
   const doe::Fit& fit = a.responses[0].full;
   PrintedBlock anova;
@@ -182,4 +185,30 @@ TEST_CASE("The audit finds a target that differs from its measurement", "[calibr
 
 TEST_CASE("The audit finds a single changed digit in one coefficient", "[calibration][audit]") {
   CHECK(kinds(Plant::digit) == std::multiset<std::string>{"digit"});
+}
+
+TEST_CASE("The audit reports a stated centre level that is not the midpoint of the -1/+1 levels",
+          "[calibration][audit]") {
+  // The printed equation is made with the file's coding (coded 0 = midpoint 15), as
+  // Design-Expert codes: refitted with the middle-level runs at the stated 14 it no longer holds.
+  std::vector<LevelSource> levels;
+  const AnalyzeFile f = planted(Plant::centre, levels);
+  const FileAudit audit = audit_file(f, analyze(f), levels);
+  REQUIRE(audit.explanations.size() == 1);
+  const Explanation& e = audit.explanations[0];
+  CHECK(e.kind == "centre_level");
+  CHECK(e.cells == 1);
+  CHECK_THAT(e.text, Catch::Contains("the printed centre level 14 of x1 is not the midpoint 15 of its -1/+1 levels 10 "
+                                     "and 20 (on that scale it is coded -0.2000)"));
+  CHECK_THAT(e.text, Catch::Contains("Eq S1 is reproduced in 10 of 10 printed terms with those runs coded 0"));
+  CHECK_THAT(e.text, Catch::Contains("computed as if the middle-level runs had been made at the midpoint 15"));
+  CHECK(kinds(Plant::midpoint_centre).empty());
+  // `reproduce --json` carries the finding and the cell it explains.
+  const auto j = audit_json(audit);
+  CHECK(j["explanations"][0]["kind"] == "centre_level");
+  bool cell = false;
+  for (const auto& b : j["blocks"])
+    for (const auto& c : b["cells"])
+      if (c["row"] == "x1" && c["column"] == "centre") cell = c["explanation"] == 1 && c["agrees"] == false;
+  CHECK(cell);
 }

@@ -96,7 +96,9 @@ void add_design_verb(CLI::App& app, int& exit_code) {
     try {
       d = doe::make_design(spec);
     } catch (const doe::Error& e) {
-      throw calibration::Error("design.input.501", option_of(e.location(), args->factors, spec), e.what());
+      // The location becomes the command-line option; doe's id stays in the message.
+      throw calibration::Error("design.input.501", option_of(e.location(), args->factors, spec),
+                               "[" + e.id() + "] " + e.message());
     }
     const auto units = args->units == "coded" ? doe::LevelUnits::coded : doe::LevelUnits::actual;
     const std::string out = args->format == "csv" ? doe::design_csv(d, spec, units) : doe::design_json(d, spec, units);

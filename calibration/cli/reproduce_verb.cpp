@@ -48,7 +48,7 @@ void add_reproduce_verb(CLI::App& app, int& exit_code) {
     for (const auto& p : paths) {
       try {
         files.push_back(calibration::read_analyze_file(p));
-      } catch (const calibration::Error& e) {
+      } catch (const ricecal::Error& e) {
         if (e.location().rfind(p.string(), 0) == 0) throw;
         throw calibration::Error(e.id(), p.string() + " " + e.location(), e.message());
       }

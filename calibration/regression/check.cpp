@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "base/json_text.hpp"
 #include "calibration/analysis/detail/json_cursor.hpp"
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/error.hpp"
@@ -149,7 +148,7 @@ namespace {
 // Read through base/json_text.hpp, in the file's key order (moved values are listed as the
 // golden lists them).
 Json load(const std::string& path) {
-  return detail::parse_json(ricecal::read_text_file(path, "check.input.401"), path, "check.input.401");
+  return detail::parse_json(detail::read_text(path, "check.input.401"), path, "check.input.401");
 }
 }  // namespace
 

@@ -5,8 +5,9 @@
 //   moved when |result − golden| > rtol·max(|result|, |golden|) + atol,
 // with atol = 1e-12 · (largest magnitude in the same golden block) so that values
 // that are zero up to round-off do not count as moved (atol = 0 for actual-unit
-// coefficients, whose magnitudes span many decades within one equation). Missing or new rows/terms
-// count as moved. The optimum is not compared (a target goal has many optimal settings).
+// coefficients, whose magnitudes span many decades within one equation). Missing or new
+// rows/terms count as moved; a value null in both (undefined) is not. The optimum is not
+// compared (a target goal has many optimal settings).
 #include <string>
 #include <vector>
 

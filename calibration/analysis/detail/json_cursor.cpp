@@ -111,8 +111,20 @@ std::vector<double> JsonCursor::numbers() const {
 }
 
 Json parse_json(const std::string& text, const std::string& what, const std::string& error_id) {
-  ricecal::parse_json(text, what, error_id);
+  try {
+    ricecal::parse_json(text, what, error_id);
+  } catch (const ricecal::Error& e) {
+    throw Error(e.id(), e.location(), e.message());
+  }
   return Json::parse(text);
+}
+
+std::string read_text(const std::string& path, const std::string& error_id) {
+  try {
+    return ricecal::read_text_file(path, error_id);
+  } catch (const ricecal::Error& e) {
+    throw Error(e.id(), e.location(), e.message());
+  }
 }
 
 }  // namespace ricecal::calibration::detail

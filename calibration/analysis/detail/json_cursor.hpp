@@ -54,6 +54,11 @@ std::string pointer_escape(const std::string& key);
 // objects in sorted key order, so the checked text is then parsed once more, ordered:
 // printed tables and equations are listed as the source printed them.
 // `what` names the input in messages (a file name).
+// Errors are calibration::Error (the id and place from base).
 Json parse_json(const std::string& text, const std::string& what, const std::string& error_id = "analyze.json.100");
+
+// A whole input file through base/json_text.hpp (`error_id` when it cannot be read),
+// as calibration::Error.
+std::string read_text(const std::string& path, const std::string& error_id);
 
 }  // namespace ricecal::calibration::detail
