@@ -54,7 +54,7 @@ void check_inputs(const Model& model, const Eigen::MatrixXd& coded, const Eigen:
   std::vector<Eigen::Index> earlier;
   for (Eigen::Index i = 0; i < j; ++i) earlier.push_back(i);
   std::vector<Eigen::Index> involved;
-  const std::string combination = detail::combination_text(model, x, j, earlier, &involved);
+  const std::string combination = detail::combination_text(model, x, j, earlier, 1e-8, &involved);
   std::string with;
   for (auto i : involved)
     with += (with.empty() ? "" : ", ") + detail::describe_term(model.terms[static_cast<std::size_t>(i)], names);
@@ -80,7 +80,7 @@ std::string list_runs(const std::vector<Eigen::Index>& runs) {
 }
 
 // Residual diagnostics and the fit statistics, with the reason for every undefined one.
-void statistics(Fit& f, const detail::OrderedQr& qr) {
+void fill_statistics(Fit& f, const detail::OrderedQr& qr) {
   const auto n = static_cast<Eigen::Index>(f.runs());
   const auto p = static_cast<Eigen::Index>(f.model.size());
   const double dfr = static_cast<double>(f.df_residual);
@@ -144,13 +144,15 @@ void statistics(Fit& f, const detail::OrderedQr& qr) {
                          "; the standard deviation, adjusted and predicted R², F, t, p and the "
                          "intervals are undefined. Remove terms or add runs (replicates give pure error)");
   } else if (!leverage_one.empty()) {
-    const std::string why = "run" + std::string(leverage_one.size() > 1 ? "s " : " ") + list_runs(leverage_one) +
-                            (leverage_one.size() > 1 ? " have" : " has") +
-                            " leverage 1 (the model passes through it exactly: it alone determines a coefficient), "
-                            "so its deleted residual is undefined";
+    const bool many = leverage_one.size() > 1;
+    const std::string why = (many ? "runs " : "run ") + list_runs(leverage_one) +
+                            (many ? " have leverage 1 (the model passes through them exactly), so their deleted "
+                                    "residuals are undefined"
+                                  : " has leverage 1 (the model passes through it exactly), so its deleted residual "
+                                    "is undefined");
     undefined(st.press, "press", why);
     undefined(st.pred_r2, "pred_r2", why);
-    f.warnings.push_back(why + "; PRESS and predicted R² are undefined. Add runs near it");
+    f.warnings.push_back(why + "; PRESS and predicted R² are undefined. Add runs that vary the same factors");
   }
   if (!std::isfinite(st.cv_pct)) undefined(st.cv_pct, "cv_pct", "the mean response is 0");
   if (f.exact_fit || !std::isfinite(st.adeq_precision))
@@ -248,7 +250,7 @@ Fit fit_model(const Model& model, const Eigen::MatrixXd& coded, const Eigen::Vec
   const double dfr = static_cast<double>(f.df_residual);
   f.ms_residual = f.df_residual > 0 ? d.residual.squaredNorm() / dfr : nan;
   const double s = std::sqrt(f.ms_residual);
-  statistics(f, qr);
+  fill_statistics(f, qr);
 
   const detail::Collinearity col =
       detail::collinearity(model, names, x, options.near_alias_vif, options.rank_tolerance);

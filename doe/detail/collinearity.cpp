@@ -17,21 +17,29 @@ std::string describe_term(const Term& t, const std::vector<std::string>& names) 
 }
 
 std::string combination_text(const Model& model, const Eigen::MatrixXd& columns, Eigen::Index j,
-                             const std::vector<Eigen::Index>& others, std::vector<Eigen::Index>* involved) {
+                             const std::vector<Eigen::Index>& others, double threshold,
+                             std::vector<Eigen::Index>* involved) {
   if (others.empty()) return "";
   Eigen::MatrixXd a(columns.rows(), static_cast<Eigen::Index>(others.size()));
   for (std::size_t k = 0; k < others.size(); ++k) a.col(static_cast<Eigen::Index>(k)) = columns.col(others[k]);
   const Eigen::VectorXd c = a.colPivHouseholderQr().solve(columns.col(j));
-  const double big = std::max(1.0, c.cwiseAbs().maxCoeff());
+  // A term takes part when its share of the combination, |c_i|·‖column i‖, is above
+  // `threshold` of the largest share.
+  Eigen::VectorXd share(c.size());
+  for (Eigen::Index i = 0; i < c.size(); ++i) share(i) = std::abs(c(i)) * a.col(i).norm();
+  const double big = share.size() ? share.maxCoeff() : 0.0;
   std::string text;
   for (Eigen::Index i = 0; i < c.size(); ++i) {
-    if (std::abs(c(i)) <= 1e-8 * big) continue;
+    if (!(share(i) > threshold * big)) continue;
     const Eigen::Index term = others[static_cast<std::size_t>(i)];
     if (involved) involved->push_back(term);
     std::ostringstream os;
     os.precision(4);
     os << (c(i) < 0 ? (text.empty() ? "-" : " - ") : (text.empty() ? "" : " + "));
-    if (std::abs(std::abs(c(i)) - 1.0) > 1e-9) os << std::abs(c(i)) << "*";
+    std::ostringstream magnitude;
+    magnitude.precision(4);
+    magnitude << std::abs(c(i));
+    if (magnitude.str() != "1") os << magnitude.str() << "*";
     os << model.terms[static_cast<std::size_t>(term)].label();
     text += os.str();
   }
@@ -88,7 +96,7 @@ Collinearity collinearity(const Model& model, const std::vector<std::string>& na
   std::vector<Eigen::Index> others;
   for (Eigen::Index j = 1; j < p; ++j)
     if (j != high.front()) others.push_back(j);
-  const std::string combination = combination_text(model, centred, high.front(), others);
+  const std::string combination = combination_text(model, centred, high.front(), others, 1e-3);
   out.warnings.push_back(
       "near-aliased terms (VIF above " + format_number(near_alias_vif) + "): " + list +
       (combination.empty() ? std::string()

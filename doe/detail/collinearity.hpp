@@ -26,11 +26,14 @@ struct Collinearity {
 Collinearity collinearity(const Model& model, const std::vector<std::string>& names, const Eigen::MatrixXd& x,
                           double near_alias_vif, double rank_tolerance);
 
-// "C = A + 0.5*B": column j of `columns` as the least-squares combination of the columns
-// listed in `others` (terms of `model` with the same indices), naming the terms that take
-// part (coefficients above 1e-8 of the largest). Empty when none does.
+// "A + 0.5*B": column j of `columns` as the least-squares combination of the columns listed
+// in `others` (terms of `model` with the same indices), naming the terms whose share
+// |c_i|·‖column i‖ exceeds `threshold` of the largest (1e-8 for an exact alias, where the
+// rest is round-off; larger for a near alias, where small shares only describe the misfit).
+// Empty when none takes part.
 std::string combination_text(const Model& model, const Eigen::MatrixXd& columns, Eigen::Index j,
-                             const std::vector<Eigen::Index>& others, std::vector<Eigen::Index>* involved = nullptr);
+                             const std::vector<Eigen::Index>& others, double threshold,
+                             std::vector<Eigen::Index>* involved = nullptr);
 
 // DX label, plus the label with names when the names are not the letters: "AB (kn*ks)".
 std::string describe_term(const Term& t, const std::vector<std::string>& names);
