@@ -4,7 +4,6 @@
 
 # --- the library --------------------------------------------------------------
 add_library(ricecal_calibration
-  error.cpp
   analysis/analysis.cpp
   analysis/analyze_file.cpp
   analysis/atomic_write.cpp
@@ -30,9 +29,7 @@ add_library(ricecal_calibration
   study/builtin_simulator.cpp
 )
 target_include_directories(ricecal_calibration PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ricecal_calibration PUBLIC ricecal_doe nlohmann_json::nlohmann_json PRIVATE ricecal_sims ricecal_options)
-# The measurements reader reads its files through base/json_text.hpp.
-target_link_libraries(ricecal_calibration PRIVATE ricecal_base)
+target_link_libraries(ricecal_calibration PUBLIC ricecal_base ricecal_doe nlohmann_json::nlohmann_json PRIVATE ricecal_sims ricecal_options)
 target_compile_definitions(ricecal_calibration PRIVATE RICECAL_VERSION="${PROJECT_VERSION}")
 # GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O3 (GCC bug 105329).
 target_compile_options(ricecal_calibration PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
@@ -54,7 +51,7 @@ set_target_properties(ricecal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 
 # --- unit tests (beside the code they test) ---------------------------------------
 ricecal_add_test(NAME calibration_tests
-  SOURCES analysis/analyze_file_test.cpp audit/audit_test.cpp audit/slips_test.cpp regression/check_test.cpp
+  SOURCES analysis/analysis_test.cpp analysis/analyze_file_test.cpp audit/audit_test.cpp audit/slips_test.cpp regression/check_test.cpp
   LIBS ricecal_calibration)
 target_compile_options(calibration_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 # The measurements reader's tests (tag [calibration]).

@@ -12,8 +12,8 @@
 #include "calibration/analysis/text_report.hpp"
 #include "calibration/audit/audit.hpp"
 #include "calibration/audit/audit_json.hpp"
+#include "calibration/cli/verb.hpp"
 #include "calibration/error.hpp"
-#include "verb.hpp"
 
 namespace ricecal::cli {
 
@@ -48,7 +48,7 @@ void add_reproduce_verb(CLI::App& app, int& exit_code) {
     for (const auto& p : paths) {
       try {
         files.push_back(calibration::read_analyze_file(p));
-      } catch (const calibration::Error& e) {
+      } catch (const ricecal::Error& e) {
         if (e.location().rfind(p.string(), 0) == 0) throw;
         throw calibration::Error(e.id(), p.string() + " " + e.location(), e.message());
       }

@@ -5,8 +5,9 @@
 //   moved when |result − golden| > rtol·max(|result|, |golden|) + atol,
 // with atol = 1e-12 · (largest magnitude in the same golden block) so that values
 // that are zero up to round-off do not count as moved (atol = 0 for actual-unit
-// coefficients, whose magnitudes span many decades within one equation). Missing or new rows/terms
-// count as moved. The optimum is not compared (a target goal has many optimal settings).
+// coefficients, whose magnitudes span many decades within one equation). Missing or new
+// rows/terms count as moved; a value null in both (undefined) is not. The optimum is not
+// compared (a target goal has many optimal settings).
 #include <string>
 #include <vector>
 
@@ -29,5 +30,10 @@ struct CheckOptions {
 // Throws calibration::Error check.input.401 when either document is not a ricecal-result/1.
 std::vector<MovedValue> check_result(const nlohmann::ordered_json& result, const nlohmann::ordered_json& golden,
                                      const CheckOptions& options = {});
+
+// Reads both files (through base/json_text.hpp; check.input.401 when one cannot be read or
+// is not JSON, naming file:line:column) and checks them.
+std::vector<MovedValue> check_result_files(const std::string& result_path, const std::string& golden_path,
+                                           const CheckOptions& options = {});
 
 }  // namespace ricecal::calibration
