@@ -9,44 +9,44 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/article_defa
 
 add_library(ricecal_sims
   article_data.cpp
-  bending_test.cpp
-  bond_classes.cpp
-  bond_derivation.cpp
-  coarse_spike.cpp
-  coarse_stalk.cpp
-  plant_geometry.cpp
-  plant_options.cpp
-  plant_scene.cpp
-  sample_test.cpp
-  stack_test.cpp
-  virtual_tests.cpp
-  geometry_vtk.cpp
-  material_set.cpp
-  particle_factory.cpp
-  test_options.cpp
-  threshing_step.cpp
-  threshing_test.cpp
-  sims_error.cpp
+  error.cpp
+  lab/bending.cpp
+  lab/particle_factory.cpp
+  lab/stack.cpp
+  lab/tensile_shear.cpp
+  lab/test_options.cpp
+  lab/threshing.cpp
+  lab/threshing_step.cpp
+  lab/virtual_test_registry.cpp
+  plant/bond_classes.cpp
+  plant/bond_derivation.cpp
+  plant/coarse_spike.cpp
+  plant/coarse_stalk.cpp
+  plant/geometry_vtk.cpp
+  plant/material_set.cpp
+  plant/plant_geometry.cpp
+  plant/plant_options.cpp
+  plant/plant_scene.cpp
 )
 target_include_directories(ricecal_sims
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(ricecal_sims PUBLIC ricecal_core nlohmann_json::nlohmann_json Eigen3::Eigen ricecal_options)
+target_link_libraries(ricecal_sims PUBLIC ricecal_base ricecal_core nlohmann_json::nlohmann_json Eigen3::Eigen ricecal_options)
 
 ricecal_add_test(NAME sims_tests
   SOURCES
-    bending_test_test.cpp
-    bond_derivation_test.cpp
-    coarse_spike_test.cpp
-    coarse_stalk_test.cpp
-    particle_factory_test.cpp
-    plant_geometry_test.cpp
-    plant_scene_test.cpp
-    sample_test_test.cpp
-    stack_test_test.cpp
-    test_options_test.cpp
-    threshing_test_test.cpp
-    virtual_tests_test.cpp
+    lab/bending_test.cpp
+    lab/particle_factory_test.cpp
+    lab/stack_test.cpp
+    lab/tensile_shear_test.cpp
+    lab/test_options_test.cpp
+    lab/threshing_test.cpp
+    lab/virtual_test_registry_test.cpp
+    plant/bond_derivation_test.cpp
+    plant/coarse_spike_test.cpp
+    plant/coarse_stalk_test.cpp
+    plant/plant_geometry_test.cpp
+    plant/plant_scene_test.cpp
   LIBS ricecal_sims)
 
 # The command line end to end (`ricecal` is defined in calibration/).
@@ -63,5 +63,5 @@ add_test(NAME "sims cli: an unknown test exits 2" COMMAND sh -c "$<TARGET_FILE:r
 # Long validations ([long]: CTest label "long", excluded from the default
 # suite; run with `ctest --preset long`). Tens of minutes on a loaded machine.
 ricecal_add_test(NAME sims_long_tests
-  SOURCES bending_long_test.cpp threshing_long_test.cpp
+  SOURCES lab/bending_long_test.cpp lab/threshing_long_test.cpp
   LIBS ricecal_sims)

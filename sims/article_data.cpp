@@ -1,4 +1,4 @@
-#include "article_data.hpp"
+#include "sims/article_data.hpp"
 
 #include "article_defaults_json.hpp"  // generated: kArticleDefaultsJson
 

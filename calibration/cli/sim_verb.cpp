@@ -5,8 +5,8 @@
 // derivation (Eqs 1-10 beside Table A7).
 #include "verb.hpp"
 
-#include <sims_error.hpp>
-#include <virtual_tests.hpp>
+#include "sims/error.hpp"
+#include "sims/lab/virtual_test.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -3,8 +3,8 @@
 #include "calibration/error.hpp"
 #include "calibration/runner/simulator.hpp"
 
-#include <sims_error.hpp>
-#include <virtual_tests.hpp>
+#include "sims/error.hpp"
+#include "sims/lab/virtual_test.hpp"
 
 #include <chrono>
 #include <stdexcept>

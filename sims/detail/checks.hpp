@@ -1,6 +1,6 @@
 #pragma once
 // Small validation predicates shared by the options structs' validate().
-#include "../sims_error.hpp"
+#include "sims/error.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -3,7 +3,7 @@
 // (STYLE: parameters are data — the JSON reader, the writer and `ricecal sim
 // --list` read the same table). Unknown keys and wrong types are errors that
 // name the JSON path and list the known keys.
-#include "../sims_error.hpp"
+#include "sims/error.hpp"
 
 #include <nlohmann/json.hpp>
 

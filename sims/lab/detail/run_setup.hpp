@@ -1,0 +1,67 @@
+#pragma once
+// Shared run set-up of the virtual tests: core options from RunOptions, and
+// the check of the article's printed time step against the stable one.
+#include "sims/error.hpp"
+#include "sims/lab/test_options.hpp"
+
+#include "core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace ricecal::sims::detail {
+
+inline core::SimulationOptions core_options(const RunOptions& run, double gravity = 9.81) {
+  core::SimulationOptions o;
+  o.gravity = core::Vec3(0, 0, -gravity / run.density_scale);  // weights stay physical under density scaling
+  o.time_step_s = run.time_step_s;
+  o.auto_step_fraction = run.time_step_fraction;
+  o.damping = run.damping;
+  o.rolling_model = run.rolling_model;
+  o.local_damping = run.local_damping;
+  o.threads = run.threads;
+  return o;
+}
+
+// The stable step of the physical (unscaled) model: every limit scales with sqrt(mass).
+inline double physical_stable_step(const core::Simulation& sim, double density_scale) {
+  return sim.time_step_estimate().stable_s / std::sqrt(density_scale);
+}
+
+// A warning when the article's step exceeds the stable step of the model it describes.
+inline void check_article_step(std::vector<std::string>& warnings, double article_dt, const core::Simulation& sim,
+                               double density_scale) {
+  const double stable = physical_stable_step(sim, density_scale);
+  if (article_dt > stable) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "the article's time step %.3g s exceeds this model's stable step %.3g s (limited by %s) by %.0fx and "
+                  "would be unstable; "
+                  "running at %.3g s%s",
+                  article_dt, stable, sim.time_step_estimate().limited_by.c_str(), article_dt / stable, sim.time_step(),
+                  density_scale != 1 ? " (with density scaling)" : "");
+    warnings.emplace_back(buf);
+  }
+}
+
+// Refuses a run whose cost (bonds x steps) exceeds run.max_bond_steps, with
+// the figures and the ways to make it cheaper.
+inline void check_budget(const core::Simulation& sim, long steps, const RunOptions& run, const std::string& cheaper) {
+  // Cost in element-steps: bonds (bonded tests) or spheres (granular tests), whichever is more.
+  const double cost =
+      static_cast<double>(std::max({1, sim.bond_count(), sim.sphere_count()})) * static_cast<double>(steps);
+  if (cost <= run.max_bond_steps) return;
+  char buf[600];
+  std::snprintf(buf, sizeof buf,
+                "this run needs %.3g steps of %.3g s over %d bonds / %d spheres = %.3g element-steps (about %.3g h at "
+                "~3e6 per s), above max_bond_steps %.3g; %s, "
+                "or raise run.max_bond_steps",
+                static_cast<double>(steps), sim.time_step(), sim.bond_count(), sim.sphere_count(), cost,
+                cost / 3e6 / 3600, run.max_bond_steps, cheaper.c_str());
+  throw SimsError("sims.run.310", "/run/max_bond_steps", buf);
+}
+
+}  // namespace ricecal::sims::detail

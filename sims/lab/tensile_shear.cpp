@@ -1,0 +1,207 @@
+#include "sims/lab/tensile_shear.hpp"
+
+#include "sims/article_data.hpp"
+#include "sims/lab/detail/run_setup.hpp"
+#include "sims/plant/bond_derivation.hpp"
+#include "sims/plant/plant_geometry.hpp"
+#include "sims/plant/plant_scene.hpp"
+
+#include "core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+namespace ricecal::sims {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+struct Member {
+  PlantGeometry geometry;
+  int rings = 0;
+  int per_ring = 1;
+  std::string member;  // name in bond_derivation's member sections
+};
+
+Member make_member(const SampleTestOptions& o, const PlantOptions& p, BondClass c) {
+  Member m;
+  auto stalk = [&](const StalkOptions& s, Part part, const char* name) {
+    m.rings = std::max(3, static_cast<int>(std::lround(o.sample_length_m / s.pitch_m())));
+    m.per_ring = s.spheres_per_ring;
+    m.member = name;
+    m.geometry = build_stalk_segment(s, m.rings, c, part);
+  };
+  auto chain = [&](double d, Part part, const char* name) {
+    m.rings = std::max(3, static_cast<int>(std::lround(o.sample_length_m / d)));
+    m.member = name;
+    m.geometry = build_chain(m.rings, d, c, part);
+  };
+  switch (c) {
+    case BondClass::primary_stalks: stalk(p.primary_stalk, Part::primary_stalk, "primary_stalk"); break;
+    case BondClass::secondary_stalks: stalk(p.secondary_stalk, Part::secondary_stalk, "secondary_stalk"); break;
+    case BondClass::tertiary_stalks: stalk(p.tertiary_stalk, Part::tertiary_stalk, "tertiary_stalk"); break;
+    case BondClass::rachis: chain(p.rachis.sphere_diameter_m, Part::rachis, "rachis"); break;
+    default: chain(p.primary_branch.sphere_diameter_m, Part::primary_branch, "primary_branch"); break;
+  }
+  return m;
+}
+
+// Least-squares slope of force over travel between 10 % and 50 % of the peak
+// force, before the first failure (the start carries the clamp's wave).
+double fail_travel_estimate(const SampleTestOptions& o, const BondParameters& bp, int n) {
+  return o.kind == "tensile" ? (n - 1) * bp.sigma_c_Pa / bp.kn_N_m3 : bp.tau_c_Pa / bp.ks_N_m3;
+}
+
+double loading_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const auto peak_it = std::max_element(y.begin(), y.end());
+  const double peak = *peak_it;
+  const std::size_t end = static_cast<std::size_t>(peak_it - y.begin());
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i <= end; ++i) {
+    if (y[i] < 0.1 * peak || y[i] > 0.5 * peak) continue;
+    n += 1, sx += x[i], sy += y[i], sxx += x[i] * x[i], sxy += x[i] * y[i];
+  }
+  const double d = n * sxx - sx * sx;
+  return n >= 2 && d > 0 ? (n * sxy - sx * sy) / d : 0;
+}
+}  // namespace
+
+nlohmann::json SampleTestResult::responses() const {
+  return {{"stiffness_N_m", stiffness_N_m},
+          {"failure_force_N", failure_force_N},
+          {"stiffness_eq5_N_m", stiffness_eq5_N_m},
+          {"stiffness_bonds_N_m", stiffness_bonds_N_m},
+          {"failure_eq_N", failure_eq_N},
+          {"failure_bonds_N", failure_bonds_N},
+          {"measured_stiffness_N_m", measured_stiffness_N_m},
+          {"measured_failure_N", measured_failure_N},
+          {"loading_time_over_first_period", loading_time_over_period},
+          {"rings", rings},
+          {"bonds_broken", bonds_broken},
+          {"steps", steps},
+          {"time_step_s", time_step_s}};
+}
+
+SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions& plant, const BondTable& bonds,
+                                 const MaterialSet& materials, const RunOptions& run) {
+  const std::string path = "/" + o.kind;
+  throw_if_any(o.validate(plant, path));
+  throw_if_any(run.validate());
+  const BondClass cls = *bond_class_from_name(o.structure);
+  const Member m = make_member(o, plant, cls);
+  const PlantGeometry& g = m.geometry;
+  const bool tensile = o.kind == "tensile";
+  const int n = m.rings;
+  // Shear: the rings under the blade (centred) move; all others are held.
+  const double pitch =
+      n > 1 ? (g.spheres[g.bodies[1].first_sphere].centre - g.spheres[g.bodies[0].first_sphere].centre).norm() : 0;
+  const int blade_rings = std::max(1, static_cast<int>(std::lround(o.blade_thickness_m / pitch)));
+  const int blade_first = (n - blade_rings) / 2;
+  auto moving = [&](int ring) {
+    return tensile ? ring == n - 1 : (ring >= blade_first && ring < blade_first + blade_rings);
+  };
+  const Eigen::Vector3d v =
+      tensile ? Eigen::Vector3d(0, 0, o.speed_m_s) : Eigen::Vector3d(o.speed_m_s, 0, 0);  // shear: across the axis
+  core::Scene scene;
+  const SceneMaterials mats = add_materials(scene, materials, run.density_scale);
+  const PlacedGeometry placed = add_geometry(scene, g, bonds, mats, [&](int body) -> std::optional<Eigen::Vector3d> {
+    const int ring = g.bodies[body].index_in_part;
+    if (moving(ring)) return v;
+    if (tensile ? ring == 0 : true) return Eigen::Vector3d::Zero();
+    return std::nullopt;
+  });
+  // The bonds that carry the load: into the moving rings.
+  std::vector<int> load_bonds;
+  for (std::size_t b = 0; b < g.bonds.size(); ++b) {
+    const bool a = moving(g.bodies[g.spheres[g.bonds[b].i].body].index_in_part),
+               c = moving(g.bodies[g.spheres[g.bonds[b].j].body].index_in_part);
+    if (a != c) load_bonds.push_back(static_cast<int>(b));
+  }
+  core::SimulationOptions so = detail::core_options(run, 0.0);  // no gravity: forces are the clamp's
+  core::Simulation sim(std::move(scene), so);
+  SampleTestResult r;
+  r.rings = n;
+  r.time_step_s = sim.time_step();
+
+  // Theory beside the run.
+  const BondParameters& bp = bonds[cls];
+  const double a_b = kPi * bp.radius_m * bp.radius_m;
+  const auto sections = member_sections(plant, article_data().at("measurements").at("table_A1_mean_mm"));
+  double a_v = 0, a_r = 0;
+  for (const auto& s : sections)
+    if (s.name == m.member) a_v = s.model_area_m2, a_r = s.real_area_m2;
+  const auto& meas = article_data().at("measurements");
+  if (tensile) {
+    r.stiffness_eq5_N_m = chain_stiffness(bp.kn_N_m3, a_v, n);
+    r.stiffness_bonds_N_m = chain_stiffness(bp.kn_N_m3, m.per_ring * a_b, n);
+    r.failure_eq_N = bp.sigma_c_Pa * a_r;  // Eq 9 inverted
+    r.failure_bonds_N = bp.sigma_c_Pa * m.per_ring * a_b;
+    r.measured_stiffness_N_m =
+        meas.at("table_A4_normal_stiffness").at("rows").at(o.structure).at("mean").get<double>() * 1e3;
+    r.measured_failure_N = meas.at("table_A5_max_tensile_force").at("rows").at(o.structure).at("mean").get<double>();
+  } else {
+    r.stiffness_bonds_N_m =
+        2 * m.per_ring * a_b * bp.ks_N_m3;  // two planes, bond shear springs S_t A_B (per unit shear displacement)
+    r.failure_eq_N = bp.tau_c_Pa * a_r;
+    r.failure_bonds_N = 2 * bp.tau_c_Pa * m.per_ring * a_b;
+    r.measured_failure_N = meas.at("table_A6_max_shear_force").at("rows").at(o.structure).at("mean").get<double>();
+  }
+
+  // Run until every load bond has broken or the clamp has travelled max_strain x length.
+  const double max_travel = tensile ? o.max_strain * o.sample_length_m : 0.5 * o.sample_length_m;
+  const long total = static_cast<long>(std::ceil(max_travel / o.speed_m_s / sim.time_step()));
+  detail::check_budget(
+      sim,
+      std::min(total,
+               static_cast<long>(3 * fail_travel_estimate(o, bonds[cls], n) / o.speed_m_s / sim.time_step()) + 1),
+      run, "raise run.density_scale or the speed");
+  // Resolve the expected failure travel by ~200 points: a bond fails at a
+  // normal displacement sigma_c/S_n (N-1 in series) or a shear one tau_c/S_t.
+  const double fail_travel = tensile ? (n - 1) * bp.sigma_c_Pa / bp.kn_N_m3 : bp.tau_c_Pa / bp.ks_N_m3;
+  if (tensile) {
+    // First axial mode of a fixed-fixed chain of N-1 springs: T1 = 2 (N-1) sqrt(m/k).
+    double ring_mass = 0;
+    for (int i = 0; i < g.bodies[1].sphere_count; ++i)
+      ring_mass += sim.mass(placed.sphere[g.bodies[1].first_sphere + i]);
+    const double k_pair = m.per_ring * a_b * bp.kn_N_m3;
+    r.loading_time_over_period = (fail_travel / o.speed_m_s) / (2.0 * (n - 1) * std::sqrt(ring_mass / k_pair));
+    if (r.loading_time_over_period < 20)
+      r.warnings.push_back("not quasi-static: the time to failure is only " +
+                           std::to_string(r.loading_time_over_period) +
+                           " first axial periods (want >= 20); lower run.density_scale or the speed");
+  }
+  const long per_record =
+      std::max(1L, std::min(total / 400, static_cast<long>(fail_travel / 200 / (o.speed_m_s * sim.time_step()))));
+  while (sim.step_count() < total) {
+    sim.run_steps(per_record);
+    double f = 0;
+    int intact = 0;
+    for (int b : load_bonds) {
+      const core::BondView bv = sim.bond(placed.bond[b]);
+      if (!bv.intact) continue;
+      ++intact;
+      // Force the bond exerts against the moving ring, along the motion.
+      const bool i_moves = moving(g.bodies[g.spheres[g.bonds[b].i].body].index_in_part);
+      const Eigen::Vector3d axis = (sim.position(bv.j) - sim.position(bv.i)).normalized();
+      const Eigen::Vector3d force_on_i = bv.normal_force_n * axis + bv.shear_force_n;  // tension > 0 pulls i toward j
+      const Eigen::Vector3d on_moving = i_moves ? force_on_i : -force_on_i;
+      f += -on_moving.dot(v.normalized());
+    }
+    r.travel_m.push_back(o.speed_m_s * sim.time());
+    r.force_N.push_back(f);
+    if (intact == 0) break;
+  }
+  r.failure_force_N = *std::max_element(r.force_N.begin(), r.force_N.end());
+  r.stiffness_N_m = loading_slope(r.travel_m, r.force_N);
+  r.bonds_broken = sim.bond_count() - sim.intact_bond_count();
+  r.steps = sim.step_count();
+  if (!run.csv_path.empty()) {
+    std::ofstream csv(run.csv_path);
+    if (!csv) throw SimsError("sims.run.301", "/run/csv_path", "cannot write '" + run.csv_path + "'");
+    csv << "travel_m,force_N\n";
+    for (std::size_t i = 0; i < r.travel_m.size(); ++i) csv << r.travel_m[i] << ',' << r.force_N[i] << '\n';
+  }
+  return r;
+}
+
+}  // namespace ricecal::sims

@@ -1,0 +1,31 @@
+#include "sims/plant/geometry_vtk.hpp"
+
+#include <fstream>
+
+namespace ricecal::sims {
+
+void write_geometry_vtk(const PlantGeometry& g, const std::string& path) {
+  std::ofstream f(path);
+  if (!f)
+    throw SimsError("sims.output.401", path, "cannot write the VTK file; check the folder exists and is writable");
+  f.precision(9);
+  f << "# vtk DataFile Version 3.0\nricecal plant geometry\nASCII\nDATASET POLYDATA\n";
+  f << "POINTS " << g.spheres.size() << " double\n";
+  for (const auto& s : g.spheres) f << s.centre.x() << ' ' << s.centre.y() << ' ' << s.centre.z() << '\n';
+  f << "VERTICES " << g.spheres.size() << ' ' << 2 * g.spheres.size() << '\n';
+  for (std::size_t i = 0; i < g.spheres.size(); ++i) f << "1 " << i << '\n';
+  f << "LINES " << g.bonds.size() << ' ' << 3 * g.bonds.size() << '\n';
+  for (const auto& b : g.bonds) f << "2 " << b.i << ' ' << b.j << '\n';
+  f << "POINT_DATA " << g.spheres.size() << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
+  for (const auto& s : g.spheres) f << s.radius_m << '\n';
+  f << "SCALARS part int 1\nLOOKUP_TABLE default\n";
+  for (const auto& s : g.spheres) f << static_cast<int>(g.bodies[s.body].part) << '\n';
+  f << "SCALARS body int 1\nLOOKUP_TABLE default\n";
+  for (const auto& s : g.spheres) f << s.body << '\n';
+  f << "CELL_DATA " << g.spheres.size() + g.bonds.size() << "\nSCALARS bond_class int 1\nLOOKUP_TABLE default\n";
+  for (std::size_t i = 0; i < g.spheres.size(); ++i) f << "-1\n";
+  for (const auto& b : g.bonds) f << static_cast<int>(b.bond_class) << '\n';
+  if (!f) throw SimsError("sims.output.401", path, "writing the VTK file failed");
+}
+
+}  // namespace ricecal::sims
