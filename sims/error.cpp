@@ -15,7 +15,7 @@ void throw_if_any(const std::vector<Problem>& problems) {
       msg << " " << problems[i].text() << (i + 1 < problems.size() ? ";" : "");
     msg << ")";
   }
-  throw SimsError(p.id, p.path, msg.str());
+  throw Error(p.id, p.path, msg.str());
 }
 
 }  // namespace ricecal::sims

@@ -5,13 +5,13 @@
 // derivation (Eqs 1-10 beside Table A7).
 #include "verb.hpp"
 
+#include "base/json_text.hpp"
 #include "sims/error.hpp"
 #include "sims/lab/virtual_test.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -21,13 +21,7 @@ namespace {
 
 nlohmann::json read_settings(const std::string& path) {
   if (path.empty()) return nlohmann::json::object();
-  std::ifstream f(path);
-  if (!f) throw ricecal::sims::SimsError("sims.settings.100", path, "cannot open the settings file; check the path");
-  try {
-    return nlohmann::json::parse(f);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ricecal::sims::SimsError("sims.settings.100", path, std::string("malformed JSON: ") + e.what());
-  }
+  return ricecal::read_json_file(path, "sims.settings.100");
 }
 
 void print_list() {
@@ -77,7 +71,7 @@ void add_sim_verb(CLI::App& app, int& exit_code) {
       return;
     }
     if (test->empty())
-      throw ricecal::sims::SimsError("sims.settings.105", "test", "name a test (ricecal sim --list shows them)");
+      throw ricecal::sims::Error("sims.settings.105", "test", "name a test (ricecal sim --list shows them)");
     const auto* t = ricecal::sims::find_virtual_test(*test);
     if (!t) (void)ricecal::sims::run_virtual_test(*test, {});  // throws the "unknown test" message
     if (*defaults) {

@@ -30,14 +30,14 @@ inline std::string known_keys(const std::vector<std::string>& keys) {
 // An object whose keys must all be in `allowed` (or "note").
 inline void check_keys(const nlohmann::json& j, const std::string& path, const std::vector<std::string>& allowed) {
   if (!j.is_object())
-    throw SimsError("sims.settings.101", path.empty() ? "/" : path,
-                    "expected a JSON object, got " + std::string(j.type_name()));
+    throw Error("sims.settings.101", path.empty() ? "/" : path,
+                "expected a JSON object, got " + std::string(j.type_name()));
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = it.key() == "note";
     for (const auto& a : allowed) ok = ok || a == it.key();
     if (!ok)
-      throw SimsError("sims.settings.102", path + "/" + it.key(),
-                      "unknown key '" + it.key() + "'; known keys: " + known_keys(allowed));
+      throw Error("sims.settings.102", path + "/" + it.key(),
+                  "unknown key '" + it.key() + "'; known keys: " + known_keys(allowed));
   }
 }
 
@@ -47,8 +47,8 @@ template <class T>
 void read_fields(const nlohmann::json& j, const std::string& path, std::span<const Field<T>> fields, T& out,
                  const std::vector<std::string>& nested = {}) {
   if (!j.is_object())
-    throw SimsError("sims.settings.101", path.empty() ? "/" : path,
-                    "expected a JSON object, got " + std::string(j.type_name()));
+    throw Error("sims.settings.101", path.empty() ? "/" : path,
+                "expected a JSON object, got " + std::string(j.type_name()));
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& key = it.key();
     const std::string where = path + "/" + key;
@@ -63,12 +63,12 @@ void read_fields(const nlohmann::json& j, const std::string& path, std::span<con
       std::vector<std::string> keys;
       for (const auto& cand : fields) keys.emplace_back(cand.key);
       for (const auto& n : nested) keys.push_back(n);
-      throw SimsError("sims.settings.102", where, "unknown key '" + key + "'; known keys: " + known_keys(keys));
+      throw Error("sims.settings.102", where, "unknown key '" + key + "'; known keys: " + known_keys(keys));
     }
     const nlohmann::json& v = it.value();
     auto type_error = [&](const char* want) {
-      throw SimsError("sims.settings.103", where,
-                      std::string("expected ") + want + ", got " + v.type_name() + " " + v.dump());
+      throw Error("sims.settings.103", where,
+                  std::string("expected ") + want + ", got " + v.type_name() + " " + v.dump());
     };
     std::visit(
         [&](auto member) {

@@ -14,14 +14,13 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <numbers>
 
 namespace ricecal::sims {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 RingBeam ring_beam(const StalkOptions& s, const BondParameters& b, double ring_mass) {
-  const double A = kPi * b.radius_m * b.radius_m, I = 0.25 * kPi * std::pow(b.radius_m, 4);
+  const double A = std::numbers::pi * b.radius_m * b.radius_m, I = 0.25 * std::numbers::pi * std::pow(b.radius_m, 4);
   const double rc = 0.5 * s.ring_circle_diameter_m;
   const int n = s.spheres_per_ring;
   // sum_j y_j^2 = n rc^2 / 2 for n >= 3 spheres evenly on the circle.
@@ -96,8 +95,8 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   throw_if_any(run.validate());
   throw_if_any(bonds.validate());
   if (o.mode == "relaxed" && run.damping != "local")
-    throw SimsError("sims.settings.216", "/run/damping",
-                    "the relaxed bending mode settles each increment by local damping; set run.damping to \"local\"");
+    throw Error("sims.settings.216", "/run/damping",
+                "the relaxed bending mode settles each increment by local damping; set run.damping to \"local\"");
   const StalkOptions& stalk = plant.stalk(o.stalk);
   const BondClass cls = detail::stalk_bond_class(o.stalk);
   const int rings = o.rings(plant);
@@ -186,13 +185,13 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   weight *= 9.81 / run.density_scale;
   const RingBeam beam = ring_beam(stalk, bonds[cls], ring_mass);
   r.beam_stiffness_N_m = three_point_stiffness(beam, o.span_m);
-  const double omega1 = std::pow(kPi / o.span_m, 2) * std::sqrt(beam.EI_N_m2 / beam.mass_per_length_kg_m);
+  const double omega1 = std::pow(std::numbers::pi / o.span_m, 2) * std::sqrt(beam.EI_N_m2 / beam.mass_per_length_kg_m);
   r.loading_time_over_period =
       (relaxed ? o.descent_m / o.loading_speed_m_s : t_turn - profile.time_at(o.probe_start_gap_m)) /
-      (2 * kPi / omega1);
+      (2 * std::numbers::pi / omega1);
 
   // Cost check before any output is written.
-  const double T1 = 2 * kPi / omega1;
+  const double T1 = 2 * std::numbers::pi / omega1;
   const long per_check = std::max(1L, static_cast<long>(std::lround(T1 / 50 / sim.time_step())));
   const long hold_budget =
       std::max(per_check, static_cast<long>(std::ceil(o.relax_max_periods * T1 / sim.time_step())));
@@ -207,7 +206,7 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   std::ofstream csv;
   if (!run.csv_path.empty()) {
     csv.open(run.csv_path);
-    if (!csv) throw SimsError("sims.run.301", "/run/csv_path", "cannot write '" + run.csv_path + "'");
+    if (!csv) throw Error("sims.run.301", "/run/csv_path", "cannot write '" + run.csv_path + "'");
     csv << "time_s,probe_travel_m,displacement_m,deflection_m,force_N,support_force_N,kinetic_J,elastic_J\n";
   }
   auto record = [&] {
@@ -222,7 +221,7 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
     p.kinetic_J = e.kinetic;
     p.elastic_J = e.elastic;
     if (!std::isfinite(p.force_N))
-      throw SimsError(
+      throw Error(
           "sims.run.302", "/run/time_step_s",
           "the run diverged (force is not finite) at t = " + std::to_string(p.time_s) + " s; use a smaller step");
     return p;

@@ -11,7 +11,7 @@
 //   - the loading time over the first bending period T1 = 2 pi / omega1,
 //     omega1 = (pi/span)^2 sqrt(EI / (rho A)) (simply supported beam).
 //
-// mode "relaxed" (quasi-static equilibrium mode, issue 4 item 8): the probe
+// mode "relaxed" (quasi-static equilibrium mode): the probe
 // moves by descent / increments at the loading speed, stops, and the damped
 // sample settles (dynamic relaxation, local damping) until
 // |F_probe + W - F_supports| / F_probe and E_kin / E_el are both below

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <numbers>
 
 using namespace ricecal::sims;
 
@@ -43,7 +44,7 @@ TEST_CASE("Ring-bond beam: EI = p S_n n (A_B R_c^2/2 + I_B) and the three-point 
   BondParameters b;
   b.kn_N_m3 = 1e12, b.ks_N_m3 = 4e11, b.radius_m = 0.5e-3;
   const RingBeam beam = ring_beam(s, b, 1e-7);
-  const double A = M_PI * 0.25e-6, I = M_PI * std::pow(0.5e-3, 4) / 4;
+  const double A = std::numbers::pi * 0.25e-6, I = std::numbers::pi * std::pow(0.5e-3, 4) / 4;
   CHECK(beam.EI_N_m2 == Approx(0.4e-3 * 1e12 * 13 * (A * 0.64e-6 / 2 + I)).epsilon(1e-12));
   CHECK(three_point_stiffness(beam, 0.13) ==
         Approx(1 / (std::pow(0.13, 3) / (48 * beam.EI_N_m2) + 0.13 / (4 * beam.GA_N))).epsilon(1e-12));

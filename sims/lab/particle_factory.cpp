@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <unordered_map>
 
@@ -88,7 +89,7 @@ bool FillRegion::contains(const Eigen::Vector3d& x, double r) const {
 
 double FillRegion::volume_m3() const {
   const double h = hi.z() - lo.z();
-  return cylinder_radius_m > 0 ? M_PI * cylinder_radius_m * cylinder_radius_m * h
+  return cylinder_radius_m > 0 ? std::numbers::pi * cylinder_radius_m * cylinder_radius_m * h
                                : (hi.x() - lo.x()) * (hi.y() - lo.y()) * h;
 }
 
@@ -141,11 +142,10 @@ std::vector<Placement> factory_fill(const std::vector<ParticleShape>& shapes, co
       placed = try_place(k, std::max(lo.z(), hi.z() - 2 * o.grow_m));
     }
     if (!placed)
-      throw SimsError(
-          "sims.run.392", o.path,
-          "the factory could not place particle " + std::to_string(out.size() + 1) + " of " +
-              std::to_string(order.size()) + " after " + std::to_string(o.attempts_per_particle) +
-              " attempts: the factory region is too small or too full; use fewer particles or a larger region");
+      throw Error("sims.run.392", o.path,
+                  "the factory could not place particle " + std::to_string(out.size() + 1) + " of " +
+                      std::to_string(order.size()) + " after " + std::to_string(o.attempts_per_particle) +
+                      " attempts: the factory region is too small or too full; use fewer particles or a larger region");
   }
   if (used) *used = region;
   return out;
@@ -200,9 +200,9 @@ std::vector<Placement> packed_fill(const std::vector<ParticleShape>& shapes, con
                 region.cylinder_radius_m)
           c.sites.emplace_back(x, y);
     if (c.sites.empty() && counts[k] > 0)
-      throw SimsError("sims.run.393", path,
-                      "not one particle of kind " + std::to_string(k) +
-                          " fits the container's floor; make the container larger than a particle");
+      throw Error("sims.run.393", path,
+                  "not one particle of kind " + std::to_string(k) +
+                      " fits the container's floor; make the container larger than a particle");
   }
   std::vector<Placement> out;
   std::vector<int> left(counts.begin(), counts.end());

@@ -54,7 +54,7 @@ struct FactoryOptions {
 };
 
 // counts[k] particles of shapes[k], inserted in a seeded random order of
-// kinds. Throws SimsError sims.run.392 (naming options.path) when a particle
+// kinds. Throws Error sims.run.392 (naming options.path) when a particle
 // cannot be placed: the region is too small or too full. `used` (if given)
 // receives the region as finally used (grown if grow_m > 0).
 std::vector<Placement> factory_fill(const std::vector<ParticleShape>& shapes, const std::vector<int>& counts,

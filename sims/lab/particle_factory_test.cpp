@@ -76,7 +76,7 @@ TEST_CASE("A factory region too small for the particles is an error naming the f
   try {
     factory_fill(shapes(), {1, 0}, tiny, o);
     FAIL("no error");
-  } catch (const SimsError& e) {
+  } catch (const Error& e) {
     CHECK_THAT(e.what(), Catch::Contains("sims.run.392") && Catch::Contains("/stack/fill"));
   }
 }

@@ -14,11 +14,10 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 
 namespace ricecal::sims {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 double repose_angle_deg(const std::vector<SurfacePoint>& profile, double layer) {
   double zmax = 0;
@@ -33,7 +32,7 @@ double repose_angle_deg(const std::vector<SurfacePoint>& profile, double layer) 
   // 0 deg heap: report "not measurable" instead of a number.
   if (n < 2 || d <= 0) return std::numeric_limits<double>::quiet_NaN();
   const double slope = (n * sxy - sx * sy) / d;
-  return std::atan(std::max(0.0, -slope)) * 180 / kPi;
+  return std::atan(std::max(0.0, -slope)) * 180 / std::numbers::pi;
 }
 
 nlohmann::json StackResult::responses() const {
@@ -157,7 +156,7 @@ StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const Ma
   double solid = 0, layer = 1e300;
   for (const auto& k : kinds) {
     shapes.push_back(k.shape), counts.push_back(k.count), layer = std::min(layer, k.thickness_m);
-    solid += k.count * (k.sphere ? 4.0 / 3 * kPi * std::pow(k.shape.radii_m[0], 3) : k.clump.volume_m3);
+    solid += k.count * (k.sphere ? 4.0 / 3 * std::numbers::pi * std::pow(k.shape.radii_m[0], 3) : k.clump.volume_m3);
   }
   // The container's footprint (inner), then the fill region above its floor or factory.
   FillRegion region;
@@ -172,7 +171,7 @@ StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const Ma
   const std::uint64_t seed = static_cast<std::uint64_t>(run.seed);
   if (o.fill == "factory") {
     region.lo.z() = o.factory_height_m;
-    const double area = tube ? kPi * region.cylinder_radius_m * region.cylinder_radius_m : L * W;
+    const double area = tube ? std::numbers::pi * region.cylinder_radius_m * region.cylinder_radius_m : L * W;
     double rmax = 0;
     for (const auto& s : shapes) rmax = std::max(rmax, s.bounding_radius_m());
     region.hi.z() = o.factory_height_m + std::max(solid / (kFactoryFraction * area), 2.2 * rmax);
@@ -249,7 +248,7 @@ StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const Ma
   std::map<long, double> bins;
   for (int i = 0; i < sim.sphere_count(); ++i) {
     const Eigen::Vector3d x = sim.position(i);
-    if (!x.allFinite()) throw SimsError("sims.run.302", "/run/time_step_s", "the run diverged; use a smaller step");
+    if (!x.allFinite()) throw Error("sims.run.302", "/run/time_step_s", "the run diverged; use a smaller step");
     const double d = tube ? std::hypot(x.x(), x.y()) : x.x() + 0.5 * L;
     if (d < 0) continue;
     const long b = static_cast<long>(std::floor(d / layer));

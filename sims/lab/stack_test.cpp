@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 
 using namespace ricecal::sims;
 
@@ -11,7 +12,7 @@ TEST_CASE("The repose angle is the slope of the least-squares line through the h
   std::vector<SurfacePoint> cone;
   for (int i = 0; i < 40; ++i) {
     const double r = i * 1e-3;
-    cone.push_back({r, 1e-3 + std::max(0.0, 20e-3 - r) * std::tan(M_PI / 6)});
+    cone.push_back({r, 1e-3 + std::max(0.0, 20e-3 - r) * std::tan(std::numbers::pi / 6)});
   }
   CHECK(repose_angle_deg(cone, 1e-3) == Approx(30.0).epsilon(1e-9));
   std::vector<SurfacePoint> flat{{0, 1e-3}, {1e-3, 1e-3}, {2e-3, 1.2e-3}};

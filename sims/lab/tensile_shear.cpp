@@ -11,10 +11,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 namespace ricecal::sims {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 struct Member {
   PlantGeometry geometry;
@@ -125,7 +125,7 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
 
   // Theory beside the run.
   const BondParameters& bp = bonds[cls];
-  const double a_b = kPi * bp.radius_m * bp.radius_m;
+  const double a_b = std::numbers::pi * bp.radius_m * bp.radius_m;
   const auto sections = member_sections(plant, article_data().at("measurements").at("table_A1_mean_mm"));
   double a_v = 0, a_r = 0;
   for (const auto& s : sections)
@@ -197,7 +197,7 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
   r.steps = sim.step_count();
   if (!run.csv_path.empty()) {
     std::ofstream csv(run.csv_path);
-    if (!csv) throw SimsError("sims.run.301", "/run/csv_path", "cannot write '" + run.csv_path + "'");
+    if (!csv) throw Error("sims.run.301", "/run/csv_path", "cannot write '" + run.csv_path + "'");
     csv << "travel_m,force_N\n";
     for (std::size_t i = 0; i < r.travel_m.size(); ++i) csv << r.travel_m[i] << ',' << r.force_N[i] << '\n';
   }

@@ -258,8 +258,8 @@ StackOptions StackOptions::article(const std::string& kind) {
                     : kind == "grain-stalk" ? "stack_grain_stalk"
                                             : nullptr;
   if (!key)
-    throw SimsError("sims.settings.230", "/stack/kind",
-                    "'" + kind + "' is not a stack test; use grain-grain, stalk-stalk or grain-stalk");
+    throw Error("sims.settings.230", "/stack/kind",
+                "'" + kind + "' is not a stack test; use grain-grain, stalk-stalk or grain-stalk");
   StackOptions base;
   base.kind = kind;
   return stack_options_from_json(article_data().at("tests").at(key), "/stack", base);
@@ -339,7 +339,7 @@ std::vector<Problem> StackOptions::validate(const PlantOptions& plant, const std
 
 SampleTestOptions SampleTestOptions::article(const std::string& kind) {
   if (kind != "tensile" && kind != "shear")
-    throw SimsError("sims.settings.240", "/sample/kind", "'" + kind + "': use tensile or shear");
+    throw Error("sims.settings.240", "/sample/kind", "'" + kind + "': use tensile or shear");
   SampleTestOptions base;
   base.kind = kind;
   return sample_options_from_json(article_data().at("tests").at(kind), "/" + kind, base);

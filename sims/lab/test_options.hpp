@@ -47,7 +47,7 @@ struct BendingOptions {
   int rings_per_body = 1;  // coarse stalk: rings per rigid body (bond stiffness / this; see build_coarse_stalk_segment)
   double record_interval_m = 0;    // probe travel between curve points; 0 = descent / 200
   double article_time_step_s = 0;  // the article's step, checked against the stable step and reported
-  // Quasi-static equilibrium mode (issue 4 item 8; bending_test.hpp): "explicit" = one continuous
+  // Quasi-static equilibrium mode (bending.hpp): "explicit" = one continuous
   // descent at loading_speed_m_s; "relaxed" = `increments` equal probe steps, each moved at
   // loading_speed_m_s and then held until the force residual and kinetic/elastic are < relax_tolerance.
   double neighbour_skin_m =

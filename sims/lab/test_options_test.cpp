@@ -84,7 +84,7 @@ TEST_CASE("Unknown keys in test settings name the path and the known keys", "[si
   try {
     bending_options_from_json(json::parse(R"({"span_m": 0.12, "spam_m": 1})"), "/bending");
     FAIL("accepted an unknown key");
-  } catch (const SimsError& e) {
+  } catch (const Error& e) {
     CHECK(e.id() == "sims.settings.102");
     CHECK(e.path() == "/bending/spam_m");
     CHECK(std::string(e.what()).find("span_m") != std::string::npos);

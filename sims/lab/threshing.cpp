@@ -16,12 +16,12 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <numbers>
 #include <numeric>
 #include <random>
 
 namespace ricecal::sims {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kG = 9.81;
 
 int find(std::vector<int>& parent, int a) {
@@ -47,9 +47,9 @@ double free_swing_time_s(double L, double release, double contact, double g) {
   const double psi_c = std::asin(std::clamp(std::sin(0.5 * contact) / k, -1.0, 1.0));
   // Composite Simpson on a smooth integrand (k < 1 for release < 180 deg).
   const int n = 2000;
-  const double h = (0.5 * kPi - psi_c) / n;
+  const double h = (0.5 * std::numbers::pi - psi_c) / n;
   auto f = [k](double psi) { return 1.0 / std::sqrt(1.0 - k * k * std::sin(psi) * std::sin(psi)); };
-  double sum = f(psi_c) + f(0.5 * kPi);
+  double sum = f(psi_c) + f(0.5 * std::numbers::pi);
   for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(psi_c + i * h);
   return std::sqrt(L / g) * sum * h / 3.0;
 }
@@ -93,10 +93,10 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   throw_if_any(run.validate());
   throw_if_any(bonds.validate());
   if (run.density_scale != 1)
-    throw SimsError("sims.settings.250", "/run/density_scale",
-                    "density scaling changes an impact's dynamics; use 1 for threshing");
+    throw Error("sims.settings.250", "/run/density_scale",
+                "density scaling changes an impact's dynamics; use 1 for threshing");
   if (run.damping != "none")
-    throw SimsError("sims.settings.251", "/run/damping", "local damping must be off for the impact test; use \"none\"");
+    throw Error("sims.settings.251", "/run/damping", "local damping must be off for the impact test; use \"none\"");
   const PlantGeometry one = build_plant(plant);
   // Plants side by side along the hinge axis (x), each shifted by a seeded jitter.
   std::mt19937_64 rng(static_cast<std::uint64_t>(run.seed));
@@ -157,7 +157,7 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   // Start just before contact (0.1 mm gap) with the swing's angular velocity.
   const double y_contact = -(reach + rh + 1e-4);
   const double theta_c = std::asin(std::clamp(y_contact / L, -1.0, 1.0));  // negative: on the -y side
-  const double theta0 = o.release_angle_deg * kPi / 180;
+  const double theta0 = o.release_angle_deg * std::numbers::pi / 180;
   ThreshingResult r;
   if (std::abs(theta_c) >= theta0) {
     r.warnings.push_back("the pendulum released at " + std::to_string(o.release_angle_deg) +
@@ -167,16 +167,16 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   if (std::abs(theta_c) < theta0) r.free_swing_s = free_swing_time_s(L, theta0, std::abs(theta_c), kG);
   r.simulated_s = o.contact_phase_s > 0 ? o.contact_phase_s : o.duration_s - r.free_swing_s;
   if (!(r.simulated_s > 0))
-    throw SimsError("sims.settings.228", "/threshing/duration_s",
-                    std::to_string(o.duration_s) +
-                        " s after release ends before the pendulum reaches the spike (free swing " +
-                        std::to_string(r.free_swing_s) +
-                        " s); give a longer duration_s, or contact_phase_s > 0 to simulate a fixed time from contact");
+    throw Error("sims.settings.228", "/threshing/duration_s",
+                std::to_string(o.duration_s) +
+                    " s after release ends before the pendulum reaches the spike (free swing " +
+                    std::to_string(r.free_swing_s) +
+                    " s); give a longer duration_s, or contact_phase_s > 0 to simulate a fixed time from contact");
   h.initial_angle_rad = theta_c;
   h.initial_angular_velocity_rad_s = omega;
   scene.add_hinged_body(h);
   r.impact_speed_m_s = omega * L;
-  r.pendulum_angle_start_deg = theta_c * 180 / kPi;
+  r.pendulum_angle_start_deg = theta_c * 180 / std::numbers::pi;
 
   r.rings_per_body = o.rings_per_body;
   r.branch_spheres_per_body = o.branch_spheres_per_body;
@@ -287,7 +287,7 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   r.grains = static_cast<int>(grains.size());
   r.threshed = detached_grains(static_cast<int>(g.bodies.size()), grains, roots, links);
   r.threshing_rate_pct = r.grains > 0 ? 100.0 * r.threshed / r.grains : 0;
-  r.pendulum_angle_end_deg = sim.hinged_angle(0) * 180 / kPi;
+  r.pendulum_angle_end_deg = sim.hinged_angle(0) * 180 / std::numbers::pi;
   // Mechanical energy of the point-mass pendulum, 1/2 m L^2 w^2 + m g L (1 - cos theta): the share it gave to the plant.
   auto energy = [&](double w, double th) {
     return 0.5 * o.pendulum_mass_kg * L * L * w * w + o.pendulum_mass_kg * kG * L * (1 - std::cos(th));

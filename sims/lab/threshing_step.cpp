@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 
 namespace ricecal::sims {
 
@@ -17,7 +18,6 @@ std::string BodyStepLimit::describe() const {
 std::vector<BodyStepLimit> body_step_limits(const core::Scene& scene, const PlantGeometry& g,
                                             const PlacedGeometry& placed) {
   // The same sums as core::estimate_time_step, keyed by geometry body.
-  constexpr double kPi = 3.14159265358979323846;
   const auto& spheres = scene.spheres();
   const auto& clumps = scene.clumps();
   const auto& mats = scene.materials();
@@ -33,7 +33,8 @@ std::vector<BodyStepLimit> body_step_limits(const core::Scene& scene, const Plan
     const auto& sj = spheres[b.j];
     const double rb = b.parameters.radius_m > 0.0 ? b.parameters.radius_m
                                                   : b.parameters.disk_scale * std::min(si.radius_m, sj.radius_m);
-    const double area = kPi * rb * rb, inertia = 0.25 * kPi * std::pow(rb, 4), polar = 2.0 * inertia;
+    const double area = std::numbers::pi * rb * rb, inertia = 0.25 * std::numbers::pi * std::pow(rb, 4),
+                 polar = 2.0 * inertia;
     const double k = std::max(b.parameters.normal_stiffness_pa_per_m, b.parameters.shear_stiffness_pa_per_m) * area;
     const double kr =
         std::max(b.parameters.normal_stiffness_pa_per_m * inertia, b.parameters.shear_stiffness_pa_per_m * polar);
@@ -58,7 +59,7 @@ std::vector<BodyStepLimit> body_step_limits(const core::Scene& scene, const Plan
       inertia = c.shape.principal_inertia.minCoeff();
     } else {
       const auto& s = spheres[placed.sphere[g.bodies[body].first_sphere]];
-      m = mats[s.material].density_kg_m3 * 4.0 / 3.0 * kPi * std::pow(s.radius_m, 3);
+      m = mats[s.material].density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * std::pow(s.radius_m, 3);
       inertia = 0.4 * m * s.radius_m * s.radius_m;
     }
     BodyStepLimit l;

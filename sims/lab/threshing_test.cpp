@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 using namespace ricecal::sims;
 
@@ -114,13 +115,13 @@ TEST_CASE("Grain-stalk density scaling lifts the step, is reported, and must be 
 }
 
 TEST_CASE("The free swing to contact takes the exact large-amplitude pendulum time", "[sims]") {
-  const double L = 0.25, g = 9.81, deg = 3.14159265358979323846 / 180;
+  const double L = 0.25, g = 9.81, deg = std::numbers::pi / 180;
   // Release to the bottom is a quarter period: sqrt(L/g) K(sin(a/2)); K(sin 45 deg) = 1.854074677 (complete elliptic integral).
   CHECK(free_swing_time_s(L, 90 * deg, 0.0, g) == Approx(1.854074677 * std::sqrt(L / g)).epsilon(1e-8));
   // Small amplitude: pi/2 sqrt(L/g) (1 + a^2/16).
   const double a = 2 * deg;
   CHECK(free_swing_time_s(L, a, 0.0, g) ==
-        Approx(0.5 * 3.14159265358979323846 * std::sqrt(L / g) * (1 + a * a / 16)).epsilon(1e-7));
+        Approx(0.5 * std::numbers::pi * std::sqrt(L / g) * (1 + a * a / 16)).epsilon(1e-7));
   // To a contact angle before the bottom: against an independent RK4 integration of theta'' = -g/L sin(theta).
   const double release = 45 * deg, contact = 10.7 * deg;
   double th = -release, w = 0, t = 0;

@@ -29,7 +29,7 @@ struct VirtualTest {
 std::span<const VirtualTest> virtual_tests();
 const VirtualTest* find_virtual_test(const std::string& name);  // nullptr if unknown
 
-// Runs a test on settings (null = the defaults). Throws SimsError on bad settings.
+// Runs a test on settings (null = the defaults). Throws Error on bad settings.
 nlohmann::json run_virtual_test(const std::string& name, const nlohmann::json& settings);
 
 }  // namespace ricecal::sims

@@ -36,7 +36,7 @@ Common read_common(const json& s, const std::string& test, const std::string& bl
   if (!block.empty()) keys.push_back(block);
   detail::check_keys(s, "", keys);
   if (s.contains("test") && (!s["test"].is_string() || s["test"].get<std::string>() != test))
-    throw SimsError(
+    throw Error(
         "sims.settings.104", "/test",
         "this file is for test " + s["test"].dump() + ", not '" + test + "'; run it with that test or remove the key");
   Common c;
@@ -73,7 +73,7 @@ json bending_run(const json& s) {
   return out;
 }
 
-// --- derive-bonds (item 2: Eqs 1-10 beside Table A7) -------------------------
+// --- derive-bonds: Eqs 1-10 beside Table A7 ---------------------------------
 json derive_defaults() { return {{"test", "derive-bonds"}}; }
 json derive_run(const json& s) {
   const Common c = read_common(s, "derive-bonds", "");
@@ -197,7 +197,7 @@ nlohmann::json run_virtual_test(const std::string& name, const nlohmann::json& s
   if (!t) {
     std::string names;
     for (const auto& x : kTests) names += (names.empty() ? "" : ", ") + std::string(x.name);
-    throw SimsError("sims.settings.105", "test", "unknown test '" + name + "'; the tests are: " + names);
+    throw Error("sims.settings.105", "test", "unknown test '" + name + "'; the tests are: " + names);
   }
   return t->run(settings.is_null() ? nlohmann::json::object() : settings);
 }

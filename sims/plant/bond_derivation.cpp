@@ -6,17 +6,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 
 namespace ricecal::sims {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // Unit factors at the JSON boundary (the tables carry their printed units).
 constexpr double kMm = 1e-3;     // mm -> m
 constexpr double kNPerMm = 1e3;  // N/mm -> N/m
 constexpr double kMPa = 1e6;     // MPa -> Pa
 
-double disk(double d) { return 0.25 * kPi * d * d; }
+double disk(double d) { return 0.25 * std::numbers::pi * d * d; }
 
 std::string fmt(double x, int digits = 3) {
   char buf[64];
@@ -68,7 +68,8 @@ std::vector<MemberSection> member_sections(const PlantOptions& p, const nlohmann
   auto mm = [&](const char* key) { return a1.at(key).get<double>() * kMm; };
   auto stalk = [&](const char* name, const StalkOptions& s, const char* outer, const char* inner) {
     const double d = s.sphere_diameter_m;
-    out.push_back({name, d, s.rings, kPi * s.ring_circle_diameter_m * d,  // annulus (Dc+d)^2-(Dc-d)^2 over 4
+    out.push_back({name, d, s.rings,
+                   std::numbers::pi * s.ring_circle_diameter_m * d,  // annulus (Dc+d)^2-(Dc-d)^2 over 4
                    s.spheres_per_ring * disk(d), disk(mm(outer)) - disk(mm(inner))});
   };
   const double gs = p.grain_stalk.sphere_diameter_m, br = p.primary_branch.sphere_diameter_m,
@@ -107,7 +108,7 @@ Derivation derive_bond_parameters(const PlantOptions& plant, const nlohmann::jso
     for (const auto& cand : members)
       if (cand.name == member) m = &cand;
     if (!m)
-      throw SimsError("sims.derivation.201", "/derivation/rows/" + row + "/member", "unknown member '" + member + "'");
+      throw Error("sims.derivation.201", "/derivation/rows/" + row + "/member", "unknown member '" + member + "'");
     const double length = rule.at("sample_length_mm").get<double>() * kMm;
 
     DerivationRow r;

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <numbers>
+
 using namespace ricecal::sims;
 
 namespace {
@@ -35,7 +37,7 @@ TEST_CASE("Chain structures: Eqs 9-10 over the measured disk reproduce Table A7'
   const auto& r = row(d, "rachis");
   CHECK(r.sigma_c.agrees);
   CHECK(r.tau_c.agrees);
-  CHECK(r.sigma_c.derived.lo == Approx(31.26 / (0.25 * M_PI * 1.99e-3 * 1.99e-3)).epsilon(1e-9));
+  CHECK(r.sigma_c.derived.lo == Approx(31.26 / (0.25 * std::numbers::pi * 1.99e-3 * 1.99e-3)).epsilon(1e-9));
   CHECK(row(d, "grain_stalk").sigma_c.agrees);
   CHECK(row(d, "primary_branches").tau_c.agrees);
 }

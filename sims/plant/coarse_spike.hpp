@@ -1,5 +1,5 @@
 #pragma once
-// The coarse spike (issue item 8, the impact test's time step): what limits
+// The coarse spike (the impact test's time step): what limits
 // the explicit step of the whole plant is a few tiny, stiffly bonded bodies
 // of the spike, not the stalk once it is coarse (coarse_stalk.hpp):
 //  - the grain-stalk sphere (0.5 mm) between two grain-stalk bonds whose
@@ -28,12 +28,12 @@
 //    estimate divides every bond's rotational stiffness by the smallest moment.
 //    A branch's axial inertia is < 1e-3 of its grains' about that axis and the
 //    stalk's < 1e-3 of the spike's, so a scale of tens leaves the modes the
-//    impact excites unchanged to about a percent (tested, threshing_test_test).
+//    impact excites unchanged to about a percent (tested, lab/threshing_test.cpp).
 //    Bodies that are not elongated (spheres, rings, grains) are unchanged by
 //    the cap. Translational masses are never scaled.
 // Grains and the bonds between other classes are untouched; stalk bodies only get the twist scale.
 // Equivalence with the fine spike is tested on the same short impact
-// (threshing_test_test.cpp: threshing rate at 0 %, 100 % and a partial rate,
+// (lab/threshing_test.cpp: threshing rate at 0 %, 100 % and a partial rate,
 // pendulum energy transfer).
 #include "sims/plant/coarse_stalk.hpp"
 
@@ -60,7 +60,7 @@ struct CoarseSpikeOptions {
 // grain_stalk that are single spheres). The result's bodies of those parts are
 // clumps where they hold several spheres (shape_parts of one-sphere fine
 // shapes); body_inertia_scale holds the twist scale of every composite body;
-// every geometry sphere is kept (same centres and radii). Throws SimsError if
+// every geometry sphere is kept (same centres and radii). Throws Error if
 // the options are invalid.
 CoarsePlant coarsen_spike(const CoarsePlant& plant, const CoarseSpikeOptions& options);
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numbers>
 
 using namespace ricecal::sims;
 namespace core = ricecal::core;
@@ -38,7 +39,6 @@ Masses masses(const CoarsePlant& plant) {
   const SceneMaterials mats = add_materials(scene, MaterialSet::article());
   const PlacedGeometry placed = add_geometry(scene, plant, BondTable::article(), mats);
   Masses m;
-  constexpr double kPi = 3.14159265358979323846;
   for (std::size_t b = 0; b < plant.geometry.bodies.size(); ++b) {
     const GeometryBody& body = plant.geometry.bodies[b];
     double mb;
@@ -46,7 +46,8 @@ Masses masses(const CoarsePlant& plant) {
       mb = scene.clumps()[placed.clump[b]].shape.mass_kg;
     } else {
       const auto& s = scene.spheres()[placed.sphere[body.first_sphere]];
-      mb = scene.materials()[s.material].density_kg_m3 * 4.0 / 3.0 * kPi * s.radius_m * s.radius_m * s.radius_m;
+      mb = scene.materials()[s.material].density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * s.radius_m * s.radius_m *
+           s.radius_m;
     }
     m.total += mb;
     m.of[body.part] += mb;

@@ -1,5 +1,5 @@
 #pragma once
-// The coarse stalk of the whole plant (issue item 8; the article's Section 4
+// The coarse stalk of the whole plant (the article's Section 4
 // suggests replacing single rigid rings by larger rigid parts to shorten the
 // simulation): every `rings_per_body` consecutive rings of each hollow stalk
 // become one rigid body, only the ring pairs across body boundaries stay
@@ -8,7 +8,7 @@
 // distance between the two bodies' centres in ring pitches). For equal bodies
 // this is build_coarse_stalk_segment's rule (m layers in series become one of
 // m times the compliance; strengths unchanged), whose bending equivalence is
-// tested in bending_test_test.cpp. Grains, grain stalks, branches, the rachis
+// tested in lab/bending_test.cpp. Grains, grain stalks, branches, the rachis
 // and every bond between them are left exactly as they are.
 //
 // Optionally only the spheres that carry a bond (the two boundary rings of
@@ -56,7 +56,7 @@ struct CoarsePlant {
 };
 
 // Coarsens the three hollow stalks of `fine` (bodies of Part::*_stalk that
-// carry a shape). Throws SimsError if the options are invalid.
+// carry a shape). Throws Error if the options are invalid.
 CoarsePlant coarsen_stalks(const PlantGeometry& fine, const CoarseStalkOptions& options);
 
 }  // namespace ricecal::sims

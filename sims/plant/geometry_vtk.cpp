@@ -6,8 +6,7 @@ namespace ricecal::sims {
 
 void write_geometry_vtk(const PlantGeometry& g, const std::string& path) {
   std::ofstream f(path);
-  if (!f)
-    throw SimsError("sims.output.401", path, "cannot write the VTK file; check the folder exists and is writable");
+  if (!f) throw Error("sims.output.401", path, "cannot write the VTK file; check the folder exists and is writable");
   f.precision(9);
   f << "# vtk DataFile Version 3.0\nricecal plant geometry\nASCII\nDATASET POLYDATA\n";
   f << "POINTS " << g.spheres.size() << " double\n";
@@ -25,7 +24,7 @@ void write_geometry_vtk(const PlantGeometry& g, const std::string& path) {
   f << "CELL_DATA " << g.spheres.size() + g.bonds.size() << "\nSCALARS bond_class int 1\nLOOKUP_TABLE default\n";
   for (std::size_t i = 0; i < g.spheres.size(); ++i) f << "-1\n";
   for (const auto& b : g.bonds) f << static_cast<int>(b.bond_class) << '\n';
-  if (!f) throw SimsError("sims.output.401", path, "writing the VTK file failed");
+  if (!f) throw Error("sims.output.401", path, "writing the VTK file failed");
 }
 
 }  // namespace ricecal::sims

@@ -8,7 +8,7 @@
 
 namespace ricecal::sims {
 
-// Throws SimsError [sims.output.401] if the file cannot be written.
+// Throws Error [sims.output.401] if the file cannot be written.
 void write_geometry_vtk(const PlantGeometry& g, const std::string& path);
 
 }  // namespace ricecal::sims

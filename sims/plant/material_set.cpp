@@ -28,8 +28,8 @@ std::string pair_key(const std::string& a, const std::string& b) {
 const ContactProps& MaterialSet::contact(const std::string& a, const std::string& b) const {
   auto it = contacts.find(pair_key(a, b));
   if (it == contacts.end())
-    throw SimsError("sims.settings.170", "/contacts/" + pair_key(a, b),
-                    "no contact properties for " + a + " with " + b + "; add them under /contacts");
+    throw Error("sims.settings.170", "/contacts/" + pair_key(a, b),
+                "no contact properties for " + a + " with " + b + "; add them under /contacts");
   return it->second;
 }
 
@@ -53,7 +53,7 @@ std::vector<Problem> MaterialSet::validate(const std::string& path) const {
 MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohmann::json* contacts,
                                    const std::string& path, MaterialSet m) {
   if (materials) {
-    if (!materials->is_object()) throw SimsError("sims.settings.101", path + "/materials", "expected a JSON object");
+    if (!materials->is_object()) throw Error("sims.settings.101", path + "/materials", "expected a JSON object");
     for (auto it = materials->begin(); it != materials->end(); ++it) {
       if (it.key() == "note") continue;
       detail::read_fields<MaterialProps>(it.value(), path + "/materials/" + it.key(), kMaterialFields,
@@ -61,13 +61,13 @@ MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohma
     }
   }
   if (contacts) {
-    if (!contacts->is_object()) throw SimsError("sims.settings.101", path + "/contacts", "expected a JSON object");
+    if (!contacts->is_object()) throw Error("sims.settings.101", path + "/contacts", "expected a JSON object");
     for (auto it = contacts->begin(); it != contacts->end(); ++it) {
       if (it.key() == "note") continue;
       const auto dash = it.key().find('-');
       if (dash == std::string::npos)
-        throw SimsError("sims.settings.171", path + "/contacts/" + it.key(),
-                        "a contact is named 'a-b' after two materials, e.g. 'grain-steel'");
+        throw Error("sims.settings.171", path + "/contacts/" + it.key(),
+                    "a contact is named 'a-b' after two materials, e.g. 'grain-steel'");
       const std::string key = pair_key(it.key().substr(0, dash), it.key().substr(dash + 1));
       detail::read_fields<ContactProps>(it.value(), path + "/contacts/" + it.key(), kContactFields, m.contacts[key]);
     }

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace ricecal::sims {
 namespace {
 using Vec3 = Eigen::Vector3d;
-constexpr double kPi = 3.14159265358979323846;
-double rad(double deg) { return deg * kPi / 180.0; }
+double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
 // Appends one rigid body made of the given spheres; returns its index.
 int add_body(PlantGeometry& g, Part part, int index_in_part, int branch, const std::vector<Vec3>& centres,
@@ -50,7 +50,7 @@ void add_bond(PlantGeometry& g, int a, int b, BondClass c) { g.bonds.push_back({
 std::vector<Vec3> ring_centres(const Vec3& centre, const Vec3& e1, const Vec3& e2, double rc, int n, double phase) {
   std::vector<Vec3> out;
   for (int j = 0; j < n; ++j) {
-    const double t = phase + 2.0 * kPi * j / n;
+    const double t = phase + 2.0 * std::numbers::pi * j / n;
     out.push_back(centre + rc * (std::cos(t) * e1 + std::sin(t) * e2));
   }
   return out;
@@ -225,9 +225,9 @@ PlantGeometry build_coarse_stalk_segment(const StalkOptions& s, int rings, int m
                                          const Eigen::Vector3d& origin, const Eigen::Vector3d& axis0,
                                          const Eigen::Vector3d& reference, double phase) {
   if (m < 1 || rings % m != 0)
-    throw SimsError("sims.settings.123", "rings_per_body",
-                    std::to_string(rings) + " rings do not split into bodies of " + std::to_string(m) +
-                        "; use a divisor of the ring count");
+    throw Error("sims.settings.123", "rings_per_body",
+                std::to_string(rings) + " rings do not split into bodies of " + std::to_string(m) +
+                    "; use a divisor of the ring count");
   PlantGeometry g;
   const Vec3 axis = axis0.normalized();
   const Vec3 e1 = (reference - reference.dot(axis) * axis).normalized();
@@ -341,7 +341,7 @@ PlantGeometry build_plant(const PlantOptions& p) {
   for (int level = 0; level < br.side_branches / 2; ++level) {
     const int m = br.first_level_rachis_sphere + level * br.level_step_rachis_spheres;
     for (int side = 0; side < 2; ++side) {
-      const double phi = rad(level * br.stagger_deg) + side * kPi;
+      const double phi = rad(level * br.stagger_deg) + side * std::numbers::pi;
       const Vec3 e = std::cos(phi) * ex + std::sin(phi) * ey;
       const Vec3 dir = std::cos(alpha) * ez + std::sin(alpha) * e;
       const Vec3 perp = -std::sin(alpha) * ez + std::cos(alpha) * e;
@@ -352,7 +352,7 @@ PlantGeometry build_plant(const PlantOptions& p) {
   }
   // --- top primary branches (Eq A18): beside the top rachis sphere, along z ---
   for (int t = 0; t < br.top_branches; ++t) {
-    const double phi = rad((br.side_branches / 2) * br.stagger_deg) + t * kPi;
+    const double phi = rad((br.side_branches / 2) * br.stagger_deg) + t * std::numbers::pi;
     const Vec3 e = std::cos(phi) * ex + std::sin(phi) * ey;
     const Vec3 base = g.spheres[rachis.back()].centre + (rr + rp) * e;
     add_branch(g, p, grain_shape, branch_id++, rachis.back(), base, ez, e, false, p.grain.per_top_branch,

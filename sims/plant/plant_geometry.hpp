@@ -78,7 +78,7 @@ struct PlantGeometry {
   void append(const PlantGeometry& other, const Eigen::Vector3d& offset);
 };
 
-// The whole plant. Throws SimsError with the settings' problems if invalid.
+// The whole plant. Throws Error with the settings' problems if invalid.
 PlantGeometry build_plant(const PlantOptions& options = PlantOptions::article());
 
 // A straight stalk segment of `rings` rings of `stalk`, its first ring centred

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 #include <unordered_map>
 
@@ -172,11 +173,11 @@ TEST_CASE("Side branches leave the rachis at alpha and grains their branch at be
   for (const auto& b : g.bodies)
     if (b.part == Part::primary_branch && b.branch == 0) b0.push_back(b.first_sphere);
   const Vector3d dir = (g.spheres[b0[1]].centre - g.spheres[b0[0]].centre).normalized();
-  CHECK(std::acos(dir.z()) * 180 / M_PI == Approx(40).epsilon(1e-9));
+  CHECK(std::acos(dir.z()) * 180 / std::numbers::pi == Approx(40).epsilon(1e-9));
   for (const auto& b : g.bodies)
     if (b.part == Part::grain && b.branch == 0) {
       const Vector3d u = (g.spheres[b.first_sphere + 1].centre - g.spheres[b.first_sphere].centre).normalized();
-      CHECK(std::acos(u.dot(dir)) * 180 / M_PI == Approx(50).epsilon(1e-9));
+      CHECK(std::acos(u.dot(dir)) * 180 / std::numbers::pi == Approx(50).epsilon(1e-9));
     }
   // Successive pairs are turned by the stagger angle (90 deg).
   std::vector<int> b2;
@@ -211,7 +212,7 @@ TEST_CASE("A ring count that does not fit the stalk length is refused with the f
   try {
     build_plant(o);
     FAIL("no error");
-  } catch (const SimsError& e) {
+  } catch (const Error& e) {
     CHECK(e.id() == "sims.settings.121");
     CHECK(e.path() == "/plant/primary_stalk/rings");
     CHECK(std::string(e.what()).find("set rings to 607") != std::string::npos);

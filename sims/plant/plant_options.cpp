@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace ricecal::sims {
 namespace {
@@ -48,7 +49,6 @@ const std::array<Field<GrainOptions>, 9> kGrainFields{{
     {"top_step_branch_spheres", &GrainOptions::top_step_branch_spheres, "top-branch spheres between grains"},
 }};
 
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 std::vector<Problem> StalkOptions::validate(const std::string& path) const {
@@ -73,14 +73,14 @@ std::vector<Problem> StalkOptions::validate(const std::string& path) const {
                        " and length_m to " + num(best * pitch_m()) + " (rings x sphere_diameter_m)"});
   }
   // The ring must be closed: neighbouring spheres on the circle touch or overlap.
-  const double chord = ring_circle_diameter_m * std::sin(kPi / spheres_per_ring);
+  const double chord = ring_circle_diameter_m * std::sin(std::numbers::pi / spheres_per_ring);
   if (chord > sphere_diameter_m * (1 + 1e-9))
-    out.push_back(
-        {"sims.settings.122", path + "/spheres_per_ring",
-         std::to_string(spheres_per_ring) + " spheres leave gaps of " + num(chord - sphere_diameter_m) +
-             " m on the ring circle; use at least " +
-             std::to_string(static_cast<int>(std::ceil(kPi / std::asin(sphere_diameter_m / ring_circle_diameter_m)))) +
-             " spheres"});
+    out.push_back({"sims.settings.122", path + "/spheres_per_ring",
+                   std::to_string(spheres_per_ring) + " spheres leave gaps of " + num(chord - sphere_diameter_m) +
+                       " m on the ring circle; use at least " +
+                       std::to_string(static_cast<int>(
+                           std::ceil(std::numbers::pi / std::asin(sphere_diameter_m / ring_circle_diameter_m)))) +
+                       " spheres"});
   return out;
 }
 
@@ -187,8 +187,8 @@ const StalkOptions& PlantOptions::stalk(const std::string& name) const {
   if (name == "primary_stalk") return primary_stalk;
   if (name == "secondary_stalk") return secondary_stalk;
   if (name == "tertiary_stalk") return tertiary_stalk;
-  throw SimsError("sims.settings.160", "stalk",
-                  "unknown stalk '" + name + "'; use primary_stalk, secondary_stalk or tertiary_stalk");
+  throw Error("sims.settings.160", "stalk",
+              "unknown stalk '" + name + "'; use primary_stalk, secondary_stalk or tertiary_stalk");
 }
 
 StalkOptions stalk_options_from_json(const nlohmann::json& j, const std::string& path, StalkOptions base) {

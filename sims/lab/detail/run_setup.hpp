@@ -61,7 +61,7 @@ inline void check_budget(const core::Simulation& sim, long steps, const RunOptio
                 "or raise run.max_bond_steps",
                 static_cast<double>(steps), sim.time_step(), sim.bond_count(), sim.sphere_count(), cost,
                 cost / 3e6 / 3600, run.max_bond_steps, cheaper.c_str());
-  throw SimsError("sims.run.310", "/run/max_bond_steps", buf);
+  throw Error("sims.run.310", "/run/max_bond_steps", buf);
 }
 
 }  // namespace ricecal::sims::detail
