@@ -10,12 +10,20 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/article_defa
 add_library(ricecal_sims
   article_data.cpp
   error.cpp
+  field_table.cpp
   lab/bending.cpp
+  lab/bending_curve.cpp
+  lab/derive_bonds.cpp
+  lab/heap_profile.cpp
+  lab/lab_settings.cpp
   lab/particle_factory.cpp
+  lab/pendulum.cpp
+  lab/plant_report.cpp
+  lab/run_options.cpp
   lab/stack.cpp
   lab/tensile_shear.cpp
-  lab/test_options.cpp
   lab/threshing.cpp
+  lab/threshing_count.cpp
   lab/threshing_step.cpp
   lab/virtual_test_registry.cpp
   plant/bond_classes.cpp
@@ -35,11 +43,14 @@ target_link_libraries(ricecal_sims PUBLIC ricecal_base ricecal_core nlohmann_jso
 
 ricecal_add_test(NAME sims_tests
   SOURCES
+    field_table_test.cpp
+    lab/bending_fast_path_test.cpp
     lab/bending_test.cpp
+    lab/lab_settings_test.cpp
     lab/particle_factory_test.cpp
     lab/stack_test.cpp
     lab/tensile_shear_test.cpp
-    lab/test_options_test.cpp
+    lab/threshing_step_test.cpp
     lab/threshing_test.cpp
     lab/virtual_test_registry_test.cpp
     plant/bond_derivation_test.cpp

@@ -1,7 +1,9 @@
 // `ricecal sim TEST [SETTINGS.json] [--json]` runs one virtual lab test of
 // sims/ (bending, tensile, shear, ...; `ricecal sim --list` names them) and
 // prints its named responses. Without a settings file the test runs at the
-// article's defaults. `ricecal sim derive-bonds` prints the bond-parameter
+// article's defaults (the ring-resolved bending run takes tens of minutes:
+// any run longer than a few seconds shows its progress and an estimate of the
+// time left on stderr). `ricecal sim derive-bonds` prints the bond-parameter
 // derivation (Eqs 1-10 beside Table A7).
 #include "verb.hpp"
 
@@ -11,9 +13,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
-#include <iostream>
-#include <sstream>
+#include <memory>
 #include <string>
 
 namespace ricecal::cli {
@@ -34,10 +40,54 @@ void print_list() {
       for (const auto& f : t.fields()) std::printf("        %s\n", f.c_str());
     }
   }
-  std::puts(
-      "  every test also reads \"plant\", \"bonds\", \"materials\", \"contacts\" and \"run\" blocks; `ricecal sim TEST "
-      "--defaults` prints them.");
+  std::puts("Every test also reads these blocks (`ricecal sim TEST --defaults` prints every block with its values):");
+  for (const auto& line : ricecal::sims::describe_common_settings()) std::printf("  %s\n", line.c_str());
 }
+
+// A run's progress on stderr, once it has lasted a few seconds: one line
+// rewritten in place on a terminal, a plain line every 10 % (or minute)
+// otherwise. Shown by the command line only; a run's settings never name it.
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::string test) : test_(std::move(test)), tty_(isatty(fileno(stderr)) != 0) {}
+  ~ProgressLine() {
+    if (shown_ && tty_) std::fputc('\n', stderr);
+  }
+  void update(const ricecal::sims::Progress& p) {
+    const double elapsed = seconds_since(start_);
+    if (elapsed < kQuietSeconds || !(p.total > 0)) return;
+    const double fraction = std::clamp(p.done / p.total, 0.0, 1.0);
+    if (tty_ ? seconds_since(last_) < 0.5 && fraction < 1 : fraction < next_mark_ && seconds_since(last_) < 60) return;
+    last_ = Clock::now();
+    next_mark_ = std::floor(fraction * 10 + 1) / 10;
+    const std::string left = fraction > 0 ? duration(elapsed * (1 - fraction) / fraction) : "?";
+    std::fprintf(stderr, "%s%s: %3.0f %% (%.0f of %.0f), %s elapsed, about %s left%s", tty_ ? "\r" : "",
+                 p.stage[0] ? p.stage : test_.c_str(), 100 * fraction, p.done, p.total, duration(elapsed).c_str(),
+                 left.c_str(), tty_ ? "   " : "\n");
+    std::fflush(stderr);
+    shown_ = true;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static constexpr double kQuietSeconds = 2.0;  // runs shorter than this show nothing
+  static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+  static std::string duration(double s) {
+    char buf[32];
+    if (s < 90)
+      std::snprintf(buf, sizeof buf, "%.0f s", s);
+    else if (s < 5400)
+      std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
+    else
+      std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+    return buf;
+  }
+  std::string test_;
+  bool tty_;
+  bool shown_ = false;
+  double next_mark_ = 0;
+  Clock::time_point start_ = Clock::now(), last_ = Clock::time_point{};
+};
 
 void print_human(const nlohmann::json& out) {
   if (out.contains("table")) {
@@ -79,7 +129,10 @@ void add_sim_verb(CLI::App& app, int& exit_code) {
       exit_code = kOk;
       return;
     }
-    const nlohmann::json out = ricecal::sims::run_virtual_test(*test, read_settings(*settings));
+    auto line = std::make_shared<ProgressLine>(*test);
+    const nlohmann::json out = ricecal::sims::run_virtual_test(
+        *test, read_settings(*settings), [line](const ricecal::sims::Progress& p) { line->update(p); });
+    line.reset();  // ends the progress line before the result is printed
     if (*json)
       std::printf("%s\n", out.dump(2).c_str());
     else

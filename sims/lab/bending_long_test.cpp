@@ -1,5 +1,8 @@
 #include "sims/lab/bending.hpp"
 
+#include "base/json_text.hpp"
+#include "sims/lab/lab_settings.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -101,4 +104,37 @@ TEST_CASE(
   CHECK(ramp.peak_force_N == Approx(reference.peak_force_N).epsilon(0.01));
   CHECK(std::abs(ramp.peak_force_N / half.peak_force_N - 1) < 0.02);
   CHECK(ramp.kinetic_over_elastic_at_peak < 0.01);
+}
+
+namespace {
+nlohmann::json study(const std::string& name) {
+  return ricecal::read_json_file("studies/sims/" + name + ".json", "test");
+}
+BendingResult run_study(const nlohmann::json& s) {
+  const LabSettings c = read_lab_settings(s, "bending", "bending");
+  return run_bending(bending_options_from_json(s.at("bending"), "/bending"), c.plant, c.bonds, c.materials, c.run);
+}
+double rel(double a, double b) { return std::abs(a / b - 1); }
+}  // namespace
+
+// studies/sims/bending-fast-{secondary,tertiary}{,-half,-rings}.json: ~4, ~6 and ~7-9 s CPU each.
+TEST_CASE(
+    "Secondary and tertiary bending, fast path: halving the speed and halving rings_per_body move peak and slope by "
+    "less than 2 %",
+    "[sims][long]") {
+  for (const std::string stalk : {"secondary", "tertiary"}) {
+    const BendingResult fast = run_study(study("bending-fast-" + stalk)),
+                        half = run_study(study("bending-fast-" + stalk + "-half")),
+                        rings = run_study(study("bending-fast-" + stalk + "-rings"));
+    INFO(stalk << ": peaks " << fast.peak_force_N << " / half speed " << half.peak_force_N << " / half the rings "
+               << rings.peak_force_N << "; slopes " << fast.quasi_static.slope_N_m << " / "
+               << half.quasi_static.slope_N_m << " / " << rings.quasi_static.slope_N_m);
+    REQUIRE(fast.quasi_static.slope_found);
+    REQUIRE(half.quasi_static.slope_found);
+    REQUIRE(rings.quasi_static.slope_found);
+    CHECK(rel(fast.peak_force_N, half.peak_force_N) < 0.02);
+    CHECK(rel(fast.quasi_static.slope_N_m, half.quasi_static.slope_N_m) < 0.02);
+    CHECK(rel(fast.peak_force_N, rings.peak_force_N) < 0.02);
+    CHECK(rel(fast.quasi_static.slope_N_m, rings.quasi_static.slope_N_m) < 0.02);
+  }
 }

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 using namespace ricecal::sims;
@@ -32,8 +33,8 @@ BendingResult small_deflection(double stiffness_factor) {
   MaterialSet m = MaterialSet::article();
   m.materials["stalk"].youngs_modulus_Pa = 2.8e8;
   BondTable b = BondTable::article();
-  b[BondClass::primary_stalks].kn_N_m3 *= stiffness_factor;
-  b[BondClass::primary_stalks].ks_N_m3 *= stiffness_factor;
+  b[BondClass::primary_stalks].normal_stiffness_pa_per_m *= stiffness_factor;
+  b[BondClass::primary_stalks].shear_stiffness_pa_per_m *= stiffness_factor;
   return run_bending(o, PlantOptions::article(), b, m, run);
 }
 }  // namespace
@@ -42,7 +43,7 @@ TEST_CASE("Ring-bond beam: EI = p S_n n (A_B R_c^2/2 + I_B) and the three-point 
           "[sims]") {
   const StalkOptions s = PlantOptions::article().primary_stalk;
   BondParameters b;
-  b.kn_N_m3 = 1e12, b.ks_N_m3 = 4e11, b.radius_m = 0.5e-3;
+  b.normal_stiffness_pa_per_m = 1e12, b.shear_stiffness_pa_per_m = 4e11, b.radius_m = 0.5e-3;
   const RingBeam beam = ring_beam(s, b, 1e-7);
   const double A = std::numbers::pi * 0.25e-6, I = std::numbers::pi * std::pow(0.5e-3, 4) / 4;
   CHECK(beam.EI_N_m2 == Approx(0.4e-3 * 1e12 * 13 * (A * 0.64e-6 / 2 + I)).epsilon(1e-12));
@@ -67,7 +68,9 @@ TEST_CASE("At small deflection the bending force equals the ring-bond beam formu
 }
 
 namespace {
-// The cheap sample: 25 rings of the primary stalk on an 8 mm span, 0.2 mm descent.
+// The cheap sample: 25 rings of the primary stalk on an 8 mm span, 0.2 mm descent (a contact check:
+// the probe indents the rings more than it bends the sample; studies/sims/bending-small-deflection.json
+// is the cheap check that loads the beam).
 BendingOptions cheap_sample(double speed) {
   BendingOptions o = BendingOptions::article();
   o.sample_length_m = 0.010;  // 25 rings
@@ -83,25 +86,7 @@ RunOptions cheap_run() {
   run.damping = "local";
   return run;
 }
-BendingResult cheap_variant(double speed) {
-  return run_bending(cheap_sample(speed), PlantOptions::article(), BondTable::article(), MaterialSet::article(),
-                     cheap_run());
-}
 }  // namespace
-
-// The article's 150 mm run costs ~1e6 steps over 4862 bonds (see sims/README.md):
-// this cheaper variant checks the same criterion at its own settings.
-TEST_CASE("Cheap bending variant: halving the loading speed changes the peak force by less than 2 %", "[sims]") {
-  const BendingResult a = cheap_variant(2.5e-3);
-  const BendingResult b = cheap_variant(1.25e-3);
-  INFO("peaks " << a.peak_force_N << " " << b.peak_force_N);
-  CHECK(a.peak_force_N > 0);
-  CHECK(std::abs(a.peak_force_N / b.peak_force_N - 1) < 0.02);
-  // The indicators say quasi-static too.
-  CHECK(b.kinetic_over_elastic_at_peak < 0.01);
-  CHECK(b.force_imbalance_at_peak < 0.02);
-  CHECK(b.loading_time_over_period > 20);
-}
 
 TEST_CASE("The article's 2e-6 s step is reported as unstable for the bonded stalk and the run uses a stable step",
           "[sims]") {
@@ -113,10 +98,31 @@ TEST_CASE("The article's 2e-6 s step is reported as unstable for the bonded stal
   o.retract = false;
   RunOptions run;
   const BendingResult r = run_bending(o, PlantOptions::article(), BondTable::article(), MaterialSet::article(), run);
-  REQUIRE(r.warnings.size() == 1);
-  CHECK(r.warnings[0].find("exceeds this model's stable step") != std::string::npos);
+  REQUIRE(!r.warnings.empty());  // (and that a 0.1 um descent has no quasi-static slope)
+  CHECK(r.warnings[0].find("exceeds the stable step of the ring-resolved model") != std::string::npos);
   CHECK(r.physical_stable_step_s < 2e-6 / 10);
   CHECK(r.time_step_s <= r.physical_stable_step_s);
+  CHECK(r.ring_resolved_stable_step_s == r.physical_stable_step_s);  // the run is ring-resolved
+}
+
+TEST_CASE("On the coarse stalk the article's step is compared with the ring-resolved stalk's step, not the coarse one",
+          "[sims]") {
+  BendingOptions o = BendingOptions::article();
+  o.sample_length_m = 0.004;  // 10 rings as 2 bodies of 5
+  o.span_m = 0.003;
+  o.descent_m = 1e-7;
+  o.probe_start_gap_m = 0;
+  o.retract = false;
+  o.rings_per_body = 5;
+  const BendingResult r =
+      run_bending(o, PlantOptions::article(), BondTable::article(), MaterialSet::article(), RunOptions{});
+  INFO("coarse " << r.physical_stable_step_s << " s, ring-resolved " << r.ring_resolved_stable_step_s << " s");
+  CHECK(r.ring_resolved_stable_step_s < 0.5 * r.physical_stable_step_s);  // coarse bodies step ~m-fold further
+  REQUIRE(!r.warnings.empty());
+  // The ratio the warning gives is the article's step over the ring-resolved step (75-100x for the article's stalks).
+  const double ratio = 2e-6 / r.ring_resolved_stable_step_s;
+  CHECK(r.warnings[0].find("by " + std::to_string(static_cast<int>(std::lround(ratio))) + "x") != std::string::npos);
+  CHECK(ratio > 50);
 }
 
 namespace {
@@ -147,7 +153,7 @@ TEST_CASE("Coarse stalk: rigid bodies of 3 and 5 rings with S/m bonds keep the b
 }
 
 namespace {
-// The fast path of studies/sims/bending-fast-article.json on the cheap sample:
+// The cheap sample with the fast path's numerics (studies/sims/bending-fast-article.json):
 // coarse stalk (5 bodies of 5 rings), local damping, a raised time-step fraction.
 BendingResult fast_variant(double speed, double step_fraction, double skin_m = 0) {
   BendingOptions o = cheap_sample(speed);
@@ -159,27 +165,62 @@ BendingResult fast_variant(double speed, double step_fraction, double skin_m = 0
 }
 }  // namespace
 
-TEST_CASE(
-    "Fast bending settings: time-step fraction 0.9 gives the peak of fraction 0.5 within 0.5 % and halving the speed "
-    "moves it by less than 2 %",
-    "[sims]") {
-  const BendingResult reference = fast_variant(1.25e-3, 0.5);
-  const BendingResult fast = fast_variant(1.25e-3, 0.9);
-  const BendingResult half = fast_variant(0.625e-3, 0.9);
-  INFO("peaks reference " << reference.peak_force_N << " fast " << fast.peak_force_N << " half speed "
-                          << half.peak_force_N);
-  REQUIRE(reference.peak_force_N > 0);
-  CHECK(fast.time_step_s == Approx(reference.time_step_s * 0.9 / 0.5).epsilon(1e-9));
-  CHECK(fast.peak_force_N == Approx(reference.peak_force_N).epsilon(0.005));
-  CHECK(std::abs(fast.peak_force_N / half.peak_force_N - 1) < 0.02);
-  CHECK(fast.kinetic_over_elastic_at_peak < 0.01);
-  CHECK(fast.bonds_broken == 0);
-}
-
 TEST_CASE("The neighbour skin of a bending run changes its cost, not its result", "[sims]") {
   const BendingResult core_default = fast_variant(2.5e-3, 0.9), wide = fast_variant(2.5e-3, 0.9, 0.2e-3);
   CHECK(wide.peak_force_N == Approx(core_default.peak_force_N).epsilon(1e-9));
   CHECK(wide.curve.back().deflection_m == Approx(core_default.curve.back().deflection_m).epsilon(1e-9));
+  // This short sample (8 mm span) is a contact check, not a beam check: the probe's 0.2 mm go into
+  // indenting the soft rings (E = 2.8 MPa), and the midspan deflection is under 1 % of them.
+  CHECK(wide.curve.back().deflection_m < 0.01 * wide.curve.back().displacement_m);
+}
+
+TEST_CASE("Density scale and loading speed enter an explicit bending run only as density_scale x speed^2", "[sims]") {
+  // m x'' = F with x = v t: the curve over the probe's travel depends on m v^2, and the step
+  // (~sqrt(m)) keeps the travel per step, so a 4x density at half the speed is the same run.
+  BendingOptions o = cheap_sample(2.5e-3);
+  o.descent_m = 0.05e-3;
+  RunOptions run = cheap_run();
+  const BendingResult a = run_bending(o, PlantOptions::article(), BondTable::article(), MaterialSet::article(), run);
+  o.loading_speed_m_s *= 0.5;
+  run.density_scale *= 4;
+  const BendingResult b = run_bending(o, PlantOptions::article(), BondTable::article(), MaterialSet::article(), run);
+  REQUIRE(a.curve.size() == b.curve.size());
+  for (std::size_t i = 0; i < a.curve.size(); ++i) {
+    CHECK(a.curve[i].force_N == b.curve[i].force_N);
+    CHECK(a.curve[i].displacement_m == b.curve[i].displacement_m);
+  }
+  CHECK(b.time_step_s == 2 * a.time_step_s);
+}
+
+TEST_CASE("The quasi-static window starts after the last unsettled point before the peak and gives its slope",
+          "[sims]") {
+  // An impact start (supports unloaded, kinetic energy high), then a settled line F = 100 N/m x d.
+  std::vector<CurvePoint> c;
+  for (int i = 0; i < 30; ++i) {
+    CurvePoint p;
+    p.displacement_m = 1e-4 * i;
+    p.force_N = 100 * p.displacement_m + (i < 10 ? 0.05 : 0.0);
+    p.support_force_N = i < 10 ? 0.0 : p.force_N;  // weight 0
+    p.elastic_J = 1e-3;
+    p.kinetic_J = i < 10 ? 1e-3 : 1e-6;
+    c.push_back(p);
+  }
+  const QuasiStaticWindow w = quasi_static_window(c, 0.0, 0.05);
+  REQUIRE(w.found);
+  REQUIRE(w.slope_found);
+  CHECK(w.first == 10);
+  CHECK(w.last == 29);
+  CHECK(w.from_m == Approx(1e-3));
+  CHECK(w.slope_N_m == Approx(100).epsilon(1e-9));
+  // Settled over less than half the travel to the peak: no slope (the window is still named).
+  for (int i = 10; i < 18; ++i) c[i].kinetic_J = 1e-3;
+  const QuasiStaticWindow short_part = quasi_static_window(c, 0.0, 0.05);
+  CHECK(short_part.found);
+  CHECK(short_part.from_m == Approx(1.8e-3));
+  CHECK(!short_part.slope_found);
+  // An unsettled point just before the peak leaves no window (the peak itself is dynamic).
+  c.back().kinetic_J = 1e-3;
+  CHECK(!quasi_static_window(c, 0.0, 0.05).found);
 }
 
 namespace {

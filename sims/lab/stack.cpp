@@ -1,15 +1,20 @@
 #include "sims/lab/stack.hpp"
 
+#include "sims/article_data.hpp"
+#include "sims/field_table.hpp"
 #include "sims/lab/detail/run_setup.hpp"
+#include "sims/lab/lab_settings.hpp"
 #include "sims/lab/particle_factory.hpp"
 #include "sims/plant/plant_geometry.hpp"
 #include "sims/plant/plant_scene.hpp"
+#include "sims/plant/stalk_names.hpp"
 
 #include "core/clump.hpp"
 #include "core/output.hpp"
 #include "core/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -17,23 +22,118 @@
 #include <numbers>
 
 namespace ricecal::sims {
-namespace {}
+namespace {
+// The article's tube (30 x 100 mm, 2000 grains) and box (80 x 30 x 60 mm, 200
+// pieces + 1000 grains); the bounds keep a fill and a 5 s run affordable.
+const std::array<Field<StackOptions>, 19> kStackFields{{
+    {"kind", &StackOptions::kind, "", one_of("grain-grain|stalk-stalk|grain-stalk"), "the stack test"},
+    {"tube_diameter_m", &StackOptions::tube_diameter_m, "m", closed(0, 1), "grain-grain: tube inner diameter"},
+    {"tube_height_m", &StackOptions::tube_height_m, "m", closed(0, 2), "grain-grain: tube height"},
+    {"box_length_m", &StackOptions::box_length_m, "m", closed(0, 2), "box: inner length (the lifted wall's direction)"},
+    {"box_width_m", &StackOptions::box_width_m, "m", closed(0, 2), "box: inner width"},
+    {"box_height_m", &StackOptions::box_height_m, "m", closed(0, 2), "box: inner height"},
+    {"grains", &StackOptions::grains, "", closed(0, 1000000), "grains to fill in"},
+    {"particle", &StackOptions::particle, "", one_of("grain|sphere"), "the grains: 5-sphere clumps or single spheres"},
+    {"sphere_diameter_m", &StackOptions::sphere_diameter_m, "m", above(0, 0.1), "particle sphere: diameter"},
+    {"segments", &StackOptions::segments, "", closed(0, 100000), "stalk pieces to fill in (box tests)"},
+    {"segment_length_m", &StackOptions::segment_length_m, "m", closed(0, 0.5), "stalk piece length"},
+    {"stalk", &StackOptions::stalk, "", any_text(),
+     "stalk of the pieces (box tests): primary_stalk | secondary_stalk | tertiary_stalk"},
+    {"lift_speed_m_s", &StackOptions::lift_speed_m_s, "m/s", above(0, 10), "tube or wall lifting speed"},
+    {"fill", &StackOptions::fill, "", one_of("packed|factory"),
+     "lattice start (settled) or seeded random insertion above factory_height_m, all at t = 0"},
+    {"factory_height_m", &StackOptions::factory_height_m, "m", closed(0, 2), "factory release height"},
+    {"factory_rate_per_s", &StackOptions::factory_rate_per_s, "1/s", closed(0, 1e7),
+     "the article's factory rate; recorded, not reproduced"},
+    {"lift_start_s", &StackOptions::lift_start_s, "s", closed(0, 100), "lifting starts at"},
+    {"duration_s", &StackOptions::duration_s, "s", above(0, 100), "total simulated time"},
+    {"article_time_step_s", &StackOptions::article_time_step_s, "s", closed(0, 1e-3), "the article's time step"},
+}};
 
-double repose_angle_deg(const std::vector<SurfacePoint>& profile, double layer) {
-  double zmax = 0;
-  for (const auto& p : profile) zmax = std::max(zmax, p.z_m);
-  if (zmax <= 1.5 * layer) return 0.0;  // a bed one layer thick is flat
-  const double lo = layer + 0.1 * (zmax - layer), hi = layer + 0.9 * (zmax - layer);
-  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (const auto& p : profile)
-    if (p.z_m >= lo && p.z_m <= hi) n += 1, sx += p.r_m, sy += p.z_m, sxx += p.r_m * p.r_m, sxy += p.r_m * p.z_m;
-  const double d = n * sxx - sx * sx;
-  // Too few points on the flank (a cliff: the heap stands as a column) is not a
-  // 0 deg heap: report "not measurable" instead of a number.
-  if (n < 2 || d <= 0) return std::numeric_limits<double>::quiet_NaN();
-  const double slope = (n * sxy - sx * sy) / d;
-  return std::atan(std::max(0.0, -slope)) * 180 / std::numbers::pi;
+// A setting the kind needs positive (its range allows 0 for the kinds that do not use it).
+void require_positive(std::vector<Problem>& out, const std::string& path, double v, const char* why) {
+  if (!(v > 0)) out.push_back({"sims.settings.111", path, format_number(v) + " must be greater than 0 " + why});
 }
+void require_count(std::vector<Problem>& out, const std::string& path, int v, int lo, const char* what) {
+  if (v < lo)
+    out.push_back({"sims.settings.114", path,
+                   std::string(what) + " " + std::to_string(v) + " must be at least " + std::to_string(lo)});
+}
+}  // namespace
+
+StackOptions StackOptions::article(const std::string& kind) {
+  const char* key = kind == "grain-grain"   ? "stack_grain_grain"
+                    : kind == "stalk-stalk" ? "stack_stalk_stalk"
+                    : kind == "grain-stalk" ? "stack_grain_stalk"
+                                            : nullptr;
+  if (!key)
+    throw Error("sims.settings.230", "/stack/kind",
+                "'" + kind + "' is not a stack test; use grain-grain, stalk-stalk or grain-stalk");
+  StackOptions base;
+  base.kind = kind;
+  return stack_options_from_json(article_data().at("tests").at(key), "/stack", base);
+}
+
+std::vector<Problem> StackOptions::validate(const PlantOptions& plant, const std::string& path) const {
+  std::vector<Problem> out = validate_fields<StackOptions>(*this, path, kStackFields);
+  if (!out.empty()) return out;
+  if (kind == "grain-grain") {
+    require_positive(out, path + "/tube_diameter_m", tube_diameter_m, "for the tube test");
+    require_positive(out, path + "/tube_height_m", tube_height_m, "for the tube test");
+    require_count(out, path + "/grains", grains, 1, "grain count");
+    const double size = particle == "sphere" ? sphere_diameter_m : plant.grain.length_m;
+    if (tube_diameter_m > 0 && size > tube_diameter_m)
+      out.push_back({"sims.settings.236", path + "/tube_diameter_m",
+                     format_number(tube_diameter_m) + " m is narrower than a particle (" + format_number(size) +
+                         " m); make the tube wider than the particles"});
+  } else {
+    require_positive(out, path + "/box_length_m", box_length_m, "for the box tests");
+    require_positive(out, path + "/box_width_m", box_width_m, "for the box tests");
+    require_positive(out, path + "/box_height_m", box_height_m, "for the box tests");
+    require_positive(out, path + "/segment_length_m", segment_length_m, "for the box tests");
+    require_count(out, path + "/segments", segments, kind == "stalk-stalk" ? 1 : 0, "segment count");
+    if (kind == "grain-stalk" && segments == 0 && grains == 0)
+      out.push_back(
+          {"sims.settings.237", path + "/grains", "the box holds no particles; set grains or segments above 0"});
+    // The box must hold a particle: its longest extent below the box's smallest dimension.
+    const double smallest = std::min({box_length_m, box_width_m, box_height_m});
+    const char* which = smallest == box_length_m  ? "/box_length_m"
+                        : smallest == box_width_m ? "/box_width_m"
+                                                  : "/box_height_m";
+    const double grain_size = particle == "sphere" ? sphere_diameter_m : plant.grain.length_m;
+    const double largest = std::max(segments > 0 ? segment_length_m : 0.0, grains > 0 ? grain_size : 0.0);
+    if (smallest > 0 && largest > smallest)
+      out.push_back({"sims.settings.238", path + which,
+                     format_number(smallest) + " m is smaller than a particle (" + format_number(largest) +
+                         " m long); make the box larger than the particles"});
+    if (!detail::is_stalk(stalk))
+      out.push_back({"sims.settings.231", path + "/stalk",
+                     "'" + stalk + "' is not a stalk; use primary_stalk, secondary_stalk or tertiary_stalk"});
+    else if (segment_length_m > 0) {
+      const double pitch = plant.stalk(stalk).pitch_m();
+      const long n = std::lround(segment_length_m / pitch);
+      if (std::abs(n * pitch - segment_length_m) > 1e-3 * pitch)
+        out.push_back({"sims.settings.232", path + "/segment_length_m",
+                       format_number(segment_length_m) + " m is not a whole number of ring pitches (" +
+                           format_number(pitch) + " m); use " + format_number(n * pitch) + " m"});
+    }
+  }
+  if (fill == "factory") {
+    require_positive(out, path + "/factory_height_m", factory_height_m, "for the factory fill");
+    require_positive(out, path + "/factory_rate_per_s", factory_rate_per_s, "for the factory fill");
+  }
+  if (out.empty() && duration_s <= lift_start_s)
+    out.push_back({"sims.settings.234", path + "/duration_s",
+                   format_number(duration_s) + " s ends before lifting starts at " + format_number(lift_start_s) +
+                       " s; lengthen it"});
+  return out;
+}
+
+StackOptions stack_options_from_json(const nlohmann::json& j, const std::string& path, StackOptions b) {
+  read_fields<StackOptions>(j, path, kStackFields, b);
+  return b;
+}
+nlohmann::json to_json(const StackOptions& o) { return write_fields<StackOptions>(o, kStackFields); }
 
 nlohmann::json StackResult::responses() const {
   nlohmann::json prof = nlohmann::json::array();
@@ -41,7 +141,7 @@ nlohmann::json StackResult::responses() const {
   const double ps = wall_time_s > 0 ? static_cast<double>(particles) * static_cast<double>(steps) / wall_time_s : 0.0;
   const double ss = wall_time_s > 0 ? static_cast<double>(spheres) * static_cast<double>(steps) / wall_time_s : 0.0;
   // A NaN angle is written as null, with a warning saying why.
-  const bool measurable = std::isfinite(repose_angle_deg);
+  const bool measurable = heap.measurable;
   nlohmann::json out = {
       {"repose_angle_deg", measurable ? nlohmann::json(repose_angle_deg) : nlohmann::json(nullptr)},
       {"particles", particles},
@@ -54,8 +154,7 @@ nlohmann::json StackResult::responses() const {
       {"timing", {{"wall_time_s", wall_time_s}, {"particle_steps_per_s", ps}, {"sphere_steps_per_s", ss}}}};
   if (!measurable)
     out["warning"] =
-        "repose angle not measurable: fewer than 2 surface-profile points on the heap's flank (the heap stands as a "
-        "cliff); lower the friction, widen the container or lift more slowly";
+        "repose angle not measurable: " + heap.reason + "; lower the friction, widen the container or lift more slowly";
   return out;
 }
 
@@ -144,7 +243,7 @@ constexpr double kWallThickness = 0.003;  // acrylic wall (the article's tube: 3
 }  // namespace
 
 StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const MaterialSet& materials,
-                      const RunOptions& run) {
+                      const RunOptions& run, const ProgressObserver& progress) {
   throw_if_any(o.validate(plant));
   throw_if_any(run.validate());
   const bool tube = o.kind == "grain-grain";
@@ -230,15 +329,20 @@ StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const Ma
 
   core::Simulation sim(std::move(scene), detail::core_options(run));
   r.time_step_s = sim.time_step();
-  detail::check_article_step(r.warnings, o.article_time_step_s, sim, run.density_scale);
+  detail::check_article_step(r.warnings, o.article_time_step_s, detail::physical_stable_step(sim, run.density_scale),
+                             sim.time_step_estimate().limited_by, r.time_step_s, run.density_scale != 1,
+                             "this model at physical densities");
   const long total = static_cast<long>(std::ceil(o.duration_s / sim.time_step()));
   detail::check_budget(sim, total, run, "use fewer particles or a shorter duration");
+  // Steps in chunks of a frame (VTK) or 1/200 of the run (progress); chunks do not change the result.
   const int frames = run.vtk_frames;
+  const long chunk = frames > 0 ? std::max(1L, total / frames) : std::max(1L, total / 200);
   int frame = 0;
   const auto t0 = std::chrono::steady_clock::now();
   while (sim.step_count() < total) {
-    sim.run_steps(frames > 0 ? std::min(std::max(1L, total / frames), total - sim.step_count()) : total);
+    sim.run_steps(std::min(chunk, total - sim.step_count()));
     if (frames > 0 && !run.vtk_prefix.empty()) core::write_vtk(sim, run.vtk_prefix, frame++);
+    if (progress) progress({static_cast<double>(sim.step_count()), static_cast<double>(total), "stack"});
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.spheres = sim.sphere_count();
@@ -255,9 +359,27 @@ StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const Ma
     bins[b] = std::max(bins[b], x.z() + sim.radius(i));
   }
   for (const auto& [b, z] : bins) r.profile.push_back({(b + 0.5) * layer, z});
-  r.repose_angle_deg = repose_angle_deg(r.profile, layer);
+  r.heap = fit_heap(r.profile, layer);
+  r.repose_angle_deg = r.heap.measurable ? r.heap.angle_deg : std::numeric_limits<double>::quiet_NaN();
   r.steps = sim.step_count();
   return r;
+}
+
+std::vector<std::string> stack_fields() { return describe_fields<StackOptions>(kStackFields); }
+
+nlohmann::json stack_defaults(const std::string& kind) {
+  nlohmann::json d = lab_defaults("stack-" + kind);
+  d["stack"] = to_json(StackOptions::article(kind));
+  return d;
+}
+
+nlohmann::json run_stack_settings(const std::string& kind, const nlohmann::json& s, const ProgressObserver& progress) {
+  const std::string test = "stack-" + kind;
+  const LabSettings c = read_lab_settings(s, test, "stack");
+  StackOptions o = StackOptions::article(kind);
+  if (s.contains("stack")) o = stack_options_from_json(s["stack"], "/stack", o);
+  const StackResult r = run_stack(o, c.plant, c.materials, c.run, progress);
+  return lab_result(test, r.responses(), r.warnings);
 }
 
 }  // namespace ricecal::sims

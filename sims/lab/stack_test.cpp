@@ -20,6 +20,30 @@ TEST_CASE("The repose angle is the slope of the least-squares line through the h
   // A cliff: one point at the top and the rest on the bed is not a 0 deg heap.
   const std::vector<SurfacePoint> cliff{{0.0, 0.02}, {0.001, 0.001}, {0.002, 0.001}};
   CHECK(std::isnan(repose_angle_deg(cliff, 1e-3)));
+  CHECK(fit_heap(cliff, 1e-3).reason.find("column or a cliff") != std::string::npos);
+}
+
+TEST_CASE("A plateau ending in a cliff is not measurable, with the reason, instead of the plateau's tilt", "[sims]") {
+  // The profile of studies/sims/stack-stalk-stalk-check.json (3 mm pieces' layer): the pieces stay in the
+  // 16 mm box as a 15-17 mm plateau and the surface drops to the bed within one bin. Three plateau points lie
+  // in the flank band (4.4-15.8 mm), and their fit gave 4.8 deg.
+  const std::vector<SurfacePoint> p{{1.5e-3, 15.6e-3},  {4.5e-3, 17.2e-3},  {7.5e-3, 17.1e-3}, {10.5e-3, 16.8e-3},
+                                    {13.5e-3, 15.1e-3}, {16.5e-3, 14.0e-3}, {19.5e-3, 2.8e-3}, {22.5e-3, 2.7e-3},
+                                    {34.5e-3, 3.0e-3},  {37.5e-3, 3.0e-3},  {40.5e-3, 2.6e-3}};
+  const HeapFit f = fit_heap(p, 3e-3);
+  CHECK(!f.measurable);
+  CHECK(f.flank_points == 3);
+  CHECK(f.reason.find("plateau ending in a cliff") != std::string::npos);
+  CHECK(std::isnan(repose_angle_deg(p, 3e-3)));
+  // The same heap with a flank that spans its heights is measured.
+  std::vector<SurfacePoint> slope = p;
+  slope[6].z_m = 11e-3, slope[7].z_m = 8e-3, slope[8].z_m = 5e-3;
+  slope[8].r_m = 25.5e-3;
+  CHECK(fit_heap(slope, 3e-3).measurable);
+  // A surface that rises away from the container is not a heap's flank.
+  std::vector<SurfacePoint> rising;
+  for (int i = 0; i < 10; ++i) rising.push_back({i * 1e-3, 1e-3 + i * 1e-3});
+  CHECK(fit_heap(rising, 1e-3).reason.find("does not fall away") != std::string::npos);
 }
 
 namespace {
@@ -148,7 +172,8 @@ std::string stack_error(const nlohmann::json& j, const std::string& kind = "stal
 }  // namespace
 
 TEST_CASE("Bad stack settings are errors naming the JSON path", "[sims]") {
-  CHECK_THAT(stack_error({{"kind", "pile"}}), Catch::Contains("/stack/kind") && Catch::Contains("not a stack test"));
+  CHECK_THAT(stack_error({{"kind", "pile"}}),
+             Catch::Contains("/stack/kind") && Catch::Contains("is not one of grain-grain"));
   CHECK_THAT(stack_error({{"lift_speed_m_s", -0.1}}), Catch::Contains("/stack/lift_speed_m_s"));
   CHECK_THAT(stack_error({{"box_width_m", 0.01}}),
              Catch::Contains("/stack/box_width_m") && Catch::Contains("smaller than a particle"));

@@ -1,7 +1,9 @@
 #include "sims/lab/tensile_shear.hpp"
 
 #include "sims/article_data.hpp"
+#include "sims/field_table.hpp"
 #include "sims/lab/detail/run_setup.hpp"
+#include "sims/lab/lab_settings.hpp"
 #include "sims/plant/bond_derivation.hpp"
 #include "sims/plant/plant_geometry.hpp"
 #include "sims/plant/plant_scene.hpp"
@@ -9,12 +11,24 @@
 #include "core/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <numbers>
 
 namespace ricecal::sims {
 namespace {
+// The article's samples: 40 mm at 30 or 60 mm/min, a 1 mm blade.
+const std::array<Field<SampleTestOptions>, 6> kSampleFields{{
+    {"kind", &SampleTestOptions::kind, "", one_of("tensile|shear"), "the test"},
+    {"structure", &SampleTestOptions::structure, "", any_text(),
+     "Table A7 row of a member: primary_stalks, secondary_stalks, tertiary_stalks, rachis, primary_branches"},
+    {"sample_length_m", &SampleTestOptions::sample_length_m, "m", above(0, 0.5), "sample length"},
+    {"speed_m_s", &SampleTestOptions::speed_m_s, "m/s", above(0, 10), "clamp or blade speed"},
+    {"blade_thickness_m", &SampleTestOptions::blade_thickness_m, "m", closed(0, 0.1), "shear blade thickness"},
+    {"max_strain", &SampleTestOptions::max_strain, "", closed(1e-6, 0.5),
+     "tensile: stop after this strain if nothing broke"},
+}};
 
 struct Member {
   PlantGeometry geometry;
@@ -49,7 +63,8 @@ Member make_member(const SampleTestOptions& o, const PlantOptions& p, BondClass 
 // Least-squares slope of force over travel between 10 % and 50 % of the peak
 // force, before the first failure (the start carries the clamp's wave).
 double fail_travel_estimate(const SampleTestOptions& o, const BondParameters& bp, int n) {
-  return o.kind == "tensile" ? (n - 1) * bp.sigma_c_Pa / bp.kn_N_m3 : bp.tau_c_Pa / bp.ks_N_m3;
+  return o.kind == "tensile" ? (n - 1) * bp.critical_normal_stress_pa / bp.normal_stiffness_pa_per_m
+                             : bp.critical_shear_stress_pa / bp.shear_stiffness_pa_per_m;
 }
 
 double loading_slope(const std::vector<double>& x, const std::vector<double>& y) {
@@ -66,6 +81,37 @@ double loading_slope(const std::vector<double>& x, const std::vector<double>& y)
 }
 }  // namespace
 
+SampleTestOptions SampleTestOptions::article(const std::string& kind) {
+  if (kind != "tensile" && kind != "shear")
+    throw Error("sims.settings.240", "/sample/kind", "'" + kind + "': use tensile or shear");
+  SampleTestOptions base;
+  base.kind = kind;
+  return sample_options_from_json(article_data().at("tests").at(kind), "/" + kind, base);
+}
+
+std::vector<Problem> SampleTestOptions::validate(const PlantOptions&, const std::string& path) const {
+  std::vector<Problem> out = validate_fields<SampleTestOptions>(*this, path, kSampleFields);
+  const auto c = bond_class_from_name(structure);
+  const bool member =
+      c && (*c == BondClass::primary_stalks || *c == BondClass::secondary_stalks || *c == BondClass::tertiary_stalks ||
+            *c == BondClass::rachis || *c == BondClass::primary_branches);
+  if (!member)
+    out.push_back({"sims.settings.241", path + "/structure",
+                   "'" + structure +
+                       "' is not a member structure; use primary_stalks, secondary_stalks, tertiary_stalks, rachis or "
+                       "primary_branches"});
+  if (kind == "shear" && !(blade_thickness_m > 0))
+    out.push_back({"sims.settings.111", path + "/blade_thickness_m",
+                   format_number(blade_thickness_m) + " must be greater than 0 for the shear test"});
+  return out;
+}
+
+SampleTestOptions sample_options_from_json(const nlohmann::json& j, const std::string& path, SampleTestOptions b) {
+  read_fields<SampleTestOptions>(j, path, kSampleFields, b);
+  return b;
+}
+nlohmann::json to_json(const SampleTestOptions& o) { return write_fields<SampleTestOptions>(o, kSampleFields); }
+
 nlohmann::json SampleTestResult::responses() const {
   return {{"stiffness_N_m", stiffness_N_m},
           {"failure_force_N", failure_force_N},
@@ -75,15 +121,20 @@ nlohmann::json SampleTestResult::responses() const {
           {"failure_bonds_N", failure_bonds_N},
           {"measured_stiffness_N_m", measured_stiffness_N_m},
           {"measured_failure_N", measured_failure_N},
-          {"loading_time_over_first_period", loading_time_over_period},
+          {"loading_time_over_first_period",
+           free_bodies > 0 ? nlohmann::json(loading_time_over_period) : nlohmann::json(nullptr)},
+          {"free_bodies", free_bodies},
           {"rings", rings},
           {"bonds_broken", bonds_broken},
           {"steps", steps},
           {"time_step_s", time_step_s}};
 }
 
+nlohmann::json SampleTestResult::curve_json() const { return {{"displacement_m", travel_m}, {"force_N", force_N}}; }
+
 SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions& plant, const BondTable& bonds,
-                                 const MaterialSet& materials, const RunOptions& run) {
+                                 const MaterialSet& materials, const RunOptions& run,
+                                 const ProgressObserver& progress) {
   const std::string path = "/" + o.kind;
   throw_if_any(o.validate(plant, path));
   throw_if_any(run.validate());
@@ -121,6 +172,8 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
   core::Simulation sim(std::move(scene), so);
   SampleTestResult r;
   r.rings = n;
+  for (const auto& body : g.bodies)
+    if (!moving(body.index_in_part) && tensile && body.index_in_part != 0) ++r.free_bodies;
   r.time_step_s = sim.time_step();
 
   // Theory beside the run.
@@ -132,18 +185,19 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
     if (s.name == m.member) a_v = s.model_area_m2, a_r = s.real_area_m2;
   const auto& meas = article_data().at("measurements");
   if (tensile) {
-    r.stiffness_eq5_N_m = chain_stiffness(bp.kn_N_m3, a_v, n);
-    r.stiffness_bonds_N_m = chain_stiffness(bp.kn_N_m3, m.per_ring * a_b, n);
-    r.failure_eq_N = bp.sigma_c_Pa * a_r;  // Eq 9 inverted
-    r.failure_bonds_N = bp.sigma_c_Pa * m.per_ring * a_b;
+    r.stiffness_eq5_N_m = chain_stiffness(bp.normal_stiffness_pa_per_m, a_v, n);
+    r.stiffness_bonds_N_m = chain_stiffness(bp.normal_stiffness_pa_per_m, m.per_ring * a_b, n);
+    r.failure_eq_N = bp.critical_normal_stress_pa * a_r;  // Eq 9 inverted
+    r.failure_bonds_N = bp.critical_normal_stress_pa * m.per_ring * a_b;
     r.measured_stiffness_N_m =
         meas.at("table_A4_normal_stiffness").at("rows").at(o.structure).at("mean").get<double>() * 1e3;
     r.measured_failure_N = meas.at("table_A5_max_tensile_force").at("rows").at(o.structure).at("mean").get<double>();
   } else {
     r.stiffness_bonds_N_m =
-        2 * m.per_ring * a_b * bp.ks_N_m3;  // two planes, bond shear springs S_t A_B (per unit shear displacement)
-    r.failure_eq_N = bp.tau_c_Pa * a_r;
-    r.failure_bonds_N = 2 * bp.tau_c_Pa * m.per_ring * a_b;
+        2 * m.per_ring * a_b *
+        bp.shear_stiffness_pa_per_m;  // two planes, bond shear springs S_t A_B (per unit shear displacement)
+    r.failure_eq_N = bp.critical_shear_stress_pa * a_r;
+    r.failure_bonds_N = 2 * bp.critical_shear_stress_pa * m.per_ring * a_b;
     r.measured_failure_N = meas.at("table_A6_max_shear_force").at("rows").at(o.structure).at("mean").get<double>();
   }
 
@@ -157,13 +211,14 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
       run, "raise run.density_scale or the speed");
   // Resolve the expected failure travel by ~200 points: a bond fails at a
   // normal displacement sigma_c/S_n (N-1 in series) or a shear one tau_c/S_t.
-  const double fail_travel = tensile ? (n - 1) * bp.sigma_c_Pa / bp.kn_N_m3 : bp.tau_c_Pa / bp.ks_N_m3;
+  const double fail_travel = tensile ? (n - 1) * bp.critical_normal_stress_pa / bp.normal_stiffness_pa_per_m
+                                     : bp.critical_shear_stress_pa / bp.shear_stiffness_pa_per_m;
   if (tensile) {
     // First axial mode of a fixed-fixed chain of N-1 springs: T1 = 2 (N-1) sqrt(m/k).
     double ring_mass = 0;
     for (int i = 0; i < g.bodies[1].sphere_count; ++i)
       ring_mass += sim.mass(placed.sphere[g.bodies[1].first_sphere + i]);
-    const double k_pair = m.per_ring * a_b * bp.kn_N_m3;
+    const double k_pair = m.per_ring * a_b * bp.normal_stiffness_pa_per_m;
     r.loading_time_over_period = (fail_travel / o.speed_m_s) / (2.0 * (n - 1) * std::sqrt(ring_mass / k_pair));
     if (r.loading_time_over_period < 20)
       r.warnings.push_back("not quasi-static: the time to failure is only " +
@@ -189,6 +244,7 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
     }
     r.travel_m.push_back(o.speed_m_s * sim.time());
     r.force_N.push_back(f);
+    if (progress) progress({static_cast<double>(sim.step_count()), static_cast<double>(total), o.kind.c_str()});
     if (intact == 0) break;
   }
   r.failure_force_N = *std::max_element(r.force_N.begin(), r.force_N.end());
@@ -202,6 +258,25 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
     for (std::size_t i = 0; i < r.travel_m.size(); ++i) csv << r.travel_m[i] << ',' << r.force_N[i] << '\n';
   }
   return r;
+}
+
+std::vector<std::string> sample_test_fields() { return describe_fields<SampleTestOptions>(kSampleFields); }
+
+nlohmann::json sample_test_defaults(const std::string& kind) {
+  nlohmann::json d = lab_defaults(kind);
+  d[kind] = to_json(SampleTestOptions::article(kind));
+  return d;
+}
+
+nlohmann::json run_sample_test_settings(const std::string& kind, const nlohmann::json& s,
+                                        const ProgressObserver& progress) {
+  const LabSettings c = read_lab_settings(s, kind, kind);
+  SampleTestOptions o = SampleTestOptions::article(kind);
+  if (s.contains(kind)) o = sample_options_from_json(s[kind], "/" + kind, o);
+  const SampleTestResult r = run_sample_test(o, c.plant, c.bonds, c.materials, c.run, progress);
+  nlohmann::json out = lab_result(kind, r.responses(), r.warnings);
+  out["curve"] = r.curve_json();
+  return out;
 }
 
 }  // namespace ricecal::sims

@@ -17,7 +17,9 @@ SampleTestResult run(const std::string& kind, const std::string& structure, doub
 TEST_CASE("Tensile test of a 40 mm rachis: stiffness S_n A/(N-1) (Eq 5) and failure sigma_c A", "[sims]") {
   const SampleTestResult r = run("tensile", "rachis", 1e6);
   CHECK(r.rings == 20);
+  CHECK(r.free_bodies == 18);  // all but the two clamped end rings
   CHECK(r.loading_time_over_period > 20);
+  CHECK(r.responses().at("loading_time_over_first_period") == r.loading_time_over_period);
   CHECK(r.stiffness_N_m == Approx(r.stiffness_bonds_N_m).epsilon(0.03));
   CHECK(r.failure_force_N == Approx(r.failure_bonds_N).epsilon(0.03));
   // The rachis bond disk equals the sphere, so Eq 5's A_v is the bonds' area.
@@ -39,4 +41,8 @@ TEST_CASE("Double shear of a 40 mm primary stalk: stiffness 2 n A_B S_t and fail
   CHECK(r.stiffness_N_m == Approx(r.stiffness_bonds_N_m).epsilon(0.02));
   CHECK(r.failure_force_N == Approx(r.failure_bonds_N).epsilon(0.03));
   CHECK(r.bonds_broken == 26);  // both planes of 13 bonds
+  // Every ring is held or moved by the blade: no inertia, so no first period to compare the loading with.
+  CHECK(r.free_bodies == 0);
+  CHECK(r.responses().at("loading_time_over_first_period").is_null());
+  CHECK(r.curve_json().at("displacement_m").size() == r.force_N.size());
 }

@@ -1,6 +1,9 @@
 #include "sims/lab/threshing.hpp"
 
+#include "sims/article_data.hpp"
+#include "sims/field_table.hpp"
 #include "sims/lab/detail/run_setup.hpp"
+#include "sims/lab/lab_settings.hpp"
 #include "sims/lab/threshing_step.hpp"
 #include "sims/plant/coarse_spike.hpp"
 #include "sims/plant/coarse_stalk.hpp"
@@ -13,50 +16,196 @@
 #include "core/time_step.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <numbers>
-#include <numeric>
 #include <random>
 
 namespace ricecal::sims {
 namespace {
 constexpr double kG = 9.81;
 
-int find(std::vector<int>& parent, int a) {
-  while (parent[a] != a) a = parent[a] = parent[parent[a]];
-  return a;
+// The article's pendulum: 0.3 kg, 0.25 m, 45 deg, 0.3 s; the bounds keep one impact affordable.
+const std::array<Field<ThreshingOptions>, 21> kThreshingFields{{
+    {"pendulum_mass_kg", &ThreshingOptions::pendulum_mass_kg, "kg", above(0, 100),
+     "pendulum mass (arm + head as a point mass at arm length)"},
+    {"arm_length_m", &ThreshingOptions::arm_length_m, "m", above(0, 5), "hinge to head centre"},
+    {"release_angle_deg", &ThreshingOptions::release_angle_deg, "deg", above(0, 90), "release angle from the vertical"},
+    {"head_radius_m", &ThreshingOptions::head_radius_m, "m", above(0, 0.1), "striking head radius"},
+    {"strike_height_m", &ThreshingOptions::strike_height_m, "m", closed(0, 2),
+     "strike height above the plants' base; 0 = spike middle"},
+    {"plants", &ThreshingOptions::plants, "", closed(1, 2), "plants per run, side by side along the hinge axis"},
+    {"plant_spacing_m", &ThreshingOptions::plant_spacing_m, "m", closed(0, 0.5), "distance between two plants"},
+    {"duration_s", &ThreshingOptions::duration_s, "s", above(0, 10),
+     "time after release; the free swing to contact is exact (not integrated), the rest simulated"},
+    {"contact_phase_s", &ThreshingOptions::contact_phase_s, "s", closed(0, 10),
+     "> 0: simulate this long from just before contact instead of up to duration_s"},
+    {"placement_jitter_m", &ThreshingOptions::placement_jitter_m, "m", closed(0, 0.01),
+     "seed-driven random shift of each plant"},
+    {"article_time_step_s", &ThreshingOptions::article_time_step_s, "s", closed(0, 1e-3),
+     "the article's time step, checked against the ring-resolved stable step"},
+    {"rings_per_body", &ThreshingOptions::rings_per_body, "", closed(1, 1000),
+     "coarse stalk: rings per rigid body (1 = ring-resolved)"},
+    {"stalk_contact_bonded_rings_only", &ThreshingOptions::stalk_contact_bonded_rings_only, "", yes_no(),
+     "coarse stalk: only the bonded boundary rings touch"},
+    {"grain_stalk_density_scale", &ThreshingOptions::grain_stalk_density_scale, "", closed(1, 1e6),
+     "grain-stalk density x this (acceleration; check at two values)"},
+    {"neighbour_skin_m", &ThreshingOptions::neighbour_skin_m, "m", closed(0, 0.01),
+     "Verlet skin of the neighbour lists; 0 = core default (0.1 x smallest sphere diameter)"},
+    {"stress_sample_interval_s", &ThreshingOptions::stress_sample_interval_s, "s", above(0, 1),
+     "grain-bond stresses sampled this often for their peaks"},
+    {"branch_spheres_per_body", &ThreshingOptions::branch_spheres_per_body, "", closed(1, 1000),
+     "coarse spike: branch spheres per rigid segment (1 = resolved)"},
+    {"rachis_spheres_per_body", &ThreshingOptions::rachis_spheres_per_body, "", closed(1, 1000),
+     "coarse spike: rachis spheres per rigid segment (1 = resolved)"},
+    {"grain_stalk_on_branch", &ThreshingOptions::grain_stalk_on_branch, "", yes_no(),
+     "coarse spike: grain stalk rigid on its branch; grain-stalk - grain bond (S/2) kept"},
+    {"twist_inertia_scale", &ThreshingOptions::twist_inertia_scale, "", closed(1, 1e6),
+     "smallest principal moment of elongated bodies x this, capped at the middle one (acceleration)"},
+    {"seeds", &ThreshingOptions::seeds, "", closed(1, 100),
+     "impacts at run.seed, run.seed + 1, ...: mean, standard deviation and each seed's rate"},
+}};
+
+// The rig: the plants (coarse or fine) with their held bases in the scene, and the pendulum's start.
+struct Rig {
+  CoarsePlant coarse;
+  std::vector<char> held;     // per body: part of a held base
+  std::vector<int> roots;     // the held bodies
+  std::vector<int> plant_of;  // per body: its plant
+  PlantGeometry fine;         // the ring-resolved plants with the fine spike (the article's model)
+  int held_rings = 0;
+  PendulumStart start;
+  double z_strike = 0;
+};
+
+Rig build_plants(const ThreshingOptions& o, const PlantOptions& plant, const RunOptions& run, int held_rings) {
+  Rig rig;
+  rig.held_rings = held_rings;
+  const PlantGeometry one = build_plant(plant);
+  if (o.plants > 1) {  // two plants must not stand in each other: their extent along the hinge axis (x) plus the jitter
+    double lo = 1e300, hi = -1e300;
+    for (const auto& s : one.spheres)
+      lo = std::min(lo, s.centre.x() - s.radius_m), hi = std::max(hi, s.centre.x() + s.radius_m);
+    const double need = hi - lo + 2 * o.placement_jitter_m;
+    if (o.plant_spacing_m < need)
+      throw Error("sims.settings.229", "/threshing/plant_spacing_m",
+                  format_number(o.plant_spacing_m) + " m puts the plants into each other: one plant spans " +
+                      format_number(hi - lo) +
+                      " m along the hinge axis (its side branches), plus the placement jitter; "
+                      "give at least " +
+                      format_number(need) + " m");
+  }
+  // Plants side by side along the hinge axis (x), each shifted by a seeded jitter.
+  std::mt19937_64 rng(static_cast<std::uint64_t>(run.seed));
+  std::uniform_real_distribution<double> jitter(-o.placement_jitter_m, o.placement_jitter_m);
+  for (int k = 0; k < o.plants; ++k) {
+    const double x = (k - 0.5 * (o.plants - 1)) * o.plant_spacing_m;
+    rig.fine.append(one, Eigen::Vector3d(x + jitter(rng), jitter(rng), 0));
+  }
+  // Coarse stalk (identity for rings_per_body = 1 and all spheres touching):
+  // the held rings form one body of their own, the clamp.
+  CoarseStalkOptions co;
+  co.rings_per_body = o.rings_per_body;
+  co.base_rings = o.rings_per_body > 1 ? held_rings : 0;
+  co.bonded_rings_only = o.stalk_contact_bonded_rings_only;
+  CoarseSpikeOptions so;
+  so.branch_spheres_per_body = o.branch_spheres_per_body;
+  so.rachis_spheres_per_body = o.rachis_spheres_per_body;
+  so.grain_stalk_on_branch = o.grain_stalk_on_branch;
+  so.twist_inertia_scale = o.twist_inertia_scale;
+  rig.coarse = coarsen_spike(coarsen_stalks(rig.fine, co), so);
+  const PlantGeometry& g = rig.coarse.geometry;
+  // Held: the bodies holding the lowest `held_rings` rings of each plant's tertiary stalk.
+  rig.held.assign(g.bodies.size(), 0);
+  for (int b = 0; b < static_cast<int>(g.bodies.size()); ++b)
+    if (g.bodies[b].part == Part::tertiary_stalk && g.bodies[b].index_in_part < held_rings)
+      rig.held[b] = 1, rig.roots.push_back(b);
+  rig.plant_of.assign(g.bodies.size(), 0);
+  const std::size_t per_plant = one.bodies.size();
+  for (std::size_t f = 0; f < rig.coarse.body_of_fine_body.size(); ++f)
+    rig.plant_of[rig.coarse.body_of_fine_body[f]] = static_cast<int>(f / per_plant);
+  // Strike height: middle of the spike unless given; the head starts 0.1 mm before touching its reach.
+  double spike_lo = 1e300, spike_hi = -1e300, reach = 0;
+  for (const auto& s : g.spheres) {
+    const Part p = g.bodies[s.body].part;
+    if (p == Part::rachis || p == Part::primary_branch || p == Part::grain || p == Part::grain_stalk) {
+      spike_lo = std::min(spike_lo, s.centre.z());
+      spike_hi = std::max(spike_hi, s.centre.z());
+      reach = std::max(reach, -s.centre.y() + s.radius_m);  // extent toward the pendulum (-y)
+    }
+  }
+  rig.z_strike = o.strike_height_m > 0 ? o.strike_height_m : 0.5 * (spike_lo + spike_hi);
+  rig.start =
+      pendulum_start(o.arm_length_m, o.release_angle_deg * std::numbers::pi / 180, reach + o.head_radius_m + 1e-4, kG);
+  return rig;
+}
+
+core::HingedBody pendulum(const ThreshingOptions& o, const Rig& rig, core::MaterialId steel) {
+  const double L = o.arm_length_m, rh = o.head_radius_m, z = rig.z_strike;
+  // The head spans 70 mm around each plant's axis (a spike spans 73 mm across its side branches); the
+  // one-plant length is written as the sum it was first computed as, so one-plant runs stay bit-identical.
+  const double head_len = (o.plants - 1) * o.plant_spacing_m + (0.01 + 0.06);
+  core::HingedBody h;
+  h.name = "pendulum";
+  h.hinge_point = core::Vec3(0, 0, z + L);
+  h.axis = core::Vec3::UnitX();
+  h.mass_kg = o.pendulum_mass_kg;
+  h.centre_of_mass = core::Vec3(0, 0, z);
+  h.material = steel;
+  h.shapes = {core::Cylinder{core::Vec3(-0.5 * head_len, 0, z), core::Vec3::UnitX(), head_len, rh, false}};
+  h.initial_angle_rad = rig.start.angle_rad;
+  h.initial_angular_velocity_rad_s = rig.start.angular_velocity_rad_s;
+  return h;
+}
+
+// The stable step of a geometry's scene at physical densities (held bodies fixed).
+core::TimeStepEstimate physical_step(const PlantGeometry* fine, const CoarsePlant* coarse, const Rig& rig,
+                                     const BondTable& bonds, const MaterialSet& materials, const RunOptions& run) {
+  core::Scene scene;
+  const SceneMaterials mats = add_materials(scene, materials, 1.0, 1.0);
+  if (coarse) {
+    add_geometry(scene, *coarse, bonds, mats, [&](int b) -> std::optional<Eigen::Vector3d> {
+      if (rig.held[b]) return Eigen::Vector3d::Zero();
+      return std::nullopt;
+    });
+  } else {
+    const PlantGeometry& f = *fine;  // held: the lowest rings of each tertiary stalk, as in the coarse plant
+    add_geometry(scene, f, bonds, mats, [&](int b) -> std::optional<Eigen::Vector3d> {
+      if (f.bodies[b].part == Part::tertiary_stalk && f.bodies[b].index_in_part < rig.held_rings)
+        return Eigen::Vector3d::Zero();
+      return std::nullopt;
+    });
+  }
+  return core::estimate_time_step(scene, detail::core_options(run).max_rayleigh_fraction);
 }
 }  // namespace
 
-int detached_grains(int bodies, const std::vector<int>& grains, const std::vector<int>& roots,
-                    const std::vector<std::pair<int, int>>& links) {
-  std::vector<int> parent(bodies);
-  std::iota(parent.begin(), parent.end(), 0);
-  for (auto [a, b] : links) parent[find(parent, a)] = find(parent, b);
-  std::vector<char> rooted(bodies, 0);
-  for (int r : roots) rooted[find(parent, r)] = 1;
-  int n = 0;
-  for (int g : grains) n += rooted[find(parent, g)] ? 0 : 1;
-  return n;
+ThreshingOptions ThreshingOptions::article() {
+  static const ThreshingOptions o =
+      threshing_options_from_json(article_data().at("tests").at("threshing"), "/threshing", ThreshingOptions{});
+  return o;
 }
 
-double free_swing_time_s(double L, double release, double contact, double g) {
-  const double k = std::sin(0.5 * release);
-  const double psi_c = std::asin(std::clamp(std::sin(0.5 * contact) / k, -1.0, 1.0));
-  // Composite Simpson on a smooth integrand (k < 1 for release < 180 deg).
-  const int n = 2000;
-  const double h = (0.5 * std::numbers::pi - psi_c) / n;
-  auto f = [k](double psi) { return 1.0 / std::sqrt(1.0 - k * k * std::sin(psi) * std::sin(psi)); };
-  double sum = f(psi_c) + f(0.5 * std::numbers::pi);
-  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(psi_c + i * h);
-  return std::sqrt(L / g) * sum * h / 3.0;
+std::vector<Problem> ThreshingOptions::validate(const std::string& path) const {
+  std::vector<Problem> out = validate_fields<ThreshingOptions>(*this, path, kThreshingFields);
+  if (grain_stalk_on_branch && grain_stalk_density_scale != 1)
+    out.push_back(
+        {"sims.settings.227", path + "/grain_stalk_density_scale",
+         "with grain_stalk_on_branch the grain stalks are part of their branch (no grain-stalk body to scale); use 1"});
+  return out;
 }
+
+ThreshingOptions threshing_options_from_json(const nlohmann::json& j, const std::string& path, ThreshingOptions b) {
+  read_fields<ThreshingOptions>(j, path, kThreshingFields, b);
+  return b;
+}
+nlohmann::json to_json(const ThreshingOptions& o) { return write_fields<ThreshingOptions>(o, kThreshingFields); }
 
 nlohmann::json ThreshingResult::responses() const {
   return {{"threshing_rate_pct", threshing_rate_pct},
           {"threshed", threshed},
+          {"threshed_per_plant", threshed_per_plant},
           {"grains", grains},
           {"impact_speed_m_s", impact_speed_m_s},
           {"pendulum_angle_start_deg", pendulum_angle_start_deg},
@@ -65,6 +214,7 @@ nlohmann::json ThreshingResult::responses() const {
           {"steps", steps},
           {"time_step_s", time_step_s},
           {"physical_stable_step_s", physical_stable_step_s},
+          {"ring_resolved_stable_step_s", ring_resolved_stable_step_s},
           {"step_limited_by", step_limited_by},
           {"rings_per_body", rings_per_body},
           {"grain_stalk_density_scale", grain_stalk_density_scale},
@@ -88,83 +238,30 @@ nlohmann::json ThreshingResult::responses() const {
 }
 
 ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& plant, const BondTable& bonds,
-                              const MaterialSet& materials, const RunOptions& run, int held_rings) {
+                              const MaterialSet& materials, const RunOptions& run, int held_rings,
+                              const ProgressObserver& progress) {
   throw_if_any(o.validate());
   throw_if_any(run.validate());
-  throw_if_any(bonds.validate());
   if (run.density_scale != 1)
     throw Error("sims.settings.250", "/run/density_scale",
                 "density scaling changes an impact's dynamics; use 1 for threshing");
   if (run.damping != "none")
     throw Error("sims.settings.251", "/run/damping", "local damping must be off for the impact test; use \"none\"");
-  const PlantGeometry one = build_plant(plant);
-  // Plants side by side along the hinge axis (x), each shifted by a seeded jitter.
-  std::mt19937_64 rng(static_cast<std::uint64_t>(run.seed));
-  std::uniform_real_distribution<double> jitter(-o.placement_jitter_m, o.placement_jitter_m);
-  PlantGeometry fine;
-  for (int k = 0; k < o.plants; ++k) {
-    const double x = (k - 0.5 * (o.plants - 1)) * o.plant_spacing_m;
-    fine.append(one, Eigen::Vector3d(x + jitter(rng), jitter(rng), 0));
-  }
-  // Coarse stalk (identity for rings_per_body = 1 and all spheres touching):
-  // the held rings form one body of their own, the clamp.
-  CoarseStalkOptions co;
-  co.rings_per_body = o.rings_per_body;
-  co.base_rings = o.rings_per_body > 1 ? held_rings : 0;
-  co.bonded_rings_only = o.stalk_contact_bonded_rings_only;
-  CoarseSpikeOptions so;
-  so.branch_spheres_per_body = o.branch_spheres_per_body;
-  so.rachis_spheres_per_body = o.rachis_spheres_per_body;
-  so.grain_stalk_on_branch = o.grain_stalk_on_branch;
-  so.twist_inertia_scale = o.twist_inertia_scale;
-  const CoarsePlant coarse = coarsen_spike(coarsen_stalks(fine, co), so);
-  const PlantGeometry& g = coarse.geometry;
-  // Held: the bodies holding the lowest `held_rings` rings of each plant's tertiary stalk.
-  std::vector<int> roots;
-  std::vector<char> held(g.bodies.size(), 0);
-  for (int b = 0; b < static_cast<int>(g.bodies.size()); ++b)
-    if (g.bodies[b].part == Part::tertiary_stalk && g.bodies[b].index_in_part < held_rings)
-      held[b] = 1, roots.push_back(b);
-
+  // --- the rig --------------------------------------------------------------
+  const Rig rig = build_plants(o, plant, run, held_rings);
+  const PlantGeometry& g = rig.coarse.geometry;
   core::Scene scene;
   const SceneMaterials mats = add_materials(scene, materials, 1.0, o.grain_stalk_density_scale);
-  const PlacedGeometry placed = add_geometry(scene, coarse, bonds, mats, [&](int b) -> std::optional<Eigen::Vector3d> {
-    if (held[b]) return Eigen::Vector3d::Zero();
-    return std::nullopt;
-  });
-
-  // Strike height: middle of the spike unless given.
-  double spike_lo = 1e300, spike_hi = -1e300, reach = 0;
-  for (const auto& s : g.spheres) {
-    const Part p = g.bodies[s.body].part;
-    if (p == Part::rachis || p == Part::primary_branch || p == Part::grain || p == Part::grain_stalk) {
-      spike_lo = std::min(spike_lo, s.centre.z());
-      spike_hi = std::max(spike_hi, s.centre.z());
-      reach = std::max(reach, -s.centre.y() + s.radius_m);  // extent toward the pendulum (-y)
-    }
-  }
-  const double z_strike = o.strike_height_m > 0 ? o.strike_height_m : 0.5 * (spike_lo + spike_hi);
-  const double L = o.arm_length_m, rh = o.head_radius_m;
-  const double head_len = o.plants * o.plant_spacing_m + 0.06;
-  core::HingedBody h;
-  h.name = "pendulum";
-  h.hinge_point = core::Vec3(0, 0, z_strike + L);
-  h.axis = core::Vec3::UnitX();
-  h.mass_kg = o.pendulum_mass_kg;
-  h.centre_of_mass = core::Vec3(0, 0, z_strike);
-  h.material = mats.steel;
-  h.shapes = {core::Cylinder{core::Vec3(-0.5 * head_len, 0, z_strike), core::Vec3::UnitX(), head_len, rh, false}};
-  // Start just before contact (0.1 mm gap) with the swing's angular velocity.
-  const double y_contact = -(reach + rh + 1e-4);
-  const double theta_c = std::asin(std::clamp(y_contact / L, -1.0, 1.0));  // negative: on the -y side
-  const double theta0 = o.release_angle_deg * std::numbers::pi / 180;
+  const PlacedGeometry placed =
+      add_geometry(scene, rig.coarse, bonds, mats, [&](int b) -> std::optional<Eigen::Vector3d> {
+        if (rig.held[b]) return Eigen::Vector3d::Zero();
+        return std::nullopt;
+      });
   ThreshingResult r;
-  if (std::abs(theta_c) >= theta0) {
+  if (!rig.start.reaches)
     r.warnings.push_back("the pendulum released at " + std::to_string(o.release_angle_deg) +
                          " deg does not reach the spike");
-  }
-  const double omega = std::sqrt(std::max(0.0, 2 * kG * (std::cos(theta_c) - std::cos(theta0)) / L));
-  if (std::abs(theta_c) < theta0) r.free_swing_s = free_swing_time_s(L, theta0, std::abs(theta_c), kG);
+  r.free_swing_s = rig.start.free_swing_s;
   r.simulated_s = o.contact_phase_s > 0 ? o.contact_phase_s : o.duration_s - r.free_swing_s;
   if (!(r.simulated_s > 0))
     throw Error("sims.settings.228", "/threshing/duration_s",
@@ -172,46 +269,39 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
                     " s after release ends before the pendulum reaches the spike (free swing " +
                     std::to_string(r.free_swing_s) +
                     " s); give a longer duration_s, or contact_phase_s > 0 to simulate a fixed time from contact");
-  h.initial_angle_rad = theta_c;
-  h.initial_angular_velocity_rad_s = omega;
-  scene.add_hinged_body(h);
-  r.impact_speed_m_s = omega * L;
-  r.pendulum_angle_start_deg = theta_c * 180 / std::numbers::pi;
-
+  scene.add_hinged_body(pendulum(o, rig, mats.steel));
+  r.impact_speed_m_s = rig.start.angular_velocity_rad_s * o.arm_length_m;
+  r.pendulum_angle_start_deg = rig.start.angle_rad * 180 / std::numbers::pi;
   r.rings_per_body = o.rings_per_body;
   r.branch_spheres_per_body = o.branch_spheres_per_body;
   r.rachis_spheres_per_body = o.rachis_spheres_per_body;
   r.grain_stalk_on_branch = o.grain_stalk_on_branch;
   r.twist_inertia_scale = o.twist_inertia_scale;
-  {
-    const std::vector<BodyStepLimit> limits = body_step_limits(scene, g, placed);
-    for (std::size_t k = 0; k < std::min<std::size_t>(3, limits.size()); ++k)
-      r.step_limiting_bodies.push_back(limits[k].describe());
-  }
+  const std::vector<BodyStepLimit> limits = body_step_limits(scene, g, placed);
+  for (std::size_t k = 0; k < std::min<std::size_t>(3, limits.size()); ++k)
+    r.step_limiting_bodies.push_back(limits[k].describe());
   r.grain_stalk_density_scale = o.grain_stalk_density_scale;
   r.bodies = static_cast<int>(g.bodies.size());
   r.spheres_in_scene = scene.sphere_count();
   r.bond_count = scene.bond_count();
   core::SimulationOptions sim_options = detail::core_options(run);
-  sim_options.skin_m =
-      o.neighbour_skin_m;  // 0 = core's default; only the rebuild count changes, not the contacts found
+  sim_options.skin_m = o.neighbour_skin_m;  // 0 = core's default; only the rebuild count changes, not the contacts
   core::Simulation sim(std::move(scene), sim_options);
   r.time_step_s = sim.time_step();
   r.step_limited_by = sim.time_step_estimate().limited_by;
   r.physical_stable_step_s = detail::physical_stable_step(sim, 1.0);
-  if (o.grain_stalk_density_scale != 1 || o.twist_inertia_scale != 1) {
-    // The stable step of the unaccelerated model: the same scene at the physical grain-stalk density and inertia.
-    CoarsePlant unscaled = coarse;
+  const bool accelerated = o.grain_stalk_density_scale != 1 || o.twist_inertia_scale != 1;
+  if (accelerated) {  // the unaccelerated model: the same plant at the physical grain-stalk density and inertia
+    CoarsePlant unscaled = rig.coarse;
     std::fill(unscaled.body_inertia_scale.begin(), unscaled.body_inertia_scale.end(), 1.0);
-    core::Scene physical;
-    const SceneMaterials pm = add_materials(physical, materials, 1.0, 1.0);
-    add_geometry(physical, unscaled, bonds, pm, [&](int b) -> std::optional<Eigen::Vector3d> {
-      if (held[b]) return Eigen::Vector3d::Zero();
-      return std::nullopt;
-    });
-    r.physical_stable_step_s =
-        core::estimate_time_step(physical, detail::core_options(run).max_rayleigh_fraction).stable_s;
+    r.physical_stable_step_s = physical_step(nullptr, &unscaled, rig, bonds, materials, run).stable_s;
   }
+  const bool coarse =
+      o.rings_per_body > 1 ||
+      CoarseSpikeOptions{o.branch_spheres_per_body, o.rachis_spheres_per_body, o.grain_stalk_on_branch, 1.0}.active();
+  const core::TimeStepEstimate reference =
+      coarse || accelerated ? physical_step(&rig.fine, nullptr, rig, bonds, materials, run) : sim.time_step_estimate();
+  r.ring_resolved_stable_step_s = reference.stable_s;
   if (o.twist_inertia_scale != 1)
     r.warnings.push_back("twist inertia x " + std::to_string(o.twist_inertia_scale) +
                          " (smallest principal moment of elongated bodies): an acceleration; checked against the fine "
@@ -220,84 +310,124 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
     r.warnings.push_back(
         "grain-stalk density x " + std::to_string(o.grain_stalk_density_scale) +
         ": an acceleration; compare threshing_rate_pct and pendulum_energy_transfer_pct with a run at another scale");
-
-  detail::check_article_step(r.warnings, o.article_time_step_s, sim, 1.0);
+  detail::check_article_step(r.warnings, o.article_time_step_s, reference.stable_s, reference.limited_by, r.time_step_s,
+                             coarse || accelerated);
   const long total = static_cast<long>(std::ceil(r.simulated_s / sim.time_step()));
   detail::check_budget(sim, total, run,
                        "shorten threshing.duration_s (the strike itself lasts milliseconds), use 1 plant, or shorten "
                        "the stalks (plant.*_stalk.rings and length_m)");
-  // The grain bonds (class grain_stalk) of each grain, for their peak stresses.
-  const std::vector<int> grains = g.bodies_of(Part::grain);
-  std::vector<std::vector<core::BondId>> grain_bonds(grains.size());
-  {
-    std::vector<int> grain_index(g.bodies.size(), -1), grain_of_stalk(g.spheres.size(), -1);
-    for (std::size_t k = 0; k < grains.size(); ++k) grain_index[grains[k]] = static_cast<int>(k);
-    for (const GeometryBond& b : g.bonds)  // grain stalk sphere -> its grain
-      if (b.bond_class == BondClass::grain_stalk) {
-        if (grain_index[g.spheres[b.j].body] >= 0) grain_of_stalk[b.i] = grain_index[g.spheres[b.j].body];
-        if (grain_index[g.spheres[b.i].body] >= 0) grain_of_stalk[b.j] = grain_index[g.spheres[b.i].body];
-      }
-    for (std::size_t k = 0; k < g.bonds.size(); ++k) {
-      const GeometryBond& b = g.bonds[k];
-      if (b.bond_class != BondClass::grain_stalk) continue;
-      const int gi = grain_of_stalk[b.i] >= 0 ? grain_of_stalk[b.i] : grain_of_stalk[b.j];
-      if (gi >= 0) grain_bonds[gi].push_back(placed.bond[k]);
-    }
-  }
-  std::vector<double> peak_sigma(grains.size(), 0.0), peak_tau(grains.size(), 0.0);
-  auto sample = [&] {
-    for (std::size_t k = 0; k < grains.size(); ++k)
-      for (core::BondId b : grain_bonds[k]) {
-        const core::BondView v = sim.bond(b);
-        if (!v.intact) continue;
-        peak_sigma[k] = std::max(peak_sigma[k], v.normal_stress_pa);
-        peak_tau[k] = std::max(peak_tau[k], v.shear_stress_pa);
-      }
-  };
+  // --- the drive: time stepping, the grain bonds' stresses sampled ------------
+  GrainBondPeaks peaks(g, placed);
   const int frames = run.vtk_frames;
   const long frame_steps = frames > 0 ? std::max(1L, total / frames) : total;
   const long sample_steps = std::max(1L, static_cast<long>(std::lround(o.stress_sample_interval_s / sim.time_step())));
   int frame = 0;
-  const std::clock_t cpu0 = std::clock();
+  const double cpu0 = detail::cpu_seconds(run);
   const auto wall0 = std::chrono::steady_clock::now();
   while (sim.step_count() < total) {
     const long to_frame = frame_steps - sim.step_count() % frame_steps;
     sim.run_steps(std::min({sample_steps, to_frame, total - sim.step_count()}));
-    sample();
+    peaks.sample(sim);
     if (frames > 0 && !run.vtk_prefix.empty() && (sim.step_count() % frame_steps == 0 || sim.step_count() == total))
       core::write_vtk(sim, run.vtk_prefix, frame++);
+    if (progress) progress({static_cast<double>(sim.step_count()), static_cast<double>(total), "threshing"});
   }
-  auto median = [](std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-  };
-  r.grain_bond_peak_normal_stress_median_Pa = median(peak_sigma);
-  r.grain_bond_peak_shear_stress_median_Pa = median(peak_tau);
-  r.grain_bond_peak_normal_stress_max_Pa =
-      peak_sigma.empty() ? 0.0 : *std::max_element(peak_sigma.begin(), peak_sigma.end());
-  r.grain_bond_peak_shear_stress_max_Pa = peak_tau.empty() ? 0.0 : *std::max_element(peak_tau.begin(), peak_tau.end());
-  r.cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  r.cpu_s = detail::cpu_seconds(run) - cpu0;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  // --- the measurement ----------------------------------------------------------
+  r.grain_bond_peak_normal_stress_median_Pa = peaks.normal_median_Pa();
+  r.grain_bond_peak_shear_stress_median_Pa = peaks.shear_median_Pa();
+  r.grain_bond_peak_normal_stress_max_Pa = peaks.normal_max_Pa();
+  r.grain_bond_peak_shear_stress_max_Pa = peaks.shear_max_Pa();
   r.simulated_s = static_cast<double>(sim.step_count()) * sim.time_step();
   r.total_time_s = r.free_swing_s + r.simulated_s;
-  std::vector<std::pair<int, int>> links;
-  for (std::size_t b = 0; b < g.bonds.size(); ++b)
-    if (sim.bond(placed.bond[b]).intact) links.emplace_back(g.spheres[g.bonds[b].i].body, g.spheres[g.bonds[b].j].body);
+  const std::vector<int> grains = g.bodies_of(Part::grain);
+  const std::vector<char> detached =
+      detached_grain_flags(static_cast<int>(g.bodies.size()), grains, rig.roots, intact_body_links(sim, g, placed));
   r.grains = static_cast<int>(grains.size());
-  r.threshed = detached_grains(static_cast<int>(g.bodies.size()), grains, roots, links);
+  r.threshed_per_plant.assign(o.plants, 0);
+  for (std::size_t k = 0; k < grains.size(); ++k)
+    if (detached[k]) ++r.threshed, ++r.threshed_per_plant[rig.plant_of[grains[k]]];
   r.threshing_rate_pct = r.grains > 0 ? 100.0 * r.threshed / r.grains : 0;
   r.pendulum_angle_end_deg = sim.hinged_angle(0) * 180 / std::numbers::pi;
-  // Mechanical energy of the point-mass pendulum, 1/2 m L^2 w^2 + m g L (1 - cos theta): the share it gave to the plant.
-  auto energy = [&](double w, double th) {
-    return 0.5 * o.pendulum_mass_kg * L * L * w * w + o.pendulum_mass_kg * kG * L * (1 - std::cos(th));
-  };
-  const double e0 = energy(omega, theta_c);
-  r.pendulum_energy_transfer_pct =
-      e0 > 0 ? 100.0 * (e0 - energy(sim.hinged_angular_velocity(0), sim.hinged_angle(0))) / e0 : 0.0;
+  // The share of the pendulum's mechanical energy it gave to the plants.
+  const double e0 =
+      pendulum_energy_J(o.pendulum_mass_kg, o.arm_length_m, rig.start.angular_velocity_rad_s, rig.start.angle_rad, kG);
+  const double e1 =
+      pendulum_energy_J(o.pendulum_mass_kg, o.arm_length_m, sim.hinged_angular_velocity(0), sim.hinged_angle(0), kG);
+  r.pendulum_energy_transfer_pct = e0 > 0 ? 100.0 * (e0 - e1) / e0 : 0.0;
   r.bonds_broken = sim.bond_count() - sim.intact_bond_count();
   r.steps = sim.step_count();
   return r;
+}
+
+nlohmann::json ThreshingSeeds::responses() const {
+  std::vector<double> rates, energies;
+  nlohmann::json each = nlohmann::json::array();
+  for (const auto& r : runs) {
+    rates.push_back(r.threshing_rate_pct), energies.push_back(r.pendulum_energy_transfer_pct);
+    each.push_back(r.responses());
+  }
+  return {{"seeds", seeds},
+          {"threshing_rate_pct", rate_mean_pct},
+          {"threshing_rate_sd_pct", rate_sd_pct},
+          {"threshing_rate_per_seed_pct", rates},
+          {"pendulum_energy_transfer_pct", energy_mean_pct},
+          {"pendulum_energy_transfer_sd_pct", energy_sd_pct},
+          {"pendulum_energy_transfer_per_seed_pct", energies},
+          {"grains", runs.empty() ? 0 : runs.front().grains},
+          {"runs", each}};
+}
+
+ThreshingSeeds run_threshing_seeds(const ThreshingOptions& o, const PlantOptions& plant, const BondTable& bonds,
+                                   const MaterialSet& materials, const RunOptions& run,
+                                   const ProgressObserver& progress) {
+  throw_if_any(o.validate());
+  throw_if_any(run.validate());
+  ThreshingSeeds out;
+  for (int k = 0; k < o.seeds; ++k) {
+    RunOptions r = run;
+    r.seed = run.seed + k;
+    const std::string stage = "threshing, seed " + std::to_string(k + 1) + " of " + std::to_string(o.seeds);
+    ProgressObserver each;
+    if (progress) each = [&](const Progress& p) { progress({k * p.total + p.done, o.seeds * p.total, stage.c_str()}); };
+    out.seeds.push_back(r.seed);
+    out.runs.push_back(run_threshing(o, plant, bonds, materials, r, 5, each));
+    for (const auto& w : out.runs.back().warnings)
+      if (std::find(out.warnings.begin(), out.warnings.end(), w) == out.warnings.end()) out.warnings.push_back(w);
+  }
+  auto mean_sd = [&](auto get, double& mean, double& sd) {
+    const double n = static_cast<double>(out.runs.size());
+    double sum = 0, ss = 0;
+    for (const auto& r : out.runs) sum += get(r);
+    mean = sum / n;
+    for (const auto& r : out.runs) ss += (get(r) - mean) * (get(r) - mean);
+    sd = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
+  };
+  mean_sd([](const ThreshingResult& r) { return r.threshing_rate_pct; }, out.rate_mean_pct, out.rate_sd_pct);
+  mean_sd([](const ThreshingResult& r) { return r.pendulum_energy_transfer_pct; }, out.energy_mean_pct,
+          out.energy_sd_pct);
+  return out;
+}
+
+std::vector<std::string> threshing_fields() { return describe_fields<ThreshingOptions>(kThreshingFields); }
+
+nlohmann::json threshing_defaults() {
+  nlohmann::json d = lab_defaults("threshing");
+  d["threshing"] = to_json(ThreshingOptions::article());
+  return d;
+}
+
+nlohmann::json run_threshing_settings(const nlohmann::json& s, const ProgressObserver& progress) {
+  const LabSettings c = read_lab_settings(s, "threshing", "threshing");
+  const ThreshingOptions o =
+      s.contains("threshing") ? threshing_options_from_json(s["threshing"], "/threshing") : ThreshingOptions::article();
+  if (o.seeds == 1) {
+    const ThreshingResult r = run_threshing(o, c.plant, c.bonds, c.materials, c.run, 5, progress);
+    return lab_result("threshing", r.responses(), r.warnings);
+  }
+  const ThreshingSeeds r = run_threshing_seeds(o, c.plant, c.bonds, c.materials, c.run, progress);
+  return lab_result("threshing", r.responses(), r.warnings);
 }
 
 }  // namespace ricecal::sims

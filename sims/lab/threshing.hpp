@@ -1,33 +1,77 @@
 #pragma once
-// Impact threshing (Section 2.6.1): the plant stands in a support device
-// (the bottom rings of its tertiary stalk are held), a pendulum (point mass
-// on a massless arm, striking head a cylinder across the spike) released at
-// `release_angle_deg` swings down under gravity and strikes the spike. A
-// grain counts as threshed when its bond path to the held base is broken.
-// Threshing rate = threshed / total (Eq 11).
+// Impact threshing (Section 2.6.1): the plants stand in a support device
+// (the bottom rings of each tertiary stalk are held), a pendulum (point mass
+// on a massless arm, striking head a cylinder across the spikes) released at
+// `release_angle_deg` swings down under gravity and strikes the spikes. A
+// grain counts as threshed when its bond path to its plant's held base is
+// broken. Threshing rate = threshed / total (Eq 11).
 //
-// The free swing before contact is not simulated: the article neglects air
-// drag and pivot friction, so the pendulum is started just before contact
-// with the angular velocity of energy conservation,
-//   omega = sqrt(2 g (cos theta_c - cos theta_0) / L)   (point mass),
-// at the time the exact (large-amplitude) swing takes to get there
-// (free_swing_time_s); `duration_s` counts from the release, as the article's
-// 0.3 s does, and only the rest after contact is integrated.
-#include "sims/lab/test_options.hpp"
+// The free swing before contact is not simulated (pendulum.hpp): the article
+// neglects air drag and pivot friction, so the pendulum is started just
+// before contact with the angular velocity of energy conservation at the time
+// the exact swing takes to get there; `duration_s` counts from the release,
+// as the article's 0.3 s does, and only the rest after contact is integrated.
+//
+// `seeds` > 1 repeats the impact at run.seed, run.seed + 1, ... (the seed
+// moves each plant by placement_jitter_m) and reports the rates' mean,
+// standard deviation and every seed's rate: a partial rate scatters by a few
+// grains between seeds.
+//
+// A run is three steps: build the rig (plants, their held bases, the
+// pendulum), drive it (time stepping, sampling the grain bonds' stresses),
+// measure (threshed grains, energy given by the pendulum).
+#include "sims/lab/pendulum.hpp"
+#include "sims/lab/progress.hpp"
+#include "sims/lab/run_options.hpp"
+#include "sims/lab/threshing_count.hpp"
 #include "sims/plant/bond_classes.hpp"
 #include "sims/plant/material_set.hpp"
 #include "sims/plant/plant_options.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace ricecal::sims {
 
+// The settings block "threshing". Defaults: the article's (data/article_defaults.json "tests").
+struct ThreshingOptions {
+  double pendulum_mass_kg = 0;       // pendulum mass (arm + head as a point mass at arm length)
+  double arm_length_m = 0;           // hinge to the head's centre
+  double release_angle_deg = 0;      // release angle from the vertical, (0, 90]
+  double head_radius_m = 0.01;       // radius of the striking head (a cylinder across the spikes)
+  double strike_height_m = 0;        // height of the strike above the plants' base; 0 = middle of the spike
+  int plants = 0;                    // plants per run, side by side along the hinge axis (the article: 2)
+  double plant_spacing_m = 0;        // distance between two plants along the hinge axis; their spikes must stand apart
+  double duration_s = 0;             // time after release (the article: 0.3 s); the free swing to contact is exact
+  double contact_phase_s = 0;        // > 0: simulate exactly this long from just before contact instead (short checks)
+  double placement_jitter_m = 1e-4;  // seed-driven random shift of each plant (varies the run)
+  double article_time_step_s = 0;    // the article's step, checked against the ring-resolved plant's stable step
+  int rings_per_body = 1;            // coarse stalk: rings per rigid body (1 = ring-resolved; coarse_stalk.hpp)
+  bool stalk_contact_bonded_rings_only =
+      false;                             // coarse stalk: only bonded boundary rings touch (all rings' mass kept)
+  double grain_stalk_density_scale = 1;  // grain-stalk density x this (checked acceleration: compare two scales)
+  double neighbour_skin_m = 0;  // Verlet skin (0 = core's default): the head's travel / skin sets the rebuild count
+  double stress_sample_interval_s = 1e-5;  // grain-bond stresses sampled this often for their peaks
+  int branch_spheres_per_body = 1;         // coarse spike: primary-branch spheres per rigid segment (coarse_spike.hpp)
+  int rachis_spheres_per_body = 1;         // coarse spike: rachis spheres per rigid segment (1 = resolved)
+  bool grain_stalk_on_branch = false;  // coarse spike: grain stalk rigid on its branch, grain-stalk - grain bond S/2
+  double twist_inertia_scale = 1;      // smallest principal moment of elongated bodies x this, capped at the middle one
+  int seeds = 1;                       // impacts at run.seed, run.seed + 1, ...: mean, standard deviation, each rate
+  static ThreshingOptions article();
+  std::vector<Problem> validate(const std::string& path = "/threshing") const;
+};
+
+ThreshingOptions threshing_options_from_json(const nlohmann::json& j, const std::string& path,
+                                             ThreshingOptions base = ThreshingOptions::article());
+nlohmann::json to_json(const ThreshingOptions& o);
+
 struct ThreshingResult {
   int grains = 0;    // total over the plants
   int threshed = 0;  // detached from their plant's base
+  std::vector<int> threshed_per_plant;
   double threshing_rate_pct = 0;
   double impact_speed_m_s = 0;          // head speed at contact
   double pendulum_angle_start_deg = 0;  // at the simulated start, just before contact (negative: on the approach side)
@@ -45,17 +89,17 @@ struct ThreshingResult {
   int bonds_broken = 0;
   long steps = 0;
   double time_step_s = 0;
-  double physical_stable_step_s = 0;  // of the model at physical densities
-  std::string step_limited_by;        // what limits the stable step (core's estimate)
-  std::vector<std::string>
-      step_limiting_bodies;  // the three bodies with the smallest bond limits, in the plant's words (threshing_step.hpp)
+  double physical_stable_step_s = 0;       // of this model at physical densities and inertia
+  double ring_resolved_stable_step_s = 0;  // of the ring-resolved plant with the fine spike (the article's model)
+  std::string step_limited_by;             // what limits the stable step (core's estimate)
+  std::vector<std::string> step_limiting_bodies;  // the three smallest per-body bond limits (threshing_step.hpp)
   int branch_spheres_per_body = 1, rachis_spheres_per_body = 1;  // coarse spike settings used
   bool grain_stalk_on_branch = false;
   double twist_inertia_scale = 1;
   int rings_per_body = 1;                // coarse stalk setting used
   double grain_stalk_density_scale = 1;  // acceleration used (1 = none)
   // Share of the pendulum's mechanical energy (kinetic + potential, point
-  // mass) given to the plant over the run: with threshing_rate_pct the check
+  // mass) given to the plants over the run: with threshing_rate_pct the check
   // of an acceleration (compare runs at two settings).
   double pendulum_energy_transfer_pct = 0;
   int bodies = 0, spheres_in_scene = 0, bond_count = 0;
@@ -63,19 +107,29 @@ struct ThreshingResult {
   nlohmann::json responses() const;
 };
 
-// Time a point-mass pendulum of arm L released at rest at -release_rad takes
-// to swing to -contact_rad (0 <= contact_rad < release_rad), without drag:
-//   t = sqrt(L / g) * integral_{psi_c}^{pi/2} dpsi / sqrt(1 - k^2 sin^2 psi),
-// k = sin(release / 2), sin(psi_c) = sin(contact / 2) / k (the substitution
-// sin(theta / 2) = k sin(psi) of the exact pendulum; K(k) for contact = 0).
-double free_swing_time_s(double arm_length_m, double release_rad, double contact_rad, double g = 9.81);
-
-// Grains (bodies of Part::grain) not connected to any body in `roots`
-// through intact bonds. Pure graph function (tested alone).
-int detached_grains(int bodies, const std::vector<int>& grain_bodies, const std::vector<int>& roots,
-                    const std::vector<std::pair<int, int>>& intact_body_links);
-
+// One impact at run.seed.
 ThreshingResult run_threshing(const ThreshingOptions& options, const PlantOptions& plant, const BondTable& bonds,
-                              const MaterialSet& materials, const RunOptions& run, int held_rings = 5);
+                              const MaterialSet& materials, const RunOptions& run, int held_rings = 5,
+                              const ProgressObserver& progress = {});
+
+// `options.seeds` impacts at run.seed, run.seed + 1, ...
+struct ThreshingSeeds {
+  std::vector<std::int64_t> seeds;
+  std::vector<ThreshingResult> runs;
+  double rate_mean_pct = 0, rate_sd_pct = 0;      // sample standard deviation (n - 1)
+  double energy_mean_pct = 0, energy_sd_pct = 0;  // of pendulum_energy_transfer_pct
+  std::vector<std::string> warnings;              // every run's, once each
+  nlohmann::json responses() const;
+};
+ThreshingSeeds run_threshing_seeds(const ThreshingOptions& options, const PlantOptions& plant, const BondTable& bonds,
+                                   const MaterialSet& materials, const RunOptions& run,
+                                   const ProgressObserver& progress = {});
+
+// `ricecal sim threshing`: the block's field lines, the complete default
+// settings, and a run from a settings file's JSON (seeds = 1: one impact's
+// responses; seeds > 1: ThreshingSeeds::responses()).
+std::vector<std::string> threshing_fields();
+nlohmann::json threshing_defaults();
+nlohmann::json run_threshing_settings(const nlohmann::json& settings, const ProgressObserver& progress);
 
 }  // namespace ricecal::sims

@@ -33,7 +33,8 @@ ThreshingResult impact(bool fast, double grain_strength_Pa) {
   }
   BondTable b = BondTable::article();
   if (grain_strength_Pa > 0)
-    b[BondClass::grain_stalk].sigma_c_Pa = b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
+    b[BondClass::grain_stalk].critical_normal_stress_pa = b[BondClass::grain_stalk].critical_shear_stress_pa =
+        grain_strength_Pa;
   return run_threshing(o, PlantOptions::article(), b, MaterialSet::article(), RunOptions{});
 }
 }  // namespace

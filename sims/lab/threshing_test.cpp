@@ -3,8 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 using namespace ricecal::sims;
 
@@ -32,8 +34,8 @@ ThreshingResult strike(double grain_strength_Pa) {
   o.plants = 1;
   o.contact_phase_s = 5e-4;  // contact after ~0.05 ms; the head then moves ~1 mm into the spike
   BondTable b = BondTable::article();
-  b[BondClass::grain_stalk].sigma_c_Pa = grain_strength_Pa;
-  b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
+  b[BondClass::grain_stalk].critical_normal_stress_pa = grain_strength_Pa;
+  b[BondClass::grain_stalk].critical_shear_stress_pa = grain_strength_Pa;
   return run_threshing(o, short_plant(), b, MaterialSet::article(), RunOptions{});
 }
 }  // namespace
@@ -73,8 +75,8 @@ ThreshingResult coarse_strike(double grain_strength_Pa, bool bonded_rings_only) 
   o.stalk_contact_bonded_rings_only = bonded_rings_only;
   o.grain_stalk_density_scale = 25;  // the configuration of the article-scale run (5x fewer steps)
   BondTable b = BondTable::article();
-  b[BondClass::grain_stalk].sigma_c_Pa = grain_strength_Pa;
-  b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
+  b[BondClass::grain_stalk].critical_normal_stress_pa = grain_strength_Pa;
+  b[BondClass::grain_stalk].critical_shear_stress_pa = grain_strength_Pa;
   return run_threshing(o, short_plant(), b, MaterialSet::article(), RunOptions{});
 }
 }  // namespace
@@ -168,7 +170,8 @@ ThreshingResult short_impact(const ThreshingOptions& o, double contact_phase_s, 
   x.contact_phase_s = contact_phase_s;
   BondTable b = BondTable::article();
   if (grain_strength_Pa >= 0)
-    b[BondClass::grain_stalk].sigma_c_Pa = b[BondClass::grain_stalk].tau_c_Pa = grain_strength_Pa;
+    b[BondClass::grain_stalk].critical_normal_stress_pa = b[BondClass::grain_stalk].critical_shear_stress_pa =
+        grain_strength_Pa;
   return run_threshing(x, short_plant(), b, MaterialSet::article(), RunOptions{});
 }
 double rel(double a, double b) { return std::abs(a / b - 1); }
@@ -242,4 +245,65 @@ TEST_CASE("The threshing neighbour skin does not change a short impact (same con
   CHECK(b.pendulum_energy_transfer_pct == Approx(a.pendulum_energy_transfer_pct).epsilon(1e-9));
   CHECK(b.grain_bond_peak_normal_stress_max_Pa == Approx(a.grain_bond_peak_normal_stress_max_Pa).epsilon(1e-9));
   CHECK(b.pendulum_angle_end_deg == Approx(a.pendulum_angle_end_deg).epsilon(1e-9));
+}
+
+namespace {
+// The fast spike on the short plant with each 8-ring stalk as one or two bodies (the largest step),
+// 2 ms from just before contact: the head strikes the spike after ~1 ms.
+ThreshingOptions fast_short_impact(int plants) {
+  ThreshingOptions o = fast_spike(ThreshingOptions::article());
+  o.rings_per_body = 8;
+  o.plants = plants;
+  o.contact_phase_s = 2e-3;
+  return o;
+}
+}  // namespace
+
+TEST_CASE("Two plants on the fast path: the head strikes both, each plant's grains are counted", "[sims]") {
+  const ThreshingResult two =
+      run_threshing(fast_short_impact(2), short_plant(), BondTable::article(), MaterialSet::article(), {});
+  const ThreshingResult one =
+      run_threshing(fast_short_impact(1), short_plant(), BondTable::article(), MaterialSet::article(), {});
+  INFO("energy transfer: two plants " << two.pendulum_energy_transfer_pct << " %, one "
+                                      << one.pendulum_energy_transfer_pct << " %");
+  CHECK(two.grains == 2 * one.grains);
+  REQUIRE(two.threshed_per_plant.size() == 2);
+  CHECK(two.threshed_per_plant[0] + two.threshed_per_plant[1] == two.threshed);
+  CHECK(two.bodies == 2 * one.bodies);  // no segment joins the two plants
+  CHECK(two.bonds_broken == 0);
+  // Both spikes take energy from the head: about twice what one takes.
+  CHECK(one.pendulum_energy_transfer_pct > 0.05);
+  CHECK(two.pendulum_energy_transfer_pct > 1.5 * one.pendulum_energy_transfer_pct);
+  CHECK(two.pendulum_energy_transfer_pct < 2.5 * one.pendulum_energy_transfer_pct);
+}
+
+TEST_CASE("threshing.seeds repeats the impact at successive seeds and gives the mean, standard deviation and each rate",
+          "[sims]") {
+  ThreshingOptions o = fast_short_impact(1);
+  o.seeds = 3;
+  RunOptions run;
+  run.seed = 7;
+  const ThreshingSeeds s = run_threshing_seeds(o, short_plant(), BondTable::article(), MaterialSet::article(), run);
+  REQUIRE(s.runs.size() == 3);
+  CHECK(s.seeds == std::vector<std::int64_t>{7, 8, 9});
+  double mean = 0;
+  for (const auto& r : s.runs) mean += r.pendulum_energy_transfer_pct / 3;
+  double ss = 0;
+  for (const auto& r : s.runs) ss += std::pow(r.pendulum_energy_transfer_pct - mean, 2);
+  INFO("energy transfer " << s.energy_mean_pct << " +- " << s.energy_sd_pct << " %");
+  CHECK(s.energy_mean_pct == Approx(mean).epsilon(1e-12));
+  CHECK(s.energy_sd_pct == Approx(std::sqrt(ss / 2)).epsilon(1e-12));
+  CHECK(s.energy_mean_pct > 0.05);
+  CHECK(s.energy_sd_pct > 1e-3 * s.energy_mean_pct);  // the seed moves the plant, so the impact differs
+  CHECK(s.rate_mean_pct == 0);
+  CHECK(s.rate_sd_pct == 0);
+  // Each seed's run is the single run at that seed.
+  o.seeds = 1;
+  run.seed = 8;
+  const ThreshingResult single = run_threshing(o, short_plant(), BondTable::article(), MaterialSet::article(), run);
+  CHECK(single.pendulum_energy_transfer_pct == s.runs[1].pendulum_energy_transfer_pct);
+  const nlohmann::json j = s.responses();
+  CHECK(j.at("threshing_rate_per_seed_pct").size() == 3);
+  CHECK(j.at("pendulum_energy_transfer_sd_pct") == s.energy_sd_pct);
+  CHECK(j.at("runs").size() == 3);
 }

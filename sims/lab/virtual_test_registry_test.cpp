@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 
 #include <set>
+#include <thread>
+#include <vector>
 
 using namespace ricecal::sims;
 using nlohmann::json;
@@ -16,6 +18,8 @@ TEST_CASE("The virtual tests are listed once each, alphabetically, with their de
     last = t.name;
     const json d = t.defaults();
     CHECK(d.at("test") == t.name);
+    for (const char* block : {"plant", "bonds", "materials", "contacts", "run"}) CHECK(d.contains(block));
+    if (t.block[0]) CHECK(d.contains(t.block));
   }
   CHECK(find_virtual_test("bending") != nullptr);
   CHECK(find_virtual_test("bend") == nullptr);
@@ -47,4 +51,35 @@ TEST_CASE("derive-bonds prints the Table A7 comparison", "[sims]") {
   const json r = run_virtual_test("derive-bonds", json::object());
   CHECK(r.at("responses").at("rows").size() == 10);
   CHECK(r.at("table").get<std::string>().find("Verdicts") != std::string::npos);
+}
+
+TEST_CASE("Runs in several threads at once give the serial results and curves", "[sims]") {
+  const json settings = json::parse(R"({"tensile": {"structure": "rachis"}, "run": {"density_scale": 1e6}})");
+  auto strip = [](json r) {
+    r["responses"].erase("timing");
+    return r;
+  };
+  const json serial = strip(run_virtual_test("tensile", settings));
+  REQUIRE(serial.at("curve").at("force_N").size() > 10);
+  CHECK(serial.at("curve").at("displacement_m").size() == serial.at("curve").at("force_N").size());
+  std::vector<json> parallel(4);
+  std::vector<std::thread> threads;
+  for (auto& out : parallel) threads.emplace_back([&] { out = strip(run_virtual_test("tensile", settings)); });
+  for (auto& t : threads) t.join();
+  for (const auto& out : parallel) CHECK(out == serial);
+}
+
+TEST_CASE("A progress observer sees the run advance to its end and does not change the result", "[sims]") {
+  const json settings = json::parse(R"({"tensile": {"structure": "rachis"}, "run": {"density_scale": 1e6}})");
+  double last = -1, total = 0;
+  bool monotone = true;
+  const json watched = run_virtual_test("tensile", settings, [&](const Progress& p) {
+    monotone = monotone && p.done >= last;
+    last = p.done, total = p.total;
+  });
+  CHECK(monotone);
+  CHECK(total > 0);
+  CHECK(last > 0);
+  CHECK(watched.at("responses").at("stiffness_N_m") ==
+        run_virtual_test("tensile", settings).at("responses").at("stiffness_N_m"));
 }

@@ -1,8 +1,7 @@
 #include "sims/plant/bond_classes.hpp"
 
 #include "sims/article_data.hpp"
-#include "sims/detail/checks.hpp"
-#include "sims/detail/json_fields.hpp"
+#include "sims/field_table.hpp"
 
 namespace ricecal::sims {
 namespace {
@@ -17,12 +16,17 @@ constexpr std::array<const char*, kBondClassCount> kNames{"grain_stalk",
                                                           "primary_stalks-secondary_stalks",
                                                           "secondary_stalks-tertiary_stalks"};
 
-const std::array<detail::Field<BondParameters>, 5> kFields{{
-    {"kn_N_m3", &BondParameters::kn_N_m3, "normal stiffness per unit area (N/m^3)"},
-    {"ks_N_m3", &BondParameters::ks_N_m3, "shear stiffness per unit area (N/m^3)"},
-    {"sigma_c_Pa", &BondParameters::sigma_c_Pa, "critical normal stress (Pa)"},
-    {"tau_c_Pa", &BondParameters::tau_c_Pa, "critical shear stress (Pa)"},
-    {"radius_m", &BondParameters::radius_m, "bonded disk radius (m)"},
+// Table A7 spans 6e9-4.7e12 N/m^3; 1e15 keeps a stiffer bond's step (~1/sqrt(S)) affordable.
+const std::array<Field<BondParameters>, 5> kFields{{
+    {"kn_N_m3", &BondParameters::normal_stiffness_pa_per_m, "N/m^3", above(0, 1e15),
+     "normal stiffness per unit area S_n"},
+    {"ks_N_m3", &BondParameters::shear_stiffness_pa_per_m, "N/m^3", above(0, 1e15),
+     "shear stiffness per unit area S_t"},
+    {"sigma_c_Pa", &BondParameters::critical_normal_stress_pa, "Pa", closed(0, 1e12),
+     "critical normal stress (0 = breaks under any load)"},
+    {"tau_c_Pa", &BondParameters::critical_shear_stress_pa, "Pa", closed(0, 1e12),
+     "critical shear stress (0 = breaks under any load)"},
+    {"radius_m", &BondParameters::radius_m, "m", above(0, 0.01), "bonded disk radius R_B"},
 }};
 }  // namespace
 
@@ -40,33 +44,19 @@ std::array<BondClass, kBondClassCount> all_bond_classes() {
   return out;
 }
 
-std::vector<Problem> BondParameters::validate(const std::string& path) const {
-  std::vector<Problem> out;
-  detail::require_positive(out, path + "/kn_N_m3", kn_N_m3);
-  detail::require_positive(out, path + "/ks_N_m3", ks_N_m3);
-  // Zero strength is allowed (a bond that breaks at once); negative is not.
-  detail::require_non_negative(out, path + "/sigma_c_Pa", sigma_c_Pa,
-                               "give a strength >= 0 (a very large value makes the bond unbreakable)");
-  detail::require_non_negative(out, path + "/tau_c_Pa", tau_c_Pa,
-                               "give a strength >= 0 (a very large value makes the bond unbreakable)");
-  detail::require_positive(out, path + "/radius_m", radius_m);
-  return out;
-}
-
 std::vector<Problem> BondTable::validate(const std::string& path) const {
   std::vector<Problem> out;
   for (BondClass c : all_bond_classes()) {
-    auto more = (*this)[c].validate(path + "/" + name(c));
+    auto more = validate_fields<BondParameters>((*this)[c], path + "/" + name(c), kFields);
     out.insert(out.end(), more.begin(), more.end());
   }
   return out;
 }
 
 BondTable bond_table_from_json(const nlohmann::json& j, const std::string& path, BondTable t) {
-  std::vector<std::string> keys(kNames.begin(), kNames.end());
-  detail::check_keys(j, path, keys);
+  check_keys(j, path, std::vector<std::string>(kNames.begin(), kNames.end()));
   for (BondClass c : all_bond_classes())
-    if (j.contains(name(c))) detail::read_fields<BondParameters>(j[name(c)], path + "/" + name(c), kFields, t[c]);
+    if (j.contains(name(c))) read_fields<BondParameters>(j[name(c)], path + "/" + name(c), kFields, t[c]);
   return t;
 }
 
@@ -77,8 +67,10 @@ BondTable BondTable::article() {
 
 nlohmann::json to_json(const BondTable& t) {
   nlohmann::json j = nlohmann::json::object();
-  for (BondClass c : all_bond_classes()) j[name(c)] = detail::write_fields<BondParameters>(t[c], kFields);
+  for (BondClass c : all_bond_classes()) j[name(c)] = write_fields<BondParameters>(t[c], kFields);
   return j;
 }
+
+std::vector<std::string> describe_bond_fields() { return describe_fields<BondParameters>(kFields); }
 
 }  // namespace ricecal::sims

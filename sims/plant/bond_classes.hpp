@@ -2,7 +2,20 @@
 // The ten structure classes of Table A7, each with its own parallel-bond
 // parameters (EDEM "Hertz-Mindlin with bonding" / Potyondy & Cundall 2004:
 // stiffness per unit area, critical stresses, bonded disk radius).
+//
+// One struct carries a bond's parameters from the settings file to the
+// engine: core's. The JSON keys are Table A7's columns and map onto its
+// members in the field table (bond_classes.cpp), and nowhere else:
+//   kn_N_m3    -> normal_stiffness_pa_per_m  (S_n, N/m^3)
+//   ks_N_m3    -> shear_stiffness_pa_per_m   (S_t, N/m^3)
+//   sigma_c_Pa -> critical_normal_stress_pa  (sigma_c)
+//   tau_c_Pa   -> critical_shear_stress_pa   (tau_c)
+//   radius_m   -> radius_m                   (R_B; A = pi R_B^2, I = pi R_B^4/4, J = 2I)
+// A strength of 0 (a bond that fails under any load) is allowed in the
+// settings; plant_scene places it as the smallest positive stress core takes.
 #include "sims/error.hpp"
+
+#include "core/bond.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -32,14 +45,7 @@ const char* name(BondClass c);
 std::optional<BondClass> bond_class_from_name(const std::string& s);
 std::array<BondClass, kBondClassCount> all_bond_classes();
 
-struct BondParameters {
-  double kn_N_m3 = 0;     // normal stiffness per unit area S_n (N/m^3)
-  double ks_N_m3 = 0;     // shear stiffness per unit area S_t (N/m^3)
-  double sigma_c_Pa = 0;  // critical normal stress (Pa)
-  double tau_c_Pa = 0;    // critical shear stress (Pa)
-  double radius_m = 0;    // bonded disk radius R_B (m); A = pi R_B^2, I = pi R_B^4/4, J = 2I
-  std::vector<Problem> validate(const std::string& path) const;
-};
+using BondParameters = core::BondParameters;
 
 struct BondTable {
   std::array<BondParameters, kBondClassCount> classes;  // indexed by BondClass
@@ -52,5 +58,6 @@ struct BondTable {
 // Reads {"primary_stalks": {"kn_N_m3": ...}, ...} over `base`.
 BondTable bond_table_from_json(const nlohmann::json& j, const std::string& path, BondTable base = BondTable::article());
 nlohmann::json to_json(const BondTable& t);
+std::vector<std::string> describe_bond_fields();  // the fields of one class, for `ricecal sim --list`
 
 }  // namespace ricecal::sims

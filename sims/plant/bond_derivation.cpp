@@ -1,7 +1,7 @@
 #include "sims/plant/bond_derivation.hpp"
 
 #include "sims/article_data.hpp"
-#include "sims/detail/checks.hpp"
+#include "sims/field_table.hpp"
 
 #include <algorithm>
 #include <cmath>

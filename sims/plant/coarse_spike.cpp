@@ -1,6 +1,6 @@
 #include "sims/plant/coarse_spike.hpp"
 
-#include "sims/detail/checks.hpp"
+#include "sims/field_table.hpp"
 
 #include <cmath>
 #include <map>
@@ -22,7 +22,7 @@ std::vector<Problem> CoarseSpikeOptions::validate(const std::string& path) const
                    std::to_string(rachis_spheres_per_body) + " must be at least 1 (1 = resolved chain)"});
   if (!(twist_inertia_scale >= 1) || !std::isfinite(twist_inertia_scale))
     out.push_back({"sims.settings.272", path + "/twist_inertia_scale",
-                   detail::num(twist_inertia_scale) + " must be a finite number >= 1 (1 = physical inertia)"});
+                   format_number(twist_inertia_scale) + " must be a finite number >= 1 (1 = physical inertia)"});
   return out;
 }
 
@@ -47,12 +47,16 @@ CoarsePlant coarsen_spike(const CoarsePlant& in, const CoarseSpikeOptions& o) {
   // Groups of old bodies (first-encounter order): chain segments, grain stalks with their branch segment, the rest alone.
   std::vector<int> group(nb, -1);
   std::vector<std::vector<int>> members;
-  std::map<std::tuple<int, int, int>, int> segment;  // (part, branch, segment number) -> group
+  // A chain is a branch (its number is unique over the plants) or a plant's rachis (counted by its first sphere).
+  std::map<std::tuple<int, int, int>, int> segment;  // (part, chain, segment number) -> group
+  int rachis = -1;
   for (int b = 0; b < nb; ++b) {
     const GeometryBody& body = g0.bodies[b];
+    if (body.part == Part::rachis && body.index_in_part == 0) ++rachis;
     if (is_chain(body.part) && single(b)) {
       const int k = body.part == Part::rachis ? o.rachis_spheres_per_body : o.branch_spheres_per_body;
-      const auto key = std::make_tuple(static_cast<int>(body.part), body.branch, body.index_in_part / k);
+      const int chain = body.part == Part::rachis ? rachis : body.branch;
+      const auto key = std::make_tuple(static_cast<int>(body.part), chain, body.index_in_part / k);
       auto it = segment.find(key);
       if (it == segment.end()) {
         it = segment.emplace(key, static_cast<int>(members.size())).first;

@@ -1,9 +1,6 @@
 #include "sims/plant/coarse_spike.hpp"
 
-#include "sims/lab/threshing_step.hpp"
 #include "sims/plant/plant_scene.hpp"
-
-#include "core/time_step.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -147,22 +144,4 @@ TEST_CASE("Coarse-spike settings below 1 are errors naming the field", "[sims]")
   o = CoarseSpikeOptions{};
   o.twist_inertia_scale = 0.5;
   CHECK_THROWS_WITH(coarsen_spike(coarse_stalk_plant(), o), Catch::Contains("/threshing/twist_inertia_scale"));
-}
-
-TEST_CASE("The per-body step limits name the parts and their smallest equals core's bond limit", "[sims]") {
-  for (bool spike : {false, true}) {
-    CoarsePlant plant = coarse_stalk_plant();
-    if (spike) plant = coarsen_spike(plant, fast_spike());
-    core::Scene scene;
-    const PlacedGeometry placed =
-        add_geometry(scene, plant, BondTable::article(), add_materials(scene, MaterialSet::article()));
-    const std::vector<BodyStepLimit> limits = body_step_limits(scene, plant.geometry, placed);
-    REQUIRE(!limits.empty());
-    CHECK(limits.front().limit_s == Approx(core::estimate_time_step(scene, 0.4).bond_limit_s).epsilon(1e-12));
-    for (std::size_t k = 1; k < limits.size(); ++k) CHECK(limits[k].limit_s >= limits[k - 1].limit_s);
-    // Fine spike: the grain stalk's rotation holds the step; coarse spike: no grain-stalk body is left.
-    if (!spike) CHECK(limits.front().part == Part::grain_stalk);
-    if (spike) CHECK(limits.front().part != Part::grain_stalk);
-    CHECK(limits.front().describe().find(name(limits.front().part)) == 0);
-  }
 }

@@ -113,7 +113,7 @@ TEST_CASE("A coarse stalk body weighs what its rings weigh and has their union's
   // Ring bonds across the two bodies are softened by the 4 layers they stand for.
   for (const auto& bond : scene.bonds())
     CHECK(bond.parameters.normal_stiffness_pa_per_m ==
-          Approx(BondTable::article()[BondClass::primary_stalks].kn_N_m3 / 4));
+          Approx(BondTable::article()[BondClass::primary_stalks].normal_stiffness_pa_per_m / 4));
 }
 
 TEST_CASE("With bonded rings only, a coarse body keeps its mass but only its bonded spheres touch", "[sims]") {

@@ -1,22 +1,22 @@
 #include "sims/plant/material_set.hpp"
 
 #include "sims/article_data.hpp"
-#include "sims/detail/checks.hpp"
-#include "sims/detail/json_fields.hpp"
+#include "sims/field_table.hpp"
 
 #include <array>
 
 namespace ricecal::sims {
 namespace {
-const std::array<detail::Field<MaterialProps>, 3> kMaterialFields{{
-    {"youngs_modulus_Pa", &MaterialProps::youngs_modulus_Pa, "Young's modulus (Pa)"},
-    {"poisson_ratio", &MaterialProps::poisson_ratio, "Poisson ratio"},
-    {"density_kg_m3", &MaterialProps::density_kg_m3, "density (kg/m^3)"},
+// Plant tissue ~1e6-1e9 Pa, steel 2e11 Pa; a stiffer material shrinks the contact step (~1/sqrt(E)).
+const std::array<Field<MaterialProps>, 3> kMaterialFields{{
+    {"youngs_modulus_Pa", &MaterialProps::youngs_modulus_Pa, "Pa", above(0, 1e12), "Young's modulus E"},
+    {"poisson_ratio", &MaterialProps::poisson_ratio, "", closed(-0.99, 0.49), "Poisson ratio nu (Hertz: below 0.5)"},
+    {"density_kg_m3", &MaterialProps::density_kg_m3, "kg/m^3", above(0, 1e5), "density rho"},
 }};
-const std::array<detail::Field<ContactProps>, 3> kContactFields{{
-    {"static_friction", &ContactProps::static_friction, "coefficient of static friction"},
-    {"rolling_friction", &ContactProps::rolling_friction, "coefficient of rolling friction"},
-    {"restitution", &ContactProps::restitution, "coefficient of restitution"},
+const std::array<Field<ContactProps>, 3> kContactFields{{
+    {"static_friction", &ContactProps::static_friction, "", closed(0, 10), "coefficient of static friction mu_s"},
+    {"rolling_friction", &ContactProps::rolling_friction, "", closed(0, 10), "coefficient of rolling friction mu_r"},
+    {"restitution", &ContactProps::restitution, "", closed(1e-3, 1), "coefficient of restitution e"},
 }};
 std::string fold(const std::string& m) { return m == "branch" ? "stalk" : m; }
 std::string pair_key(const std::string& a, const std::string& b) {
@@ -35,18 +35,10 @@ const ContactProps& MaterialSet::contact(const std::string& a, const std::string
 
 std::vector<Problem> MaterialSet::validate(const std::string& path) const {
   std::vector<Problem> out;
-  for (const auto& [n, m] : materials) {
-    const std::string p = path + "/materials/" + n;
-    detail::require_positive(out, p + "/youngs_modulus_Pa", m.youngs_modulus_Pa);
-    detail::require_range(out, p + "/poisson_ratio", m.poisson_ratio, -0.99, 0.49);
-    detail::require_positive(out, p + "/density_kg_m3", m.density_kg_m3);
-  }
-  for (const auto& [n, c] : contacts) {
-    const std::string p = path + "/contacts/" + n;
-    detail::require_non_negative(out, p + "/static_friction", c.static_friction);
-    detail::require_non_negative(out, p + "/rolling_friction", c.rolling_friction);
-    detail::require_range(out, p + "/restitution", c.restitution, 1e-3, 1.0);
-  }
+  auto add = [&](std::vector<Problem> more) { out.insert(out.end(), more.begin(), more.end()); };
+  for (const auto& [n, m] : materials)
+    add(validate_fields<MaterialProps>(m, path + "/materials/" + n, kMaterialFields));
+  for (const auto& [n, c] : contacts) add(validate_fields<ContactProps>(c, path + "/contacts/" + n, kContactFields));
   return out;
 }
 
@@ -56,8 +48,7 @@ MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohma
     if (!materials->is_object()) throw Error("sims.settings.101", path + "/materials", "expected a JSON object");
     for (auto it = materials->begin(); it != materials->end(); ++it) {
       if (it.key() == "note") continue;
-      detail::read_fields<MaterialProps>(it.value(), path + "/materials/" + it.key(), kMaterialFields,
-                                         m.materials[it.key()]);
+      read_fields<MaterialProps>(it.value(), path + "/materials/" + it.key(), kMaterialFields, m.materials[it.key()]);
     }
   }
   if (contacts) {
@@ -69,7 +60,7 @@ MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohma
         throw Error("sims.settings.171", path + "/contacts/" + it.key(),
                     "a contact is named 'a-b' after two materials, e.g. 'grain-steel'");
       const std::string key = pair_key(it.key().substr(0, dash), it.key().substr(dash + 1));
-      detail::read_fields<ContactProps>(it.value(), path + "/contacts/" + it.key(), kContactFields, m.contacts[key]);
+      read_fields<ContactProps>(it.value(), path + "/contacts/" + it.key(), kContactFields, m.contacts[key]);
     }
   }
   return m;
@@ -83,12 +74,15 @@ MaterialSet MaterialSet::article() {
 
 nlohmann::json materials_to_json(const MaterialSet& m) {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [n, p] : m.materials) j[n] = detail::write_fields<MaterialProps>(p, kMaterialFields);
+  for (const auto& [n, p] : m.materials) j[n] = write_fields<MaterialProps>(p, kMaterialFields);
   return j;
 }
+std::vector<std::string> describe_material_fields() { return describe_fields<MaterialProps>(kMaterialFields); }
+std::vector<std::string> describe_contact_fields() { return describe_fields<ContactProps>(kContactFields); }
+
 nlohmann::json contacts_to_json(const MaterialSet& m) {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [n, c] : m.contacts) j[n] = detail::write_fields<ContactProps>(c, kContactFields);
+  for (const auto& [n, c] : m.contacts) j[n] = write_fields<ContactProps>(c, kContactFields);
   return j;
 }
 

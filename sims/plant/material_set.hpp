@@ -40,5 +40,7 @@ MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohma
                                    const std::string& path, MaterialSet base = MaterialSet::article());
 nlohmann::json materials_to_json(const MaterialSet& m);
 nlohmann::json contacts_to_json(const MaterialSet& m);
+std::vector<std::string> describe_material_fields();  // one material's fields, for `ricecal sim --list`
+std::vector<std::string> describe_contact_fields();   // one contact pair's fields
 
 }  // namespace ricecal::sims

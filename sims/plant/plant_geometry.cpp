@@ -257,8 +257,8 @@ PlantGeometry build_coarse_stalk_segment(const StalkOptions& s, int rings, int m
 
 BondParameters coarse_bond(const BondParameters& fine, int m) {
   BondParameters b = fine;
-  b.kn_N_m3 /= m;
-  b.ks_N_m3 /= m;
+  b.normal_stiffness_pa_per_m /= m;
+  b.shear_stiffness_pa_per_m /= m;
   return b;
 }
 

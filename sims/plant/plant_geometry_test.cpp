@@ -266,9 +266,9 @@ TEST_CASE("A coarse stalk segment keeps the spheres and bonds only the ring pair
   CHECK(coarse.bodies.size() == 6);
   CHECK(coarse.bonds.size() == 5 * 13);
   BondParameters b;
-  b.kn_N_m3 = 10, b.ks_N_m3 = 5, b.sigma_c_Pa = 3, b.radius_m = 1;
-  CHECK(coarse_bond(b, 5).kn_N_m3 == 2);
-  CHECK(coarse_bond(b, 5).sigma_c_Pa == 3);
+  b.normal_stiffness_pa_per_m = 10, b.shear_stiffness_pa_per_m = 5, b.critical_normal_stress_pa = 3, b.radius_m = 1;
+  CHECK(coarse_bond(b, 5).normal_stiffness_pa_per_m == 2);
+  CHECK(coarse_bond(b, 5).critical_normal_stress_pa == 3);
   CHECK_THROWS_WITH(build_coarse_stalk_segment(s, 30, 7, BondClass::primary_stalks, Part::primary_stalk),
                     Catch::Contains("divisor"));
 }

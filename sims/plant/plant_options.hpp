@@ -87,5 +87,7 @@ PlantOptions plant_options_from_json(const nlohmann::json& j, const std::string&
 StalkOptions stalk_options_from_json(const nlohmann::json& j, const std::string& path, StalkOptions base);
 nlohmann::json to_json(const PlantOptions& p);
 nlohmann::json to_json(const StalkOptions& s);
+// The plant's fields by part, for `ricecal sim --list`.
+std::vector<std::string> describe_plant_options();
 
 }  // namespace ricecal::sims

@@ -52,17 +52,6 @@ SceneMaterials add_materials(core::Scene& scene, const MaterialSet& set, double 
   return ids;
 }
 
-core::BondParameters to_core(const BondParameters& p) {
-  core::BondParameters c;
-  c.normal_stiffness_pa_per_m = p.kn_N_m3;
-  c.shear_stiffness_pa_per_m = p.ks_N_m3;
-  const double tiny = std::numeric_limits<double>::min();
-  c.critical_normal_stress_pa = p.sigma_c_Pa > 0 ? p.sigma_c_Pa : tiny;
-  c.critical_shear_stress_pa = p.tau_c_Pa > 0 ? p.tau_c_Pa : tiny;
-  c.radius_m = p.radius_m;
-  return c;
-}
-
 namespace {
 
 struct PlacedTemplate {
@@ -185,10 +174,14 @@ PlacedGeometry place(core::Scene& scene, const PlantGeometry& g, const CoarsePla
     const GeometryBond& bond = g.bonds[k];
     BondParameters p = bonds[bond.bond_class];
     if (coarse) {
-      p.kn_N_m3 /= coarse->bond_stiffness_divisor[k];
-      p.ks_N_m3 /= coarse->bond_stiffness_divisor[k];
+      p.normal_stiffness_pa_per_m /= coarse->bond_stiffness_divisor[k];
+      p.shear_stiffness_pa_per_m /= coarse->bond_stiffness_divisor[k];
     }
-    placed.bond.push_back(scene.add_bond(placed.sphere[bond.i], placed.sphere[bond.j], to_core(p)));
+    // A strength of 0 (a bond that fails under any load) becomes the smallest positive stress core accepts.
+    const double tiny = std::numeric_limits<double>::min();
+    if (!(p.critical_normal_stress_pa > 0)) p.critical_normal_stress_pa = tiny;
+    if (!(p.critical_shear_stress_pa > 0)) p.critical_shear_stress_pa = tiny;
+    placed.bond.push_back(scene.add_bond(placed.sphere[bond.i], placed.sphere[bond.j], p));
   }
   return placed;
 }

@@ -2,7 +2,8 @@
 // Turns plant geometry into a core::Scene: materials and the pair table of
 // Table 1 / Table A3, rigid clumps for rings and grains (one clump template
 // per shape), free spheres for the chains, and one parallel bond per
-// geometry bond with its class's parameters.
+// geometry bond with its class's parameters (a strength of 0 placed as the
+// smallest positive stress core accepts: a bond that fails under any load).
 #include "sims/plant/bond_classes.hpp"
 #include "sims/plant/coarse_stalk.hpp"
 #include "sims/plant/material_set.hpp"
@@ -30,10 +31,6 @@ struct SceneMaterials {
 // branch material with its density x that factor (and x density_scale).
 SceneMaterials add_materials(core::Scene& scene, const MaterialSet& materials, double density_scale = 1.0,
                              double grain_stalk_density_scale = 1.0);
-
-// The core parallel-bond parameters of a class. A strength of 0 (a bond that
-// fails under any load) becomes the smallest positive stress core accepts.
-core::BondParameters to_core(const BondParameters& p);
 
 struct PlacedGeometry {
   std::vector<core::SphereId> sphere;  // geometry sphere -> scene sphere

@@ -23,6 +23,6 @@ TEST_CASE("The plant's scene has every sphere where the geometry puts it, clumps
   // The bond parameters are those of the bond's class.
   for (std::size_t b = 0; b < g.bonds.size(); ++b) {
     const auto& p = scene.bonds()[placed.bond[b]].parameters;
-    CHECK(p.normal_stiffness_pa_per_m == BondTable::article()[g.bonds[b].bond_class].kn_N_m3);
+    CHECK(p.normal_stiffness_pa_per_m == BondTable::article()[g.bonds[b].bond_class].normal_stiffness_pa_per_m);
   }
 }

@@ -7,6 +7,9 @@
 
 namespace ricecal::sims::detail {
 
+inline bool is_stalk(const std::string& s) {
+  return s == "primary_stalk" || s == "secondary_stalk" || s == "tertiary_stalk";
+}
 inline Part stalk_part(const std::string& s) {
   return s == "primary_stalk"     ? Part::primary_stalk
          : s == "secondary_stalk" ? Part::secondary_stalk

@@ -1,14 +1,16 @@
 #pragma once
-// Shared run set-up of the virtual tests: core options from RunOptions, and
-// the check of the article's printed time step against the stable one.
+// Shared run set-up of the virtual tests: core options from RunOptions, the
+// check of the article's printed time step against the stable step of the
+// ring-resolved model it describes, the cost check, and the CPU clock.
 #include "sims/error.hpp"
-#include "sims/lab/test_options.hpp"
+#include "sims/lab/run_options.hpp"
 
 #include "core/simulation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -31,20 +33,21 @@ inline double physical_stable_step(const core::Simulation& sim, double density_s
   return sim.time_step_estimate().stable_s / std::sqrt(density_scale);
 }
 
-// A warning when the article's step exceeds the stable step of the model it describes.
-inline void check_article_step(std::vector<std::string>& warnings, double article_dt, const core::Simulation& sim,
-                               double density_scale) {
-  const double stable = physical_stable_step(sim, density_scale);
-  if (article_dt > stable) {
-    char buf[400];
-    std::snprintf(buf, sizeof buf,
-                  "the article's time step %.3g s exceeds this model's stable step %.3g s (limited by %s) by %.0fx and "
-                  "would be unstable; "
-                  "running at %.3g s%s",
-                  article_dt, stable, sim.time_step_estimate().limited_by.c_str(), article_dt / stable, sim.time_step(),
-                  density_scale != 1 ? " (with density scaling)" : "");
-    warnings.emplace_back(buf);
-  }
+// A warning when the article's step exceeds the stable step of the model it
+// describes (`reference_s`, limited by `limited_by`): for the bonded tests the
+// ring-resolved plant at physical densities, not this run's accelerated
+// model, whose larger step would understate the mismatch.
+inline void check_article_step(std::vector<std::string>& warnings, double article_dt, double reference_s,
+                               const std::string& limited_by, double run_step_s, bool accelerated,
+                               const char* reference = "the ring-resolved model it describes") {
+  if (!(article_dt > reference_s)) return;
+  char buf[500];
+  std::snprintf(buf, sizeof buf,
+                "the article's time step %.3g s exceeds the stable step of %s (%.3g s, limited by %s) by %.0fx and "
+                "would be unstable; this run uses %.3g s%s",
+                article_dt, reference, reference_s, limited_by.c_str(), article_dt / reference_s, run_step_s,
+                accelerated ? " (accelerated model: coarse bodies or scaled masses, checked as described)" : "");
+  warnings.emplace_back(buf);
 }
 
 // Refuses a run whose cost (bonds x steps) exceeds run.max_bond_steps, with
@@ -62,6 +65,15 @@ inline void check_budget(const core::Simulation& sim, long steps, const RunOptio
                 static_cast<double>(steps), sim.time_step(), sim.bond_count(), sim.sphere_count(), cost,
                 cost / 3e6 / 3600, run.max_bond_steps, cheaper.c_str());
   throw Error("sims.run.310", "/run/max_bond_steps", buf);
+}
+
+// CPU seconds of this run: the calling thread's clock when the run is on one
+// thread (so runs in parallel threads of one process each count their own),
+// the process's when the engine uses several.
+inline double cpu_seconds(const RunOptions& run) {
+  timespec t{};
+  clock_gettime(run.threads == 1 ? CLOCK_THREAD_CPUTIME_ID : CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 }  // namespace ricecal::sims::detail

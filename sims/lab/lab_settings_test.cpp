@@ -1,6 +1,9 @@
-#include "sims/lab/test_options.hpp"
-#include "sims/plant/bond_classes.hpp"
-#include "sims/plant/material_set.hpp"
+#include "sims/lab/lab_settings.hpp"
+
+#include "sims/lab/bending.hpp"
+#include "sims/lab/stack.hpp"
+#include "sims/lab/tensile_shear.hpp"
+#include "sims/lab/threshing.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -59,13 +62,16 @@ TEST_CASE("A sample length that is not a whole number of rings is refused, namin
   CHECK(p[0].message.find("use 0.15 m (375 rings)") != std::string::npos);
 }
 
-TEST_CASE("A negative pendulum angle is refused", "[sims]") {
+TEST_CASE("A negative pendulum angle is refused with its range", "[sims]") {
   ThreshingOptions t = ThreshingOptions::article();
   t.release_angle_deg = -30;
   const auto p = t.validate();
   REQUIRE(p.size() == 1);
-  CHECK(p[0].path == "/threshing/release_angle_deg");
-  CHECK(p[0].message.find("negative") != std::string::npos);
+  CHECK(p[0].id == "sims.settings.113");
+  CHECK(
+      p[0].text() ==
+      "[sims.settings.113] /threshing/release_angle_deg: -30 deg is outside the range (0, 90] deg (release angle from "
+      "the vertical): it must be greater than 0 deg");
 }
 
 TEST_CASE("NaN settings are refused as not finite", "[sims]") {
@@ -76,7 +82,7 @@ TEST_CASE("NaN settings are refused as not finite", "[sims]") {
   CHECK(p[0].id == "sims.settings.110");
   CHECK(first_path(p) == "/bending/loading_speed_m_s");
   BondTable t = BondTable::article();
-  t[BondClass::rachis].kn_N_m3 = std::numeric_limits<double>::infinity();
+  t[BondClass::rachis].normal_stiffness_pa_per_m = std::numeric_limits<double>::infinity();
   CHECK(first_path(t.validate()) == "/bonds/rachis/kn_N_m3");
 }
 
@@ -107,4 +113,34 @@ TEST_CASE("Contacts of branch material fall back to the stalk rows of Table A3",
   CHECK(m.contact("branch", "grain").static_friction == m.contact("stalk", "grain").static_friction);
   CHECK(m.contact("steel", "grain").restitution == m.contact("grain", "steel").restitution);
   CHECK_THROWS_WITH(m.contact("grain", "rubber"), Catch::Contains("/contacts/"));
+}
+
+TEST_CASE("Every test's defaults hold the complete settings of every block it reads", "[sims]") {
+  const json d = bending_defaults();
+  for (const char* block : {"test", "plant", "bonds", "materials", "contacts", "run", "bending"})
+    CHECK(d.contains(block));
+  CHECK(d.at(json::json_pointer("/bonds/primary_stalks/kn_N_m3")) == 4.05e12);
+  CHECK(d.at(json::json_pointer("/run/density_scale")) == 1e6);  // bending's acceleration
+  CHECK(d.at(json::json_pointer("/contacts/stalk-steel/static_friction")) == 0.488);
+  CHECK(d.at(json::json_pointer("/plant/primary_stalk/rings")) == 607);
+  // Read back, the defaults are the settings a run without a file uses.
+  const LabSettings c = read_lab_settings(d, "bending", "bending");
+  CHECK(to_json(c.bonds) == d.at("bonds"));
+  CHECK(to_json(c.run) == d.at("run"));
+  CHECK(to_json(bending_options_from_json(d.at("bending"), "/bending")) == d.at("bending"));
+  CHECK(threshing_defaults().at("threshing").at("seeds") == 1);
+  CHECK(stack_defaults("grain-stalk").at("stack").at("kind") == "grain-stalk");
+  CHECK(sample_test_defaults("shear").at("run").at("density_scale") == 1e8);
+}
+
+TEST_CASE("Common blocks: a value outside its range names the path, the range and the field", "[sims]") {
+  CHECK_THROWS_WITH(
+      read_lab_settings(json::parse(R"({"bonds": {"rachis": {"kn_N_m3": -1}}})"), "bending", "bending"),
+      Catch::Contains("[sims.settings.113] /bonds/rachis/kn_N_m3: -1 N/m^3 is outside the range (0, 1e+15]"));
+  CHECK_THROWS_WITH(
+      read_lab_settings(json::parse(R"({"materials": {"grain": {"poisson_ratio": 0.5}}})"), "bending", ""),
+      Catch::Contains("/materials/grain/poisson_ratio") && Catch::Contains("at most 0.49"));
+  CHECK_THROWS_WITH(
+      read_lab_settings(json::parse(R"({"plant": {"primary_stalk": {"rings": 4294967297}}})"), "plant", ""),
+      Catch::Contains("/plant/primary_stalk/rings: 4.29497e+09 is outside the range [2, 10000]"));
 }

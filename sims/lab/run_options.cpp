@@ -1,0 +1,42 @@
+#include "sims/lab/run_options.hpp"
+
+#include "sims/field_table.hpp"
+
+#include <array>
+
+namespace ricecal::sims {
+namespace {
+// 2^53 - 1: the largest seed every JSON reader holds exactly.
+constexpr double kMaxSeed = 9007199254740991.0;
+
+const std::array<Field<RunOptions>, 12> kRunFields{{
+    {"time_step_s", &RunOptions::time_step_s, "s", closed(0, 1e-3),
+     "explicit time step; 0 = time_step_fraction x stable step"},
+    {"time_step_fraction", &RunOptions::time_step_fraction, "", above(0, 1), "fraction of the stable step"},
+    {"damping", &RunOptions::damping, "", one_of("none|local"), "damping (local: quasi-static tests only)"},
+    {"rolling_model", &RunOptions::rolling_model, "", one_of("cdt|epsd"), "rolling resistance (cdt: EDEM standard)"},
+    {"local_damping", &RunOptions::local_damping, "", below(0, 1), "local damping alpha"},
+    {"density_scale", &RunOptions::density_scale, "", closed(1, 1e12),
+     "mass scaling for quasi-static tests (gravity divided by it)"},
+    {"threads", &RunOptions::threads, "", closed(0, 256), "OpenMP threads inside the run (0 = core's choice)"},
+    {"seed", &RunOptions::seed, "", closed(0, kMaxSeed), "seed varying the run's random parts"},
+    {"csv_path", &RunOptions::csv_path, "", any_text(), "write the response curve as CSV here"},
+    {"vtk_prefix", &RunOptions::vtk_prefix, "", any_text(), "write VTK snapshots with this prefix"},
+    {"vtk_frames", &RunOptions::vtk_frames, "", closed(0, 10000), "number of VTK snapshots"},
+    {"max_bond_steps", &RunOptions::max_bond_steps, "", above(0, 1e13),
+     "refuse runs costing more element-steps (1e13: ~40 days at 3e6 per s)"},
+}};
+}  // namespace
+
+std::vector<Problem> RunOptions::validate(const std::string& path) const {
+  return validate_fields<RunOptions>(*this, path, kRunFields);
+}
+
+RunOptions run_options_from_json(const nlohmann::json& j, const std::string& path, RunOptions b) {
+  read_fields<RunOptions>(j, path, kRunFields, b);
+  return b;
+}
+nlohmann::json to_json(const RunOptions& o) { return write_fields<RunOptions>(o, kRunFields); }
+std::vector<std::string> describe_run_options() { return describe_fields<RunOptions>(kRunFields); }
+
+}  // namespace ricecal::sims
