@@ -19,12 +19,9 @@
 
 namespace ricecal::sims {
 namespace {
-// Force imbalance and kinetic/elastic below this mark the quasi-static part of the curve.
-constexpr double kQuasiStaticTolerance = 0.05;
-
 // Sizes: the article's stalks are 0.23-0.25 m long and 2-4 mm thick; speeds up
 // to 1 m/s (the article: 1 mm/s) and descents up to 0.1 m keep a run affordable.
-const std::array<Field<BendingOptions>, 20> kBendingFields{{
+const std::array<Field<BendingOptions>, 21> kBendingFields{{
     {"stalk", &BendingOptions::stalk, "", one_of("primary_stalk|secondary_stalk|tertiary_stalk"),
      "stalk of the sample"},
     {"sample_length_m", &BendingOptions::sample_length_m, "m", above(0, 0.5),
@@ -56,6 +53,8 @@ const std::array<Field<BendingOptions>, 20> kBendingFields{{
      "relaxed: force residual and kinetic/elastic ending an increment"},
     {"relax_max_periods", &BendingOptions::relax_max_periods, "", above(0, 1e4),
      "relaxed: hold budget per increment (first bending periods)"},
+    {"quasi_static_tolerance", &BendingOptions::quasi_static_tolerance, "", closed(1e-4, 0.5),
+     "force imbalance and kinetic/elastic below this mark the curve's quasi-static part"},
 }};
 }  // namespace
 
@@ -120,7 +119,7 @@ nlohmann::json BendingResult::responses() const {
             {"force_imbalance_at_peak", force_imbalance_at_peak},
             {"loading_time_over_first_period", loading_time_over_period},
             {"window_points", w.points},
-            {"tolerance", kQuasiStaticTolerance}}},
+            {"tolerance", quasi_static_tolerance}}},
           {"mode", mode},
           {"relaxed",
            {{"increments", mode == "relaxed" ? static_cast<int>(curve.size()) : 0},
@@ -341,11 +340,12 @@ void measure(const Rig& rig, const BendingOptions& o, BendingResult& r) {
       r.kinetic_over_elastic_at_peak = p.elastic_J > 0 ? p.kinetic_J / p.elastic_J : 0;
       r.force_imbalance_at_peak = force_imbalance(p, rig.weight_N);
     }
-  const QuasiStaticWindow& w = r.quasi_static = quasi_static_window(loading, rig.weight_N, kQuasiStaticTolerance);
+  r.quasi_static_tolerance = o.quasi_static_tolerance;
+  const QuasiStaticWindow& w = r.quasi_static = quasi_static_window(loading, rig.weight_N, o.quasi_static_tolerance);
   if (!w.found)
     r.warnings.push_back(
         "the loading curve is not quasi-static at its peak (force imbalance or kinetic/elastic above " +
-        format_number(kQuasiStaticTolerance) +
+        format_number(o.quasi_static_tolerance) +
         "): the peak and slope_N_m are not measurable; lower the loading speed or the density scale");
   else if (!w.slope_found)
     r.warnings.push_back(

@@ -11,8 +11,8 @@
 //   - kinetic / elastic energy at the peak (<< 1 when quasi-static),
 //   - the force imbalance |F_probe + weight - F_supports| / F_probe at the peak,
 //   - the loading time over the first bending period T1 (first_bending_period_s),
-//   - where the curve becomes quasi-static (both residuals below 5 % from
-//     there to the peak) and the curve's slope over that part.
+//   - where the curve becomes quasi-static (both residuals below
+//     quasi_static_tolerance from there to the peak) and its slope there.
 //
 // mode "relaxed" (quasi-static equilibrium mode): the probe moves by
 // descent / increments at the loading speed, stops, and the damped sample
@@ -61,6 +61,7 @@ struct BendingOptions {
   int increments = 10;            // relaxed: equilibrium points over the descent (>= 1)
   double relax_tolerance = 2e-3;  // relaxed: |F_probe + W - F_supports| / F_probe and E_kin / E_el ending a hold
   double relax_max_periods = 5;  // relaxed: hold budget per increment in first bending periods; beyond it the run warns
+  double quasi_static_tolerance = 0.05;  // force imbalance and kinetic/elastic below this: the quasi-static part
   static BendingOptions article();
   int rings(const PlantOptions& plant) const;  // sample_length / ring pitch
   std::vector<Problem> validate(const PlantOptions& plant, const std::string& path = "/bending") const;
@@ -80,8 +81,9 @@ struct BendingResult {
   double kinetic_over_elastic_at_peak = 0;
   double force_imbalance_at_peak = 0;
   double loading_time_over_period = 0;
-  QuasiStaticWindow quasi_static;  // where the loading curve is quasi-static, and its slope
-  double beam_stiffness_N_m = 0;   // three_point_stiffness of the sample (theory)
+  QuasiStaticWindow quasi_static;     // where the loading curve is quasi-static, and its slope
+  double quasi_static_tolerance = 0;  // the tolerance it was found with
+  double beam_stiffness_N_m = 0;      // three_point_stiffness of the sample (theory)
   double time_step_s = 0;
   double physical_stable_step_s = 0;       // stable step of this model, unscaled
   double ring_resolved_stable_step_s = 0;  // stable step of the ring-resolved sample, unscaled
