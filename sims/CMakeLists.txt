@@ -1,5 +1,5 @@
 # ricecal_sims: the rice plant and its virtual lab tests (../shared/DESIGN.md §2).
-# Uses core/. The article's numbers live in data/article_defaults.json, which
+# Uses base/ and core/. The article's numbers live in data/article_defaults.json, which
 # is embedded at build time as a header (no file is read at run time).
 
 set(RICECAL_EMBED_NAME article_defaults)

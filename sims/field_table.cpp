@@ -1,5 +1,6 @@
 #include "sims/field_table.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string_view>
@@ -8,8 +9,12 @@ namespace ricecal::sims {
 
 std::string format_number(double x) {
   std::ostringstream s;
-  s.precision(6);
-  s << x;
+  if (x == std::floor(x) && std::abs(x) < 1e7) {
+    s << static_cast<long long>(x);  // counts and bounds as written: 1000000, not 1e+06
+  } else {
+    s.precision(6);
+    s << x;
+  }
   return s.str();
 }
 

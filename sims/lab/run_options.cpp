@@ -19,7 +19,7 @@ const std::array<Field<RunOptions>, 12> kRunFields{{
     {"density_scale", &RunOptions::density_scale, "", closed(1, 1e12),
      "mass scaling for quasi-static tests (gravity divided by it)"},
     {"threads", &RunOptions::threads, "", closed(0, 256), "OpenMP threads inside the run (0 = core's choice)"},
-    {"seed", &RunOptions::seed, "", closed(0, kMaxSeed), "seed varying the run's random parts"},
+    {"seed", &RunOptions::seed, "", closed(0, kMaxSeed), "seed varying the run's random parts (up to 2^53 - 1)"},
     {"csv_path", &RunOptions::csv_path, "", any_text(), "write the response curve as CSV here"},
     {"vtk_prefix", &RunOptions::vtk_prefix, "", any_text(), "write VTK snapshots with this prefix"},
     {"vtk_frames", &RunOptions::vtk_frames, "", closed(0, 10000), "number of VTK snapshots"},
