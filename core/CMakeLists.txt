@@ -9,6 +9,7 @@ add_library(ricecal_core STATIC
   output.cpp
   scene.cpp
   simulation.cpp
+  simulation_controls.cpp
   simulation_readout.cpp
   time_step.cpp
   wall.cpp
@@ -26,11 +27,12 @@ add_library(ricecal_core STATIC
   models/damping_model_registry.cpp
   models/hertz_mindlin.cpp
   models/parallel_bond.cpp
+  models/restitution.cpp
   models/rolling_model_registry.cpp
 )
 # Include as <core/scene.hpp>, <core/simulation.hpp>, ...
 target_include_directories(ricecal_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ricecal_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ricecal_options)
+target_link_libraries(ricecal_core PUBLIC ricecal_base Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE ricecal_options)
 # sqrt without the errno branch (IEEE results unchanged; no -ffast-math: sums stay in source order)
 target_compile_options(ricecal_core PRIVATE -fno-math-errno)
 
@@ -47,5 +49,7 @@ ricecal_add_test(NAME core_tests
     bond_test.cpp
     clump_test.cpp
     contact_test.cpp
+    simulation_controls_test.cpp
     simulation_test.cpp
+    models/contact_models_test.cpp
   LIBS ricecal_core)

@@ -12,8 +12,6 @@ using namespace ricecal::core;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 struct PullResult {
   double peak_normal = 0.0, peak_shear = 0.0, break_time = -1.0;
   bool intact_at_end = true;
@@ -56,7 +54,7 @@ BondParameters strong_bond() {
 TEST_CASE("A bonded pair pulled apart breaks at the critical normal stress within 1 %", "[core]") {
   const BondParameters bp = strong_bond();
   const PullResult p = pull({1e-3, 0, 0}, bp);
-  const double area = kPi * 1e-6;
+  const double area = std::numbers::pi * 1e-6;
   REQUIRE_FALSE(p.intact_at_end);
   CHECK(p.peak_normal == Approx(bp.critical_normal_stress_pa * area).epsilon(0.01));
   CHECK(p.break_time == Approx(bp.critical_normal_stress_pa / bp.normal_stiffness_pa_per_m / 1e-3).epsilon(0.01));
@@ -66,7 +64,7 @@ TEST_CASE("A bonded pair sheared breaks at the critical shear stress within 1 %"
   const BondParameters bp = strong_bond();
   const PullResult p = pull({0, 1e-3, 0}, bp);
   REQUIRE_FALSE(p.intact_at_end);
-  CHECK(p.peak_shear == Approx(bp.critical_shear_stress_pa * kPi * 1e-6).epsilon(0.01));
+  CHECK(p.peak_shear == Approx(bp.critical_shear_stress_pa * std::numbers::pi * 1e-6).epsilon(0.01));
 }
 
 TEST_CASE("A broken bond never re-forms and its spheres then touch by contact", "[core]") {
@@ -104,7 +102,7 @@ struct Beam {
                     .disk_scale = 1.0,
                     .unbreakable = true};
   // EI = bending stiffness of one bond (S_n I) times its length 2r
-  double ei() const { return bp.normal_stiffness_pa_per_m * 0.25 * kPi * std::pow(r, 4) * 2 * r; }
+  double ei() const { return bp.normal_stiffness_pa_per_m * 0.25 * std::numbers::pi * std::pow(r, 4) * 2 * r; }
   double length() const { return 2 * r * (n - 1); }
 };
 
@@ -173,7 +171,7 @@ TEST_CASE("Bonds join spheres of different clumps and carry a load between them"
   const double r = 0.5e-3;
   std::vector<ClumpSphere> ring;
   for (int k = 0; k < 8; ++k) {
-    const double phi = 2 * kPi * k / 8;
+    const double phi = 2 * std::numbers::pi * k / 8;
     ring.push_back({{0, 1.5e-3 * std::cos(phi), 1.5e-3 * std::sin(phi)}, r});
   }
   Quat to_body;

@@ -31,16 +31,16 @@ std::vector<std::string> MassIntegrationOptions::validate() const {
 
 MassProperties union_mass_properties(const std::vector<ClumpSphere>& spheres, double density,
                                      const MassIntegrationOptions& options) {
-  if (spheres.empty()) throw CoreError("core.clump.110", "a clump needs at least one sphere");
-  for (const auto& msg : options.validate()) throw CoreError("core.clump.111", msg);
-  if (!(density > 0.0)) throw CoreError("core.clump.112", "clump density must be positive");
+  if (spheres.empty()) throw Error("core.clump.110", "a clump needs at least one sphere");
+  for (const auto& msg : options.validate()) throw Error("core.clump.111", msg);
+  if (!(density > 0.0)) throw Error("core.clump.112", "clump density must be positive");
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
   Vec3 hi = -lo;
   double r_min = std::numeric_limits<double>::max();
   for (std::size_t k = 0; k < spheres.size(); ++k) {
     const auto& s = spheres[k];
     if (!(s.radius_m > 0.0))
-      throw CoreError("core.clump.113", "clump sphere " + std::to_string(k) + ": radius must be positive");
+      throw Error("core.clump.113", "clump sphere " + std::to_string(k) + ": radius must be positive");
     lo = lo.cwiseMin(s.centre - Vec3::Constant(s.radius_m));
     hi = hi.cwiseMax(s.centre + Vec3::Constant(s.radius_m));
     r_min = std::min(r_min, s.radius_m);

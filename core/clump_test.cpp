@@ -10,14 +10,12 @@
 
 using namespace ricecal::core;
 
-namespace {
-constexpr double kPi = std::numbers::pi;
-}
+namespace {}
 
 TEST_CASE("The mass properties of one sphere are exact to 0.2 % (volume) and 0.5 % (inertia)", "[core]") {
   const double r = 1e-3, rho = 1000;
   const MassProperties mp = union_mass_properties({{{0.1, 0.2, 0.3}, r}}, rho);
-  const double v = 4.0 / 3.0 * kPi * r * r * r;
+  const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
   CHECK(mp.volume_m3 == Approx(v).epsilon(0.002));
   CHECK((mp.centre_of_mass - Vec3(0.1, 0.2, 0.3)).norm() < 1e-3 * r);
   for (int k = 0; k < 3; ++k) CHECK(mp.principal_inertia[k] == Approx(0.4 * rho * v * r * r).epsilon(0.005));
@@ -26,17 +24,17 @@ TEST_CASE("The mass properties of one sphere are exact to 0.2 % (volume) and 0.5
 TEST_CASE("Overlapping spheres are counted once: a two-sphere union matches the exact lens volume", "[core]") {
   const double r = 1e-3, d = 1.2e-3, rho = 1000;
   const MassProperties mp = union_mass_properties({{{0, 0, 0}, r}, {{d, 0, 0}, r}}, rho);
-  const double lens = kPi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12.0;
-  const double exact = 2 * 4.0 / 3.0 * kPi * r * r * r - lens;
+  const double lens = std::numbers::pi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12.0;
+  const double exact = 2 * 4.0 / 3.0 * std::numbers::pi * r * r * r - lens;
   CHECK(mp.volume_m3 == Approx(exact).epsilon(0.002));
-  CHECK(mp.volume_m3 < 0.95 * 2 * 4.0 / 3.0 * kPi * r * r * r);  // clearly not double counted
+  CHECK(mp.volume_m3 < 0.95 * 2 * 4.0 / 3.0 * std::numbers::pi * r * r * r);  // clearly not double counted
   CHECK(std::abs(mp.centre_of_mass.x() - 0.5 * d) < 1e-3 * r);
 }
 
 TEST_CASE("Two separate spheres have the parallel-axis inertia within 0.5 %", "[core]") {
   const double r = 1e-3, d = 3e-3, rho = 1000;
   const MassProperties mp = union_mass_properties({{{0, 0, 0}, r}, {{d, 0, 0}, r}}, rho);
-  const double m = rho * 4.0 / 3.0 * kPi * r * r * r;
+  const double m = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
   // smallest: about the line of centres; the two others: + 2 m (d/2)^2
   CHECK(mp.principal_inertia[0] == Approx(2 * 0.4 * m * r * r).epsilon(0.005));
   CHECK(mp.principal_inertia[1] == Approx(2 * 0.4 * m * r * r + 2 * m * 0.25 * d * d).epsilon(0.005));

@@ -155,7 +155,7 @@ TEST_CASE("A pair table entry the chosen rolling model ignores is refused, namin
   try {
     Simulation sim(std::move(scene), {});
     FAIL("no error");
-  } catch (const CoreError& e) {
+  } catch (const Error& e) {
     CHECK(e.id() == "core.model.204");
     CHECK_THAT(e.what(), Catch::Contains("('ball', 'ball')") && Catch::Contains("rolling model 'none'"));
   }

@@ -13,7 +13,7 @@ namespace {
 
 std::ofstream open(const std::string& path) {
   std::ofstream out(path);
-  if (!out) throw CoreError("core.output.401", path + ": cannot open for writing (does the folder exist?)");
+  if (!out) throw Error("core.output.401", path + ": cannot open for writing (does the folder exist?)");
   out.precision(9);
   return out;
 }
@@ -103,7 +103,7 @@ std::vector<std::string> write_vtk(const Simulation& sim, const std::string& pre
     vectors(out, "velocity", n, [&](int i) { return sim.velocity(i); });
     vectors(out, "angular_velocity", n, [&](int i) { return sim.angular_velocity(i); });
     vectors(out, "force", n, [&](int i) { return sim.force(i); });
-    if (!out) throw CoreError("core.output.402", names.back() + ": write failed");
+    if (!out) throw Error("core.output.402", names.back() + ": write failed");
   }
   {
     names.push_back(frame_name(prefix, "bonds", frame));
@@ -124,7 +124,7 @@ std::vector<std::string> write_vtk(const Simulation& sim, const std::string& pre
     scalars(out, "intact", "int", nb, [&](int k) { return sim.bond(k).intact ? 1 : 0; });
     scalars(out, "normal_stress", "double", nb, [&](int k) { return sim.bond(k).normal_stress_pa; });
     scalars(out, "shear_stress", "double", nb, [&](int k) { return sim.bond(k).shear_stress_pa; });
-    if (!out) throw CoreError("core.output.402", names.back() + ": write failed");
+    if (!out) throw Error("core.output.402", names.back() + ": write failed");
   }
   {
     names.push_back(frame_name(prefix, "walls", frame));
@@ -145,7 +145,7 @@ std::vector<std::string> write_vtk(const Simulation& sim, const std::string& pre
     }
     out << "CELL_DATA " << mesh.polygons.size() << '\n';
     scalars(out, "wall_id", "int", static_cast<int>(mesh.wall_id.size()), [&](int k) { return mesh.wall_id[k]; });
-    if (!out) throw CoreError("core.output.402", names.back() + ": write failed");
+    if (!out) throw Error("core.output.402", names.back() + ": write failed");
   }
   return names;
 }
@@ -169,7 +169,7 @@ void TimeSeriesCsv::record(const Simulation& sim) {
   for (int h = 0; h < sim.hinged_body_count(); ++h)
     out_ << ',' << sim.hinged_angle(h) << ',' << sim.hinged_angular_velocity(h);
   out_ << '\n';
-  if (!out_) throw CoreError("core.output.402", path_ + ": write failed");
+  if (!out_) throw Error("core.output.402", path_ + ": write failed");
 }
 
 }  // namespace ricecal::core

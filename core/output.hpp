@@ -17,7 +17,7 @@ namespace ricecal::core {
 
 class Simulation;
 
-// Returns the three file names written. Throws CoreError [core.output.401] if a file cannot be written.
+// Returns the three file names written. Throws Error [core.output.401] if a file cannot be written.
 std::vector<std::string> write_vtk(const Simulation& sim, const std::string& prefix, int frame);
 
 class TimeSeriesCsv {

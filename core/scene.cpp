@@ -20,19 +20,19 @@ bool finite(const Vec3& v) { return v.allFinite(); }
 
 void Scene::check_material(MaterialId m, const std::string& who) const {
   if (m < 0 || m >= static_cast<int>(materials_.size()))
-    throw CoreError("core.scene.101", who + ": material id " + std::to_string(m) + " does not exist (" +
-                                          std::to_string(materials_.size()) + " materials added)");
+    throw Error("core.scene.101", who + ": material id " + std::to_string(m) + " does not exist (" +
+                                      std::to_string(materials_.size()) + " materials added)");
 }
 
 void Scene::check_sphere(SphereId s, const std::string& who) const {
   if (s < 0 || s >= sphere_count())
-    throw CoreError("core.scene.102", who + ": sphere id " + std::to_string(s) + " does not exist (" +
-                                          std::to_string(sphere_count()) + " spheres added)");
+    throw Error("core.scene.102", who + ": sphere id " + std::to_string(s) + " does not exist (" +
+                                      std::to_string(sphere_count()) + " spheres added)");
 }
 
 MaterialId Scene::add_material(const Material& material) {
   const auto msgs = material.validate();
-  if (!msgs.empty()) throw CoreError("core.scene.103", join(msgs));
+  if (!msgs.empty()) throw Error("core.scene.103", join(msgs));
   const std::size_t n = materials_.size();
   std::vector<std::optional<PairProperties>> grown((n + 1) * (n + 1));
   for (std::size_t a = 0; a < n; ++a)
@@ -47,8 +47,7 @@ void Scene::set_pair(MaterialId a, MaterialId b, const PairProperties& propertie
   check_material(b, "set_pair");
   const auto msgs = properties.validate();
   if (!msgs.empty())
-    throw CoreError("core.scene.104",
-                    "pair ('" + materials_[a].name + "', '" + materials_[b].name + "'): " + join(msgs));
+    throw Error("core.scene.104", "pair ('" + materials_[a].name + "', '" + materials_[b].name + "'): " + join(msgs));
   const std::size_t n = materials_.size();
   pairs_[a * n + b] = properties;
   pairs_[b * n + a] = properties;
@@ -67,10 +66,10 @@ SphereId Scene::add_sphere(const Vec3& position, double radius_m, MaterialId mat
   if (!(radius_m > 0.0) || !std::isfinite(radius_m)) {
     std::ostringstream s;
     s << who << ": radius " << radius_m << " m must be positive";
-    throw CoreError("core.scene.105", s.str());
+    throw Error("core.scene.105", s.str());
   }
   if (!finite(position) || !finite(velocity) || !finite(angular_velocity))
-    throw CoreError("core.scene.106", who + ": position and velocities must be finite");
+    throw Error("core.scene.106", who + ": position and velocities must be finite");
   spheres_.push_back({position, radius_m, material, velocity, angular_velocity, -1, false});
   return sphere_count() - 1;
 }
@@ -86,9 +85,9 @@ ClumpId Scene::add_clump(const ClumpTemplate& shape, const Vec3& position, const
   const std::string who = "clump " + std::to_string(clump_count());
   check_material(material, who);
   if (shape.spheres.empty() || !(shape.mass_kg > 0.0) || !(shape.volume_m3 > 0.0))
-    throw CoreError("core.scene.107", who + ": the template is empty; make it with make_clump_template");
+    throw Error("core.scene.107", who + ": the template is empty; make it with make_clump_template");
   if (!finite(position) || !finite(velocity) || !finite(angular_velocity))
-    throw CoreError("core.scene.106", who + ": position and velocities must be finite");
+    throw Error("core.scene.106", who + ": position and velocities must be finite");
   ClumpSpec c;
   c.shape = shape;
   const double scale = materials_[material].density_kg_m3 * shape.volume_m3 / shape.mass_kg;
@@ -124,13 +123,13 @@ BondId Scene::add_bond(SphereId i, SphereId j, const BondParameters& parameters)
   check_sphere(i, who);
   check_sphere(j, who);
   if (i == j)
-    throw CoreError("core.scene.108", who + ": a sphere cannot be bonded to itself (sphere " + std::to_string(i) + ")");
+    throw Error("core.scene.108", who + ": a sphere cannot be bonded to itself (sphere " + std::to_string(i) + ")");
   if (spheres_[i].clump >= 0 && spheres_[i].clump == spheres_[j].clump)
-    throw CoreError("core.scene.109", who + ": spheres " + std::to_string(i) + " and " + std::to_string(j) +
-                                          " are in the same clump " + std::to_string(spheres_[i].clump) +
-                                          "; a bond inside a rigid clump does nothing");
+    throw Error("core.scene.109", who + ": spheres " + std::to_string(i) + " and " + std::to_string(j) +
+                                      " are in the same clump " + std::to_string(spheres_[i].clump) +
+                                      "; a bond inside a rigid clump does nothing");
   const auto msgs = parameters.validate();
-  if (!msgs.empty()) throw CoreError("core.scene.110", who + ": " + join(msgs));
+  if (!msgs.empty()) throw Error("core.scene.110", who + ": " + join(msgs));
   bonds_.push_back({std::min(i, j), std::max(i, j), parameters});
   return bond_count() - 1;
 }
@@ -171,7 +170,7 @@ WallId Scene::add_wall(const Wall& wall) {
   check_material(wall.material, "wall '" + wall.name + "'");
   for (std::size_t k = 1; k < wall.motion.segments.size(); ++k)
     if (wall.motion.segments[k].start_time_s < wall.motion.segments[k - 1].start_time_s)
-      throw CoreError("core.scene.111", "wall '" + wall.name + "': motion segments must be sorted by start_time_s");
+      throw Error("core.scene.111", "wall '" + wall.name + "': motion segments must be sorted by start_time_s");
   walls_.push_back(wall);
   wall_owner_.push_back(-1);
   return wall_count() - 1;
@@ -179,7 +178,7 @@ WallId Scene::add_wall(const Wall& wall) {
 
 HingedBodyId Scene::add_hinged_body(const HingedBody& body) {
   const auto msgs = body.validate();
-  if (!msgs.empty()) throw CoreError("core.scene.112", join(msgs));
+  if (!msgs.empty()) throw Error("core.scene.112", join(msgs));
   check_material(body.material, "hinged body '" + body.name + "'");
   const HingedBodyId id = static_cast<HingedBodyId>(hinged_.size());
   hinged_.push_back(body);

@@ -11,7 +11,7 @@
 //   Simulation sim(std::move(scene), {.gravity = {0, 0, -9.81}});
 //   sim.run_for(0.1);
 //
-// Methods throw CoreError for invalid input (ids out of range, non-positive
+// Methods throw Error for invalid input (ids out of range, non-positive
 // radii, a bond inside one clump, ...), naming the object and the value.
 #include <optional>
 #include <string>

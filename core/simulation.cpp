@@ -3,12 +3,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
 #include "detail/state.hpp"
 #include "detail/wall_geometry.hpp"
 #include "error.hpp"
+#include "models/contact_settings.hpp"
 #include "models/model_registry.hpp"
 
 #ifdef _OPENMP
@@ -29,11 +31,11 @@ std::string num(double x) {
 
 template <typename Kind>
 void check_needs(const models::ModelEntry<Kind>& model, const char* kind,
-                 const models::ModelEntry<models::ContactKind>& contact) {
+                 const models::ModelEntry<models::ContactKind, models::ContactModelOps>& contact) {
   if (model.needs.tangential_stiffness && !contact.provides.tangential_stiffness)
-    throw CoreError("core.model.203", std::string(kind) + " model '" + std::string(model.name) +
-                                          "' needs the tangential stiffness S_t, which contact model '" +
-                                          std::string(contact.name) + "' does not provide");
+    throw Error("core.model.203", std::string(kind) + " model '" + std::string(model.name) +
+                                      "' needs the tangential stiffness S_t, which contact model '" +
+                                      std::string(contact.name) + "' does not provide");
 }
 
 // Every pair of materials that can meet must be in the pair table; a pair
@@ -51,12 +53,11 @@ void check_pairs(const Scene& scene, const SimulationOptions& opt,
       if (!meet) continue;
       const auto p = scene.pair(a, b);
       const std::string name = "('" + scene.materials()[a].name + "', '" + scene.materials()[b].name + "')";
-      if (!p)
-        throw CoreError("core.scene.120", "pair " + name + " has no pair properties; call Scene::set_pair for it");
+      if (!p) throw Error("core.scene.120", "pair " + name + " has no pair properties; call Scene::set_pair for it");
       if (p->rolling_friction > 0.0 && !rolling.needs.pair_rolling_friction)
-        throw CoreError("core.model.204", "pair " + name + " sets rolling_friction = " + num(p->rolling_friction) +
-                                              " but rolling model '" + opt.rolling_model +
-                                              "' ignores it; choose rolling_model 'cdt' or 'epsd', or set it to 0");
+        throw Error("core.model.204", "pair " + name + " sets rolling_friction = " + num(p->rolling_friction) +
+                                          " but rolling model '" + opt.rolling_model +
+                                          "' ignores it; choose rolling_model 'cdt' or 'epsd', or set it to 0");
     }
 }
 
@@ -66,17 +67,20 @@ void setup_stores(State& s) {
   const double pi = std::numbers::pi;
   s.materials = static_cast<int>(mats.size());
   s.pair_table.assign(s.materials * s.materials, {});
-  s.hm_pair.assign(s.materials * s.materials, {});
+  s.contact_pair.assign(s.materials * s.materials, {});
+  const models::ContactSettings settings = s.opt.time_step_settings().contact;
   for (int a = 0; a < s.materials; ++a)
     for (int b = 0; b < s.materials; ++b)
       if (const auto p = scene.pair(a, b)) {
         s.pair_table[a * s.materials + b] = {true, p->restitution, p->friction, p->rolling_friction};
-        s.hm_pair[a * s.materials + b] = models::mix_hertz_mindlin(mats[a], mats[b], 1.0, 1.0, 1.0, 1.0, *p);
+        s.contact_pair[a * s.materials + b] = s.contact_ops->mix(mats[a], mats[b], *p, settings);
       }
   auto& sp = s.sp;
   const int n = scene.sphere_count();
   sp.x.resize(n), sp.v.resize(n), sp.w.resize(n), sp.body_offset.assign(n, Vec3::Zero());
   sp.f.assign(n, Vec3::Zero()), sp.t.assign(n, Vec3::Zero()), sp.f_ext.assign(n, Vec3::Zero());
+  sp.t_ext.assign(n, Vec3::Zero());
+  if (s.opt.track_sphere_orientation) sp.q.assign(n, Quat::Identity());
   sp.r.resize(n), sp.mass.resize(n), sp.contact_mass.resize(n), sp.inv_mass.resize(n), sp.inv_inertia.resize(n),
       sp.power.assign(n, 0.0);
   sp.material.resize(n), sp.clump.resize(n), sp.fixed.resize(n);
@@ -100,6 +104,8 @@ void setup_stores(State& s) {
     cl.f.push_back(cl.m.back() * s.opt.gravity), cl.t.push_back(Vec3::Zero());
     cl.first.push_back(src.first_sphere), cl.count.push_back(static_cast<int>(src.shape.spheres.size()));
     cl.fixed.push_back(src.fixed);
+    cl.f_ext.push_back(Vec3::Zero()), cl.t_ext.push_back(Vec3::Zero());
+    cl.spin_held.push_back(0), cl.spin_value.push_back(Vec3::Zero());
     if (src.fixed) cl.L.back().setZero();
     for (int k = src.first_sphere; k < src.first_sphere + cl.count.back(); ++k) {
       sp.body_offset[k] = src.shape.spheres[k - src.first_sphere].centre;
@@ -158,9 +164,57 @@ void setup_stores(State& s) {
   double r_min = 0.0;
   for (double r : sp.r) r_min = r_min == 0.0 ? r : std::min(r_min, r);
   s.skin = s.opt.skin_m > 0.0 ? s.opt.skin_m : 0.2 * r_min;
+  // the domain: the initial bounding box of spheres and finite walls, grown by the margin
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  auto add = [&](const Vec3& x, double r) {
+    lo = lo.cwiseMin(x - Vec3::Constant(r)), hi = hi.cwiseMax(x + Vec3::Constant(r));
+  };
+  for (int i = 0; i < n; ++i) add(sp.x[i], sp.r[i]);
+  for (const auto& w : s.walls)
+    if (!std::holds_alternative<Plane>(w.shape)) add(detail::wall_reference_point(w.shape), 0.0);
+  if (!(lo.array() <= hi.array()).all()) lo = hi = Vec3::Zero();
+  const double margin =
+      s.opt.domain_margin_m > 0.0 ? s.opt.domain_margin_m : std::max(1.0, 100.0 * (hi - lo).maxCoeff());
+  s.domain_lo = lo - Vec3::Constant(margin);
+  s.domain_hi = hi + Vec3::Constant(margin);
+}
+
+// The step and what governs it (RunSummary::time_step_limit, time_step_margin).
+void choose_step(State& s) {
+  const auto& e = s.estimate;
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::string stability = e.limited_by == "bonds (sqrt(m/k))" ? "bond"
+                                : e.limited_by == "clump rotation"  ? "clump rotation"
+                                                                    : "Rayleigh";
+  if (s.opt.time_step_s > 0.0) {
+    s.dt = s.opt.time_step_s;
+    s.step_limit = "explicit";
+    s.step_margin = std::min(e.stable_s, e.contact_duration_limit_s) / s.dt;
+    if (s.dt > e.stable_s) {
+      const std::string msg = "time_step_s = " + num(s.dt) + " s exceeds the " + e.brief_report() +
+                              "; use time_step_s <= " + num(e.stable_s) +
+                              " (or 0 for automatic), or set allow_unstable_time_step";
+      if (!s.opt.allow_unstable_time_step) throw Error("core.timestep.301", msg);
+      std::fprintf(stderr, "\n*** WARNING [core.timestep.302] running with an UNSTABLE time step: %s ***\n\n",
+                   msg.c_str());
+    }
+    return;
+  }
+  const double stable = s.opt.auto_step_fraction * e.stable_s, duration = e.contact_duration_limit_s;
+  if (!std::isfinite(stable) && !std::isfinite(duration))
+    throw Error("core.timestep.303", "the scene has no spheres or bonds to derive a time step from; set time_step_s");
+  if (duration < stable) {
+    s.dt = duration, s.step_limit = "contact duration", s.step_margin = stable / duration;
+  } else {
+    s.dt = stable, s.step_limit = stability, s.step_margin = std::isfinite(duration) ? duration / stable : inf;
+  }
 }
 
 }  // namespace
+
+namespace detail {
+void choose_time_step(State& s) { choose_step(s); }
+}  // namespace detail
 
 Simulation::Simulation(Scene scene, const SimulationOptions& options) : s_(std::make_unique<State>()) {
   State& s = *s_;
@@ -168,15 +222,23 @@ Simulation::Simulation(Scene scene, const SimulationOptions& options) : s_(std::
   if (!msgs.empty()) {
     std::string all;
     for (const auto& m : msgs) all += (all.empty() ? "" : "; ") + m;
-    throw CoreError("core.options.202", all);
+    throw Error("core.options.202", all);
   }
   s.opt = options;
   const auto& contact = models::find_model(models::contact_models(), options.contact_model, "contact_model");
   const auto& rolling = models::find_model(models::rolling_models(), options.rolling_model, "rolling_model");
-  models::find_model(models::bond_models(), options.bond_model, "bond_model");
+  const auto& bond = models::find_model(models::bond_models(), options.bond_model, "bond_model");
   const auto& damping = models::find_model(models::damping_models(), options.damping, "damping");
+  if (!contact.ops.kernel || !contact.ops.mix || !contact.ops.elastic_energy || !contact.ops.contact_duration)
+    throw Error("core.model.205", "contact model '" + options.contact_model +
+                                      "' has no contact pass in its registry row; it cannot be run");
+  if (!bond.ops.kernel || !bond.ops.stiffness || !bond.ops.elastic_energy)
+    throw Error("core.model.205",
+                "bond model '" + options.bond_model + "' has no bond pass in its registry row; it cannot be run");
   check_needs(rolling, "rolling", contact);
   check_pairs(scene, options, rolling);
+  s.contact_ops = &contact.ops;
+  s.bond_ops = &bond.ops;
   s.rolling = rolling.kind;
   s.damping = damping.kind;
   s.threads = options.threads > 0 ? options.threads : 1;
@@ -185,30 +247,17 @@ Simulation::Simulation(Scene scene, const SimulationOptions& options) : s_(std::
   if (options.threads <= 0 && scene.sphere_count() + scene.bond_count() >= 4000) s.threads = omp_get_max_threads();
 #endif
   s.scene = std::move(scene);
-  s.estimate = estimate_time_step(s.scene, options.max_rayleigh_fraction);
-  if (options.time_step_s > 0.0) {
-    s.dt = options.time_step_s;
-    if (s.dt > s.estimate.stable_s) {
-      const std::string msg = "time_step_s = " + num(s.dt) + " s exceeds the " + s.estimate.brief_report() +
-                              "; use time_step_s <= " + num(s.estimate.stable_s) +
-                              " (or 0 for automatic), or set allow_unstable_time_step";
-      if (!options.allow_unstable_time_step) throw CoreError("core.timestep.301", msg);
-      std::fprintf(stderr, "\n*** WARNING [core.timestep.302] running with an UNSTABLE time step: %s ***\n\n",
-                   msg.c_str());
-    }
-  } else {
-    if (!std::isfinite(s.estimate.stable_s))
-      throw CoreError("core.timestep.303",
-                      "the scene has no spheres or bonds to derive a time step from; set time_step_s");
-    s.dt = options.auto_step_fraction * s.estimate.stable_s;
-  }
+  const TimeStepSettings settings = options.time_step_settings();
+  s.estimate = estimate_time_step(s.scene, settings);
+  if (options.hooke_characteristic_speed_m_s <= 0.0) s.opt.hooke_characteristic_speed_m_s = s.estimate.impact_speed_m_s;
+  detail::choose_time_step(s);
   setup_stores(s);
   // forces of the initial state (no history increments: dt = 0 for this pass)
   const double dt = s.dt;
   s.dt = 0.0;
   detail::update_wall_poses(s);
   detail::update_neighbours(s, true);
-  detail::compute_bonds(s);
+  s.bond_ops->kernel(s);
   detail::compute_contacts(s, false);
   detail::apply_body_forces(s, false);
   s.dt = dt;
@@ -218,12 +267,13 @@ Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
-// One velocity-Verlet step: neighbours -> contacts -> bonds -> body forces -> integrate.
+// One velocity-Verlet step: kick + drift -> neighbours -> bonds -> contacts -> body forces -> kick.
 void Simulation::step() {
   State& s = *s_;
   detail::integrate_first_half(s);         // kick with last forces, drift positions and walls
-  detail::update_neighbours(s, false);     // rebuild the Verlet lists only if something moved far enough
-  detail::compute_bonds(s);                // parallel bonds, stored per bond; failures
+  detail::update_neighbours(s, false);     // rebuild the Verlet lists only if something moved far enough; stops a
+                                           // run whose state is not finite or that left the domain
+  s.bond_ops->kernel(s);                   // bonds (the chosen model's pass), stored per bond; failures
   detail::compute_contacts(s, true);       // sphere-sphere and sphere-wall laws, stored per pair; spheres finished
                                            // (fixed-order sums, gravity, damping, kick) where their pairs are done
   detail::apply_body_forces(s, true);      // the other spheres finished; clumps, walls, hinges, dissipation

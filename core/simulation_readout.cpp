@@ -11,8 +11,8 @@ namespace ricecal::core {
 namespace {
 void check(bool ok, const char* what, int id, int count) {
   if (!ok)
-    throw CoreError("core.read.150", std::string(what) + " id " + std::to_string(id) + " does not exist (" +
-                                         std::to_string(count) + " in the simulation)");
+    throw Error("core.read.150", std::string(what) + " id " + std::to_string(id) + " does not exist (" +
+                                     std::to_string(count) + " in the simulation)");
 }
 }  // namespace
 
@@ -35,14 +35,37 @@ std::vector<std::string> SimulationOptions::validate() const {
     say("epsd_viscous_damping", epsd_viscous_damping, "must be in [0, 1]");
   if (!(skin_m >= 0.0) || !std::isfinite(skin_m)) say("skin_m", skin_m, "must be >= 0 (0 = automatic)");
   if (threads < 0) say("threads", threads, "must be >= 0 (0 = OpenMP default)");
+  if (!(impact_speed_m_s >= 0.0) || !std::isfinite(impact_speed_m_s))
+    say("impact_speed_m_s", impact_speed_m_s, "must be >= 0 (0 = from the scene)");
+  if (!(steps_per_contact >= 5.0) || !std::isfinite(steps_per_contact))
+    say("steps_per_contact", steps_per_contact, "must be >= 5 (fewer steps per impact get restitution wrong)");
+  if (!(hooke_characteristic_speed_m_s >= 0.0) || !std::isfinite(hooke_characteristic_speed_m_s))
+    say("hooke_characteristic_speed_m_s", hooke_characteristic_speed_m_s, "must be >= 0 (0 = the impact speed)");
+  if (!(domain_margin_m >= 0.0) || !std::isfinite(domain_margin_m))
+    say("domain_margin_m", domain_margin_m, "must be >= 0 (0 = automatic)");
   return m;
+}
+
+TimeStepSettings SimulationOptions::time_step_settings() const {
+  TimeStepSettings t;
+  t.max_rayleigh_fraction = max_rayleigh_fraction;
+  t.impact_speed_m_s = impact_speed_m_s;
+  t.steps_per_contact = steps_per_contact;
+  t.gravity = gravity;
+  t.contact_model = contact_model;
+  t.bond_model = bond_model;
+  t.contact.total_tangential_limit = total_tangential_limit;
+  t.contact.clip_tensile_normal = clip_tensile_normal;
+  t.contact.characteristic_speed = hooke_characteristic_speed_m_s;
+  return t;
 }
 
 std::string RunSummary::brief_report() const {
   std::ostringstream s;
   s << steps << " steps of " << time_step_s << " s to t = " << time_s << " s: " << spheres << " spheres, " << clumps
     << " clumps, " << bonds_intact << " intact / " << bonds_broken << " broken bonds, " << contacts << " contacts, "
-    << neighbour_rebuilds << " neighbour rebuilds, " << wall_seconds << " s wall time";
+    << neighbour_rebuilds << " neighbour rebuilds, " << wall_seconds << " s wall time; step governed by "
+    << time_step_limit << " (next limit " << time_step_margin << "x)";
   return s.str();
 }
 
@@ -183,7 +206,7 @@ void Simulation::set_wall_velocity(WallId w, const Vec3& velocity) {
   check(w >= 0 && w < wall_count(), "wall", w, wall_count());
   auto& wall = s_->walls[w];
   if (wall.owner >= 0)
-    throw CoreError("core.read.151", "wall " + std::to_string(w) + " belongs to a hinged body; its motion is dynamic");
+    throw Error("core.read.151", "wall " + std::to_string(w) + " belongs to a hinged body; its motion is dynamic");
   wall.overridden = true;
   wall.override_t0 = s_->t;
   wall.override_d0 = wall.displacement;
@@ -251,6 +274,8 @@ RunSummary Simulation::summary() const {
   r.contacts = contact_count();
   r.neighbour_rebuilds = s_->rebuilds;
   r.wall_seconds = s_->wall_seconds;
+  r.time_step_limit = s_->step_limit;
+  r.time_step_margin = s_->step_margin;
   return r;
 }
 

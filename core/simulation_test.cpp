@@ -27,7 +27,8 @@ double bouncing_energy_drift(double auto_step_fraction) {
   scene.add_wall({.name = "box",
                   .shape = Box{.centre = {0, 0, 0.01}, .half_extents_m = {0.004, 0.004, 0.01}, .inside = true},
                   .material = m});
-  Simulation sim(std::move(scene), {.auto_step_fraction = auto_step_fraction});
+  // a tiny impact speed: the Rayleigh step governs (the contact-duration limit would give both runs one step)
+  Simulation sim(std::move(scene), {.auto_step_fraction = auto_step_fraction, .impact_speed_m_s = 1e-3});
   auto total = [&] {
     const Energies e = sim.energies();
     return e.kinetic + e.elastic + e.gravitational;
@@ -42,7 +43,8 @@ double bouncing_energy_drift(double auto_step_fraction) {
     contacts = std::max(contacts, sim.contact_count());
   }
   REQUIRE(contacts > 0);
-  REQUIRE(sim.energies().dissipated == 0.0);
+  // no damping, no friction: only the round-off of the spring books (the spring never loads without friction)
+  REQUIRE(std::abs(sim.energies().dissipated) < 1e-12 * 6 * 1000 * 4.0 / 3.0 * std::numbers::pi * r * r * r);
   return worst / scale;
 }
 
@@ -100,7 +102,7 @@ TEST_CASE("A time step above the stable one is refused with the stable value in 
   try {
     Simulation sim(scene(), {.time_step_s = 2 * stable});
     FAIL("no error");
-  } catch (const CoreError& e) {
+  } catch (const Error& e) {
     CHECK(e.id() == "core.timestep.301");
     std::ostringstream s;
     s << stable;
@@ -231,6 +233,9 @@ TEST_CASE("Results do not depend on the Verlet skin: rebuilding the lists keeps 
   INFO("rebuilds: " << rebuilds_thin << " (skin 0.02 mm) vs " << rebuilds_thick << " (0.3 mm)");
   REQUIRE(rebuilds_thin > 2 * rebuilds_thick);
   REQUIRE(thin.size() == thick.size());
+  std::size_t first = 0;
+  while (first < thin.size() && std::memcmp(&thin[first], &thick[first], sizeof(double)) == 0) ++first;
+  INFO("first difference at " << first << " of " << thin.size());
   CHECK(std::memcmp(thin.data(), thick.data(), thin.size() * sizeof(double)) == 0);
 }
 

@@ -1,5 +1,5 @@
 // core_bench: the engine's benchmarks from the command line.
-//   core_bench dense-bed [threads] [cache_dir] [timed_steps] [skin_m]
+//   core_bench dense-bed [threads] [cache_dir] [timed_steps] [skin_m] [liggghts-limits]
 //   core_bench bonded-bending [threads]
 // (`ricecal bench dense-bed --threads N [--json]` runs the first one too.)
 #include <cstdio>
@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     o.cache_dir = argc > 3 ? argv[3] : "bench_cache";
     if (argc > 4) o.timed_steps = std::atol(argv[4]);
     if (argc > 5) o.skin_m = std::atof(argv[5]);
+    if (argc > 6) o.liggghts_limits = std::string(argv[6]) == "liggghts-limits";
     const auto r = run_dense_bed(o);
     std::printf("%s\n%s\n", r.brief_report().c_str(), r.json().c_str());
     return 0;

@@ -88,7 +88,7 @@ Scene poured_scene(int count) {
     cells[index(cx, cy, cz)].push_back(x);
     ++placed;
   }
-  if (placed < count) throw CoreError("core.bench.501", "could not place " + std::to_string(count) + " spheres");
+  if (placed < count) throw Error("core.bench.501", "could not place " + std::to_string(count) + " spheres");
   // add in spatial (cell) order: neighbours in space are neighbours in memory
   for (const auto& c : cells)
     for (const Vec3& x : c) scene.add_sphere(x, kRadius, m, {0, 0, -0.5});
@@ -97,7 +97,9 @@ Scene poured_scene(int count) {
 
 std::string cache_name(const DenseBedOptions& o) {
   std::ostringstream s;
-  s << o.cache_dir << "/dense_bed_" << o.spheres << "_" << o.pour_time_s << "s_v1.txt";
+  // v1: poured with the LIGGGHTS contact limits; v2: with core's defaults (the bed differs)
+  s << o.cache_dir << "/dense_bed_" << o.spheres << "_" << o.pour_time_s << "s_" << (o.liggghts_limits ? "v1" : "v2")
+    << ".txt";
   return s.str();
 }
 
@@ -138,8 +140,11 @@ DenseBedResult run_dense_bed(const DenseBedOptions& o) {
   }
   if (!r.bed_from_cache) {
     const auto t0 = std::chrono::steady_clock::now();
-    Simulation pour(poured_scene(o.spheres),
-                    {.time_step_s = o.pour_time_step_s, .rolling_model = "cdt", .threads = o.threads});
+    Simulation pour(poured_scene(o.spheres), {.time_step_s = o.pour_time_step_s,
+                                              .rolling_model = "cdt",
+                                              .total_tangential_limit = !o.liggghts_limits,
+                                              .clip_tensile_normal = !o.liggghts_limits,
+                                              .threads = o.threads});
     const long steps = static_cast<long>(o.pour_time_s / o.pour_time_step_s);
     for (long k = 0; k < steps; k += 5000) {
       pour.run_steps(std::min(5000L, steps - k));
@@ -173,8 +178,12 @@ DenseBedResult run_dense_bed(const DenseBedOptions& o) {
   add_box(scene, m);
   for (const auto& row : bed)
     scene.add_sphere({row[0], row[1], row[2]}, kRadius, m, {row[3], row[4], row[5]}, {row[6], row[7], row[8]});
-  Simulation sim(std::move(scene),
-                 {.time_step_s = 2e-6, .rolling_model = "cdt", .skin_m = o.skin_m, .threads = o.threads});
+  Simulation sim(std::move(scene), {.time_step_s = 2e-6,
+                                    .rolling_model = "cdt",
+                                    .total_tangential_limit = !o.liggghts_limits,
+                                    .clip_tensile_normal = !o.liggghts_limits,
+                                    .skin_m = o.skin_m,
+                                    .threads = o.threads});
   sim.run_steps(200);  // warm-up (history builds, caches fill)
   const int rebuilds0 = sim.summary().neighbour_rebuilds;
   const auto t0 = std::chrono::steady_clock::now();

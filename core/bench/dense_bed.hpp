@@ -23,6 +23,10 @@ struct DenseBedOptions {
   double skin_m = 0.0;             // Verlet skin of the timed steps; 0 = the engine's default (0.1 d);
                                    // the anchor's `neighbor 0.0005` is 5e-4
   bool verbose = true;             // progress on stderr
+  // The contact limits of the run (pour and timed steps): false = core's defaults (Coulomb limit on the whole
+  // tangential force, tensile normal force clipped); true = LIGGGHTS's (spring-only limit, tensile force kept),
+  // the physics of the bench before those defaults (state_digest 747dec2b30ebff3e with the cached bed).
+  bool liggghts_limits = false;
 };
 
 struct DenseBedResult {

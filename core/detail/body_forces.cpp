@@ -23,21 +23,22 @@ void apply_body_forces(State& s, bool kick_free_spheres) {
     const int i = todo[a];
     finish_sphere(s, i, sp.f[i], sp.t[i], sp.power[i], kick_free_spheres);
   });
-  // dissipation summed per fixed chunk of spheres, then the chunks in order: the same sum for any thread count
-  const int* active = sp.active.data();
-  const int n_active = static_cast<int>(sp.active.size());
+  // dissipation summed per fixed chunk of sphere ids (not of the active list, which changes with the
+  // neighbour rebuilds: the sum must not depend on the skin), then the chunks in order: the same sum for any
+  // thread count. Spheres left out of the active list carry zero power.
+  const int n_spheres = sp.size();
   constexpr int kChunk = 512;
-  std::vector<double> chunk_power((n_active + kChunk - 1) / kChunk, 0.0);
-  for_each_chunk(s.threads, n_active, kChunk, [&](int a0, int a1) {
+  std::vector<double> chunk_power((n_spheres + kChunk - 1) / kChunk, 0.0);
+  for_each_chunk(s.threads, n_spheres, kChunk, [&](int i0, int i1) {
     double chunk_sum = 0.0;
-    for (int a = a0; a < a1; ++a) chunk_sum += sp.power[active[a]];
-    chunk_power[a0 / kChunk] = chunk_sum;
+    for (int i = i0; i < i1; ++i) chunk_sum += sp.power[i];
+    chunk_power[i0 / kChunk] = chunk_sum;
   });
 
   auto& cl = s.cl;
   std::vector<double> clump_power(cl.size(), 0.0);
   for_each_index(s.threads, cl.size(), [&](int c) {
-    Vec3 f = cl.m[c] * g, t = Vec3::Zero();
+    Vec3 f = cl.m[c] * g + cl.f_ext[c], t = cl.t_ext[c];
     for (int e = cl.live_offsets[c]; e < cl.live_offsets[c + 1]; ++e) {  // the others carry no force
       const int k = cl.live_sphere[e];
       f += sp.f[k];
@@ -66,7 +67,7 @@ void apply_body_forces(State& s, bool kick_free_spheres) {
     hb.contact_torque = torque.dot(hb.body.axis);
     const Vec3 arm = Eigen::AngleAxisd(hb.theta, hb.body.axis) * (hb.body.centre_of_mass - hb.body.hinge_point);
     const double gravity_torque = arm.cross(hb.body.mass_kg * g).dot(hb.body.axis);
-    hb.alpha = (gravity_torque + hb.contact_torque) / hb.inertia;
+    hb.alpha = (gravity_torque + hb.contact_torque + hb.external_torque) / hb.inertia;
   }
 
   double power = 0.0;

@@ -5,7 +5,7 @@
 
 namespace ricecal::core::detail {
 
-void CellGrid::build(const std::vector<Vec3>& x, double cell_size) {
+bool CellGrid::build(const std::vector<Vec3>& x, double cell_size) {
   const int n = static_cast<int>(x.size());
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
   for (const auto& p : x) {
@@ -14,12 +14,21 @@ void CellGrid::build(const std::vector<Vec3>& x, double cell_size) {
   }
   if (n == 0) lo = hi = Vec3::Zero();
   cell = cell_size > 0.0 ? cell_size : 1.0;
-  // keep the grid at most ~2 cells per sphere (sparse scenes: fewer, larger cells)
+  if (!lo.allFinite() || !hi.allFinite() || !std::isfinite(cell)) {
+    dims = Eigen::Vector3i::Ones();
+    cell_start.assign(2, 0), sorted.clear(), cell_of.clear();
+    return false;
+  }
+  // keep the grid at most ~2 cells per sphere (sparse scenes: fewer, larger cells); counted in doubles so a
+  // huge extent cannot overflow the integer cell counts
   const double limit = std::max(8.0, 2.0 * n);
   for (;;) {
-    dims = ((hi - lo) / cell).array().floor().cast<int>() + 1;
-    if (static_cast<double>(dims.x()) * dims.y() * dims.z() <= limit) break;
-    cell *= 1.26;
+    const Eigen::Array3d d = ((hi - lo) / cell).array().floor() + 1.0;
+    if (d.prod() <= limit) {
+      dims = d.cast<int>();
+      break;
+    }
+    cell *= d.maxCoeff() > 1e6 ? d.maxCoeff() / 1e3 : 1.26;
   }
   origin = lo;
   const int cells = dims.x() * dims.y() * dims.z();
@@ -34,6 +43,7 @@ void CellGrid::build(const std::vector<Vec3>& x, double cell_size) {
   sorted.resize(n);
   std::vector<int> fill(cell_start.begin(), cell_start.end() - 1);
   for (int i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = i;
+  return true;
 }
 
 std::vector<std::pair<int, int>> pairs_within(const std::vector<Vec3>& x, const std::vector<double>& r, double reach) {

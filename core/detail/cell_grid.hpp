@@ -17,7 +17,8 @@ struct CellGrid {
   std::vector<int> sorted;      // sphere ids, cell by cell
   std::vector<int> cell_of;     // per sphere
 
-  void build(const std::vector<Vec3>& x, double cell_size);
+  // False (and the grid left empty) when the positions' extent is not finite.
+  bool build(const std::vector<Vec3>& x, double cell_size);
   Eigen::Vector3i coords(const Vec3& p) const {
     Eigen::Vector3i c = ((p - origin) / cell).array().floor().cast<int>();
     return c.cwiseMax(0).cwiseMin(dims - Eigen::Vector3i::Ones());

@@ -55,6 +55,15 @@ void update_clump_spheres(State& s, int c, bool predict, bool all = false) {
   }
 }
 
+// The largest of two squared moves, a NaN kept once seen (a blown-up state is then found by update_neighbours).
+inline double sticky_max(double a, double b) { return (b > a || b != b) ? b : a; }
+
+// Angular momentum of a clump held at its prescribed spin: L = R I R^T omega.
+void hold_clump_spin(ClumpStore& cl, int c) {
+  const Mat3 rot = cl.q[c].toRotationMatrix();
+  cl.L[c] = rot * (rot.transpose() * cl.spin_value[c]).cwiseProduct(cl.inertia[c]);
+}
+
 }  // namespace
 
 void rotate_free_rigid_body(Quat& q, Vec3& pi, const Vec3& inertia, double dt) {
@@ -121,12 +130,20 @@ void integrate_first_half(State& s) {
       } else {
         continue;  // a moving clump's sphere: bounded by its clump's move (update_neighbours)
       }
-      if (lists) move2 = std::max(move2, (sp.x[i] - sp.x_at_build[i]).squaredNorm());
+      if (lists) move2 = sticky_max(move2, (sp.x[i] - sp.x_at_build[i]).squaredNorm());
     }
     chunk_move2[a0 / kChunk] = move2;
   });
   s.max_sphere_move2 = 0.0;
-  for (double m : chunk_move2) s.max_sphere_move2 = std::max(s.max_sphere_move2, m);
+  for (double m : chunk_move2) s.max_sphere_move2 = sticky_max(s.max_sphere_move2, m);
+  hold_prescribed_spins(s);
+  if (!sp.q.empty())  // free spheres' orientations: the exact rotation by the half-step spin over dt
+    for_each_index(s.threads, n_active, [&](int a) {
+      const int i = active[a];
+      if (sp.clump[i] >= 0) return;
+      const double angle = sp.w[i].norm() * dt;
+      if (angle > 0.0) sp.q[i] = (Quat(Eigen::AngleAxisd(angle, sp.w[i] / sp.w[i].norm())) * sp.q[i]).normalized();
+    });
   auto& cl = s.cl;
   for_each_index(s.threads, cl.size(), [&](int c) {
     if (cl.fixed[c]) {  // its spheres drift by themselves (they are fixed spheres)
@@ -136,9 +153,16 @@ void integrate_first_half(State& s) {
     cl.v[c] += (half / cl.m[c]) * cl.f[c];
     cl.L[c] += half * cl.t[c];
     cl.x[c] += dt * cl.v[c];
-    Vec3 pi = cl.q[c].conjugate() * cl.L[c];
-    rotate_free_rigid_body(cl.q[c], pi, cl.inertia[c], dt);
-    cl.L[c] = cl.q[c] * pi;
+    if (cl.spin_held[c]) {  // turns at the prescribed rate, whatever the torque
+      const Vec3& omega = cl.spin_value[c];
+      if (omega.norm() > 0.0)
+        cl.q[c] = (Quat(Eigen::AngleAxisd(omega.norm() * dt, omega.normalized())) * cl.q[c]).normalized();
+      hold_clump_spin(cl, c);
+    } else {
+      Vec3 pi = cl.q[c].conjugate() * cl.L[c];
+      rotate_free_rigid_body(cl.q[c], pi, cl.inertia[c], dt);
+      cl.L[c] = cl.q[c] * pi;
+    }
     update_clump_spheres(s, c, true);
   });
   for (auto& h : s.hinged) {
@@ -147,7 +171,7 @@ void integrate_first_half(State& s) {
       h.theta_dot = h.body.initial_angular_velocity_rad_s;
     }
     if (!h.released) continue;
-    h.theta_dot += half * h.alpha;
+    h.theta_dot = h.rate_held ? h.held_rate : h.theta_dot + half * h.alpha;
     h.theta += dt * h.theta_dot;
   }
   s.t += dt;
@@ -169,10 +193,24 @@ void integrate_second_half(State& s, bool free_spheres_kicked) {
     if (cl.fixed[c]) return;
     cl.v[c] += (half / cl.m[c]) * cl.f[c];
     cl.L[c] += half * cl.t[c];
+    if (cl.spin_held[c]) hold_clump_spin(cl, c);
     update_clump_spheres(s, c, false);
   });
   for (auto& h : s.hinged)
-    if (h.released) h.theta_dot += half * h.alpha;
+    if (h.released) h.theta_dot = h.rate_held ? h.held_rate : h.theta_dot + half * h.alpha;
+  hold_prescribed_spins(s);
+}
+
+void hold_prescribed_spins(State& s) {
+  auto& sp = s.sp;
+  for (std::size_t k = 0; k < sp.spin_held.size(); ++k) {
+    const int i = sp.spin_held[k];
+    sp.w[i] = sp.w_end[i] = sp.spin_value[k];
+  }
+  for (int c = 0; c < s.cl.size(); ++c)
+    if (s.cl.spin_held[c]) hold_clump_spin(s.cl, c);
+  for (auto& h : s.hinged)
+    if (h.rate_held) h.theta_dot = h.held_rate;
 }
 
 }  // namespace ricecal::core::detail

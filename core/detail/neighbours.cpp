@@ -7,6 +7,7 @@
 // carried from the old list to the new one by merging the sorted partner lists.
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "parallel.hpp"
 #include "state.hpp"
@@ -152,13 +153,30 @@ double max_clump_sphere_move(const State& s) {
   return m;
 }
 
+// A sphere outside the domain (or not finite) stops the run before the grid is built over it.
+void check_domain(const State& s) {
+  const auto& sp = s.sp;
+  for (int i = 0; i < sp.size(); ++i) {
+    const Vec3& x = sp.x[i];
+    if (!x.allFinite()) check_state(s);
+    if ((x.array() < s.domain_lo.array()).any() || (x.array() > s.domain_hi.array()).any()) {
+      std::ostringstream m;
+      m << "sphere " << i << " at (" << x.x() << ", " << x.y() << ", " << x.z() << ") m left the domain ("
+        << s.domain_lo.transpose() << ") .. (" << s.domain_hi.transpose() << ") m (domain_margin_m sets it)";
+      blow_up(s, m.str());
+    }
+  }
+}
+
 void rebuild(State& s) {
   refresh_clump_spheres(s);
+  check_domain(s);
   auto& sp = s.sp;
   const int n = sp.size();
   double r_max = 0.0;
   for (double r : sp.r) r_max = std::max(r_max, r);
-  s.grid.build(sp.x, 2.0 * r_max + s.skin);
+  if (!s.grid.build(sp.x, 2.0 * r_max + s.skin))
+    blow_up(s, "the neighbour grid over the spheres' bounding box cannot be built (non-finite extent)");
 
   // sphere pairs
   auto& p = s.pairs;
@@ -253,6 +271,7 @@ void update_neighbours(State& s, bool force) {
   } else {
     force = true;
   }
+  if (!std::isfinite(max_move2) || !std::isfinite(clump_move)) check_state(s);  // names the body, then stops
   const double max_move = std::max(std::sqrt(max_move2), clump_move);
   double wall_move = 0.0;
   for (const auto& w : s.walls) {

@@ -3,9 +3,9 @@
 // array per field. Per-pair and per-bond results are stored, then summed per
 // sphere in a fixed order, so results do not depend on the thread count.
 #include <climits>
+#include <string>
 #include <vector>
 
-#include "../models/hertz_mindlin.hpp"
 #include "../models/model_registry.hpp"
 #include "../models/parallel_bond.hpp"
 #include "../simulation.hpp"
@@ -17,7 +17,10 @@ struct SphereStore {
   std::vector<Vec3> x, v, w;         // position, velocity, angular velocity (clump spheres: rigid-body values)
   std::vector<Vec3> v_end, w_end;    // velocities predicted at the end of the step (v + dt/2 a_old), for dashpots
   std::vector<Vec3> f, t;            // total force, torque about the centre (last step)
-  std::vector<Vec3> f_ext;           // user loads
+  std::vector<Vec3> f_ext, t_ext;    // user loads
+  std::vector<Quat> q;               // free spheres' orientation (only with track_sphere_orientation)
+  std::vector<int> spin_held;        // spheres whose spin is prescribed, ascending
+  std::vector<Vec3> spin_value;      // ... and the spin each is held at
   std::vector<Vec3> body_offset;     // clump spheres: centre in the clump body frame
   std::vector<Vec3> x_at_build;      // position at the last neighbour rebuild
   std::vector<double> r, mass;       // radius, own mass
@@ -49,6 +52,9 @@ struct ClumpStore {
   std::vector<Vec3> x_at_build;                // centre at the last rebuild
   std::vector<Quat> q_at_build;                // orientation at the last rebuild
   std::vector<double> extent;                  // max |body offset| + 0: bounds a sphere's move by the clump's
+  std::vector<Vec3> f_ext, t_ext;              // user loads on the clump
+  std::vector<unsigned char> spin_held;        // angular velocity prescribed ...
+  std::vector<Vec3> spin_value;                // ... at this (world frame)
   int size() const { return static_cast<int>(x.size()); }
 };
 
@@ -119,7 +125,10 @@ struct HingedState {
   HingedBody body;
   double theta = 0.0, theta_dot = 0.0, alpha = 0.0;  // angle, rate, acceleration of the last force pass
   double inertia = 0.0, contact_torque = 0.0;
+  double external_torque = 0.0;  // user load about the axis
   bool released = false;
+  bool rate_held = false;  // angular velocity prescribed at held_rate
+  double held_rate = 0.0;
 };
 
 // a b / (a + b), with 0 meaning infinite (reduced mass with fixed spheres).
@@ -141,7 +150,13 @@ struct State {
   TimeStepEstimate estimate;
   models::RollingKind rolling = models::RollingKind::none;
   models::DampingKind damping = models::DampingKind::none;
+  const models::ContactModelOps* contact_ops = nullptr;  // the chosen contact model's registry row
+  const models::BondModelOps* bond_ops = nullptr;        // the chosen bond model's
   double dt = 0.0, t = 0.0;
+  double inv_dt = 0.0;       // 1 / dt (0 for the force pass at dt = 0), for the contact energy books
+  std::string step_limit;    // what governs dt (RunSummary::time_step_limit)
+  double step_margin = 0.0;  // the next limit / the governing one
+  Vec3 domain_lo = Vec3::Zero(), domain_hi = Vec3::Zero();  // a sphere outside stops the run
   long steps = 0;
   int threads = 1;
   double skin = 0.0;
@@ -159,8 +174,8 @@ struct State {
   BondStore bonds;
   std::vector<WallState> walls;
   std::vector<HingedState> hinged;
-  std::vector<MaterialPairConstants> pair_table;  // materials^2
-  std::vector<models::HertzMindlinPair> hm_pair;  // materials^2, radius and mass parts left out
+  std::vector<MaterialPairConstants> pair_table;    // materials^2
+  std::vector<models::PairConstants> contact_pair;  // materials^2, the contact model's; R* and m* left out
   int materials = 0;
   CellGrid grid;
   // Active spheres the contact pass left unfinished (finish_sphere.hpp) for
@@ -193,6 +208,10 @@ void apply_body_forces(State& s, bool kick_free_spheres);  // body_forces.cpp: t
                                                            // wall and hinge sums, dissipation; kick_free_spheres: the
                                                            // closing half kick of free spheres is done in finish_sphere
 double elastic_energy(const State& s);                     // contact_pass.cpp
+void hold_prescribed_spins(State& s);                      // integrator.cpp: prescribed angular velocities imposed
+[[noreturn]] void blow_up(const State& s, const std::string& cause);  // simulation_controls.cpp: Error [core.run.501]
+void check_state(const State& s);  // simulation_controls.cpp: non-finite state -> blow_up
+void choose_time_step(State& s);   // simulation.cpp: dt from the options and the estimate
 void rotate_free_rigid_body(Quat& q, Vec3& pi, const Vec3& inertia, double dt);  // integrator.cpp (NO_SQUISH)
 
 }  // namespace ricecal::core::detail

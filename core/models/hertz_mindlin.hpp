@@ -9,103 +9,73 @@
 //   F_n  = 4/3 E* sqrt(R*) delta^{3/2}  - gamma_n v_n,   S_n = 2 E* sqrt(R* delta)
 //   gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*)
 //   s   += v_t dt, projected on the tangent plane;  S_t = 8 G* sqrt(R* delta)
-//   F_t  = -S_t s - gamma_t v_t,  gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*)
-//   if S_t |s| > mu |F_n|: F_t = -mu |F_n| s/|s|, s = -F_t/S_t (sliding, no damping)
+//   F_t  = -S_t s - gamma_t v_t,  gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*),  |F_t| <= mu F_n
+//   (Coulomb limit and energy books: contact_law.hpp)
+// With the tensile clip (F_n >= 0) beta is found for the clipped law so that
+// the restitution stays e (restitution.hpp); without it the law gives e exactly.
 #include <cmath>
 
 #include "../material.hpp"
-#include "../types.hpp"
-#include "lanes.hpp"
+#include "contact_law.hpp"
 
 namespace ricecal::core::models {
 
-// Pair constants mixed once per pair of spheres (or sphere and wall); R is
-// double for one contact or Pack for four (lanes.hpp).
-template <class R>
-struct HertzMindlinPairOf {
-  R e_star = 0.0;           // E* [Pa]
-  R g_star = 0.0;           // G* [Pa]
-  R r_star = 0.0;           // R* [m]
-  R m_star = 0.0;           // m* [kg]
-  R beta = 0.0;             // from the restitution coefficient, <= 0
-  R friction = 0.0;         // mu_s
-  R damping_ratio_t = 0.0;  // gamma_t / gamma_n = sqrt(S_t / S_n) = 2 sqrt(G*/E*) (saves a sqrt per contact)
+struct ContactSettings;
+
+struct HertzMindlin {
+  enum : int { kEStar = kFirstOwnConstant, kGStar, kBeta, kDampingRatioT, kCount };
+  static constexpr const char* kName = "hertz_mindlin";
+
+  // The pair constants of two materials (R* and m* are set per pair elsewhere).
+  static PairConstants mix(const Material& mi, const Material& mj, const PairProperties& pair,
+                           const ContactSettings& settings);
+
+  // The law. n: unit normal from j to i; delta > 0: overlap; v_rel: velocity
+  // of i relative to j at the contact point over the step (x(t+dt) - x(t) =
+  // v_rel dt: it increments the spring); v_damp: the same at the end of the
+  // step (predicted), used by the dashpots -- a half-step velocity there makes
+  // the restitution coefficient first-order in dt (6 % low at e = 0.1 with
+  // dt = 0.1 Rayleigh). shear: the tangential spring (history), updated.
+  // Branch-free so four contacts run in lockstep.
+  template <class R>
+  [[gnu::always_inline]] static inline ContactResult<R> law(const PairConstantsOf<R>& p, const R& delta, const V3<R>& n,
+                                                            const V3<R>& v_rel, const V3<R>& v_damp, double dt,
+                                                            double inv_dt, V3<R>& shear) {
+    constexpr double kDampingFactor = -1.8257418583505538;  // -2 sqrt(5/6)
+    ContactResult<R> out;
+    const R sqrt_rd = sqrt_of(p.r_star * delta);
+    const R s_n = 2.0 * p.c[kEStar] * sqrt_rd;
+    const R s_t = 8.0 * p.c[kGStar] * sqrt_rd;
+    const R gamma_n = kDampingFactor * p.c[kBeta] * sqrt_of(s_n * p.m_star);
+    const R gamma_t = gamma_n * p.c[kDampingRatioT];  // = -2 sqrt(5/6) beta sqrt(S_t m*)
+
+    const R v_n = dot(v_damp, n);  // > 0: separating
+    const V3<R> v_t_damp = v_damp - v_n * n;
+    const R v_n_step = dot(v_rel, n);
+    const V3<R> v_t = v_rel - v_n_step * n;
+    out.elastic_normal_force = (2.0 / 3.0) * s_n * delta;  // = 4/3 E* sqrt(R*) delta^{3/2}
+    const R f_n = max_of(out.elastic_normal_force - gamma_n * v_n, p.c[kNormalFloor]);
+    out.normal_force = f_n * n;
+    out.tangential_stiffness = s_t;
+    // S_t at the previous step's overlap (delta + v_n dt): the spring books need it
+    const R delta_old = max_of(delta + dt * v_n_step, R(0.0));
+    const R s_t_old = 8.0 * p.c[kGStar] * sqrt_of(p.r_star * delta_old);
+    R tangential_power;
+    out.tangential_force =
+        coulomb_tangential(p, f_n, s_t, s_t_old, gamma_t, n, v_t, v_t_damp, dt, inv_dt, shear, tangential_power);
+    out.dissipated_power = (out.elastic_normal_force - f_n) * v_n + tangential_power;
+    return out;
+  }
+
+  // Elastic energy of a contact: 8/15 E* sqrt(R*) delta^{5/2} + S_t |s|^2 / 2.
+  static double elastic_energy(const PairConstants& p, double delta, double shear2) {
+    return 8.0 / 15.0 * p.c[kEStar] * std::sqrt(p.r_star) * std::pow(delta, 2.5) +
+           4.0 * p.c[kGStar] * std::sqrt(p.r_star * delta) * shear2;
+  }
+
+  // Duration of an elastic head-on impact at relative speed v (Johnson 1985,
+  // sec. 11.4): t_c = 2.868 (m*^2 / (R* E*^2 v))^{1/5}.
+  static double contact_duration(const PairConstants& p, double speed);
 };
-using HertzMindlinPair = HertzMindlinPairOf<double>;
-
-// Mixes the constants; pass radius_j = mass_j = 0 for a wall.
-HertzMindlinPair mix_hertz_mindlin(const Material& mi, const Material& mj, double radius_i, double radius_j,
-                                   double mass_i, double mass_j, const PairProperties& pair);
-
-// The outcome of one contact evaluation. Forces act on i; j gets the opposite.
-template <class R>
-struct HertzMindlinResult {
-  V3<R> normal_force;  // (F_el - gamma_n v_n) n
-  V3<R> tangential_force;
-  R elastic_normal_force = 0.0;  // F_el = 4/3 E* sqrt(R*) delta^{3/2} (used by rolling laws)
-  R tangential_stiffness = 0.0;  // S_t (used by epsd)
-  R dissipated_power = 0.0;      // >= 0: damping and sliding
-};
-
-// The law. n: unit normal from j to i; delta > 0: overlap; v_rel: velocity of
-// i relative to j at the contact point over the step (x(t+dt) - x(t) = v_rel
-// dt: it increments the spring); v_damp: the same at the end of the step
-// (predicted), used by the dashpots -- a half-step velocity there makes the
-// restitution coefficient first-order in dt (6 % low at e = 0.1 with dt = 0.1
-// Rayleigh). shear: the tangential spring (history), updated. Branch-free
-// (sticking and sliding both computed, one selected) so four contacts run in
-// lockstep; the elastic energy is computed from the state where it is needed.
-template <class R>
-[[gnu::always_inline]] inline HertzMindlinResult<R> hertz_mindlin_law(const HertzMindlinPairOf<R>& p, const R& delta,
-                                                                      const V3<R>& n, const V3<R>& v_rel,
-                                                                      const V3<R>& v_damp, double dt, V3<R>& shear) {
-  constexpr double kDampingFactor = -1.8257418583505538;  // -2 sqrt(5/6)
-  HertzMindlinResult<R> out;
-  const R sqrt_rd = sqrt_of(p.r_star * delta);
-  const R s_n = 2.0 * p.e_star * sqrt_rd;
-  const R s_t = 8.0 * p.g_star * sqrt_rd;
-  const R gamma_n = kDampingFactor * p.beta * sqrt_of(s_n * p.m_star);
-  const R gamma_t = gamma_n * p.damping_ratio_t;  // = -2 sqrt(5/6) beta sqrt(S_t m*)
-
-  const R v_n = dot(v_damp, n);  // > 0: separating
-  const V3<R> v_t_damp = v_damp - v_n * n;
-  const V3<R> v_t = v_rel - dot(v_rel, n) * n;
-  out.elastic_normal_force = (2.0 / 3.0) * s_n * delta;  // = 4/3 E* sqrt(R*) delta^{3/2}
-  const R f_n = out.elastic_normal_force - gamma_n * v_n;
-  out.normal_force = f_n * n;
-  out.tangential_stiffness = s_t;
-
-  shear = shear + dt * v_t;
-  shear = shear - dot(shear, n) * n;  // keep the spring in the tangent plane (LIGGGHTS)
-  const V3<R> f_spring = -(s_t * shear);
-  const R f_t_spring2 = dot(f_spring, f_spring);
-  const R f_t_max = p.friction * abs_of(f_n);
-  // Coulomb limit (squared: compared without a sqrt): sliding shortens the spring to the limit
-  const auto sliding = f_t_spring2 > f_t_max * f_t_max;  // then |f_spring| > 0
-  const R scale = f_t_max / sqrt_of(select(sliding, f_t_spring2, R(1.0)));
-  const V3<R> f_slide = scale * f_spring;
-  shear = select(sliding, scale * shear, shear);  // = -f_slide / S_t, without the division
-  out.tangential_force = select(sliding, f_slide, f_spring - gamma_t * v_t_damp);
-  out.dissipated_power = gamma_n * v_n * v_n + select(sliding, -dot(f_slide, v_t), gamma_t * dot(v_t_damp, v_t_damp));
-  return out;
-}
-
-// One contact with Eigen vectors (walls, epsd).
-struct HertzMindlinForce {
-  Vec3 normal_force = Vec3::Zero();
-  Vec3 tangential_force = Vec3::Zero();
-  double elastic_normal_force = 0.0;
-  double tangential_stiffness = 0.0;
-  double dissipated_power = 0.0;
-};
-[[gnu::always_inline]] inline HertzMindlinForce hertz_mindlin(const HertzMindlinPair& p, double delta, const Vec3& n,
-                                                              const Vec3& v_rel, const Vec3& v_damp, double dt,
-                                                              Vec3& shear) {
-  V3<double> spring = v3(shear);
-  const auto r = hertz_mindlin_law<double>(p, delta, v3(n), v3(v_rel), v3(v_damp), dt, spring);
-  shear = vec3(spring);
-  return {vec3(r.normal_force), vec3(r.tangential_force), r.elastic_normal_force, r.tangential_stiffness,
-          r.dissipated_power};
-}
 
 }  // namespace ricecal::core::models

@@ -66,6 +66,15 @@ RICECAL_PACK_CMP(>)
 [[gnu::always_inline]] inline PackMask both(const PackMask& a, const PackMask& b) { return PackMask{a.v & b.v}; }
 [[gnu::always_inline]] inline double abs_of(double x) { return std::abs(x); }
 [[gnu::always_inline]] inline Pack abs_of(const Pack& x) { return select(x < 0.0, -x, x); }
+// max(x, floor) with x kept when the floor is -infinity (bit for bit: a select, not an arithmetic max)
+[[gnu::always_inline]] inline double max_of(double x, double floor) { return x < floor ? floor : x; }
+[[gnu::always_inline]] inline Pack max_of(const Pack& x, const Pack& floor) { return select(x < floor, floor, x); }
+[[gnu::always_inline]] inline double pow_of(double x, double y) { return std::pow(x, y); }
+[[gnu::always_inline]] inline Pack pow_of(const Pack& x, double y) {
+  Pack r;
+  for (int l = 0; l < kPackWidth; ++l) r.v[l] = std::pow(x.v[l], y);
+  return r;
+}
 
 // A 3-vector of numbers R (one contact's vector, or four contacts' vectors).
 template <class R>

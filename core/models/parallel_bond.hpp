@@ -15,12 +15,13 @@
 // Stored vectors are turned with the bond each step (the rotation that carries
 // the previous axis onto the current one, then the mean spin about the axis;
 // dem_anchors.md section 8.5) so the law is objective under rigid rotation.
-// The elastic energy of a bond is computed from its state (elastic_energy in
-// core/detail/contact_pass.cpp), not per step.
+// The elastic energy of a bond is computed from its state
+// (parallel_bond_energy), not per step.
 // v_rel is the velocity of j relative to i at the bond centre, so the forces
 // here act on i; j receives the opposite force and moment.
 #include <cmath>
 
+#include "../bond.hpp"
 #include "../types.hpp"
 
 namespace ricecal::core::models {
@@ -34,6 +35,18 @@ struct ParallelBondSection {
 
 ParallelBondSection make_parallel_bond_section(double radius, double s_n, double s_t, double sigma_c, double tau_c,
                                                bool unbreakable);
+
+// Stiffness of one bond as seen by each of its bodies, for the step limit
+// sqrt(m / sum k) and sqrt(I / sum k_r) (explicit central differences on a
+// chain; time_step.hpp).
+struct BondStiffness {
+  double force = 0.0;   // k = max(S_n, S_t) A  [N/m]
+  double moment = 0.0;  // k_r = max(S_n I, S_t J)  [N m/rad]
+};
+BondStiffness parallel_bond_stiffness(const BondParameters& parameters, double radius_i, double radius_j);
+
+// The bond radius: BondParameters::radius_m, or disk_scale * the smaller sphere radius.
+double parallel_bond_radius(const BondParameters& parameters, double radius_i, double radius_j);
 
 // The state a bond carries between steps (the "history").
 struct ParallelBondState {
@@ -51,6 +64,9 @@ struct ParallelBondResult {
   double shear_stress = 0.0;        // tau
   bool breaks = false;
 };
+
+// Elastic energy of a bond's state: F_n^2/(2 S_n A) + |F_t|^2/(2 S_t A) + M_n^2/(2 S_t J) + |M_t|^2/(2 S_n I).
+double parallel_bond_energy(const ParallelBondSection& b, const ParallelBondState& s);
 
 // sigma and tau of a stored state (for output).
 inline void parallel_bond_stresses(const ParallelBondSection& b, const ParallelBondState& s, double& sigma,

@@ -8,13 +8,15 @@ static const ModelEntry<RollingKind> kRollingModels[] = {
      RollingKind::cdt,
      "constant directional torque (EDEM type A, LIGGGHTS cdt)",
      {.pair_rolling_friction = true},
+     {},
      {}},
     {"epsd",
      RollingKind::epsd,
      "elastic-plastic spring-dashpot (Ai et al. 2011, LIGGGHTS epsd/epsd2)",
-     {.pair_rolling_friction = true, .tangential_stiffness = true, .history_doubles = 3},
+     {.pair_rolling_friction = true, .tangential_stiffness = true},
+     {},
      {}},
-    {"none", RollingKind::none, "no rolling resistance", {}, {}},
+    {"none", RollingKind::none, "no rolling resistance", {}, {}, {}},
 };
 
 std::span<const ModelEntry<RollingKind>> rolling_models() { return kRollingModels; }
