@@ -19,6 +19,6 @@ class Error : public ricecal::Error {
 };
 
 // The former name, kept while callers move to core::Error.
-using Error = Error;
+using CoreError = Error;
 
 }  // namespace ricecal::core
