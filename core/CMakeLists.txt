@@ -31,7 +31,8 @@ add_library(ricecal_core STATIC
   models/rolling_model_registry.cpp
 )
 # Include as <core/scene.hpp>, <core/simulation.hpp>, ...
-target_include_directories(ricecal_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ricecal_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
+add_library(ricecal::core ALIAS ricecal_core)
 target_link_libraries(ricecal_core PUBLIC ricecal_base Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE ricecal_options)
 # sqrt without the errno branch (IEEE results unchanged; no -ffast-math: sums stay in source order)
 target_compile_options(ricecal_core PRIVATE -fno-math-errno)
@@ -43,6 +44,10 @@ target_link_libraries(core_bench PRIVATE ricecal_core ricecal_options)
 # The worked example of core/README.md
 add_executable(core_example_pour_on_beam examples/pour_on_beam.cpp)
 target_link_libraries(core_example_pour_on_beam PRIVATE ricecal_core ricecal_options)
+
+# An outside project builds core/examples/ against the installed tree (find_package(ricecal), ricecal::core)
+add_test(NAME core_install_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(core_install_check PROPERTIES LABELS "core;install" TIMEOUT 600)
 
 ricecal_add_test(NAME core_tests
   SOURCES
