@@ -123,6 +123,31 @@ TEST_CASE("Bonds limit the stable time step by sqrt(m/k)", "[core]") {
   const double mass = 1000 * 4.0 / 3.0 * std::numbers::pi * 1e-9, k = 1e13 * std::numbers::pi * 1e-6;
   CHECK(e.limited_by == "bonds (sqrt(m/k))");
   CHECK(e.bond_limit_s <= std::sqrt(mass / k));
+  // per body: both spheres carry the one bond; the smallest body limit is the scene's bond limit
+  const auto bodies = body_step_limits(s, TimeStepSettings{});
+  REQUIRE(bodies.size() == 2);
+  CHECK(!bodies[0].is_clump);
+  CHECK(bodies[0].bond_translation_s == Approx(std::sqrt(mass / k)));
+  CHECK(bodies[0].limit_s == e.bond_limit_s);
+  CHECK(bodies[0].governing() == (bodies[0].bond_rotation_s < bodies[0].bond_translation_s ? "bond rotation"
+                                                                                            : "bond translation"));
+}
+
+TEST_CASE("A clump's rotation limit is reported per body and names the clump", "[core]") {
+  Scene s;
+  const MaterialId m = s.add_material({"stalk", 1e6, 0.3, 1000});
+  s.set_pair(m, m, {});
+  std::vector<ClumpSphere> rod;
+  for (int k = 0; k < 10; ++k) rod.push_back({{2e-3 * k, 0, 0}, 1e-3});
+  s.add_clump(make_clump_template(rod, 1000), {0, 0, 0}, Quat::Identity(), m);
+  const TimeStepEstimate e = estimate_time_step(s, 0.4);
+  CHECK(e.limited_by == "clump rotation");
+  const auto bodies = body_step_limits(s, TimeStepSettings{});
+  REQUIRE(bodies.size() == 1);
+  CHECK(bodies[0].is_clump);
+  CHECK(bodies[0].governing() == "clump rotation");
+  CHECK(bodies[0].limit_s == e.clump_limit_s);
+  CHECK(e.clump_limit_s < 0.4 * e.rayleigh_s);
 }
 
 TEST_CASE("A kinematic wall follows its velocity schedule and reports the force it receives", "[core]") {
