@@ -1,5 +1,5 @@
 // Validation of the parallel bond: failure at the critical stresses, and a
-// bonded beam against Euler-Bernoulli with the bond-derived EI (issue 3, item 9).
+// bonded beam against Euler-Bernoulli with the bond-derived EI.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Validation of the Hertz-Mindlin contact and the rolling-resistance laws
-// against analytic solutions (issue 3, item 9).
+// against analytic solutions.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -129,8 +129,8 @@ TEST_CASE("Bonds limit the stable time step by sqrt(m/k)", "[core]") {
   CHECK(!bodies[0].is_clump);
   CHECK(bodies[0].bond_translation_s == Approx(std::sqrt(mass / k)));
   CHECK(bodies[0].limit_s == e.bond_limit_s);
-  CHECK(bodies[0].governing() == (bodies[0].bond_rotation_s < bodies[0].bond_translation_s ? "bond rotation"
-                                                                                            : "bond translation"));
+  CHECK(bodies[0].governing() ==
+        (bodies[0].bond_rotation_s < bodies[0].bond_translation_s ? "bond rotation" : "bond translation"));
 }
 
 TEST_CASE("A clump's rotation limit is reported per body and names the clump", "[core]") {
