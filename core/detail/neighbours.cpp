@@ -115,7 +115,7 @@ void mark_active(State& s) {
       const bool has_bond = !b.sphere_offsets.empty() && b.sphere_offsets[i + 1] > b.sphere_offsets[i];
       const bool has_pair = p.offsets[i + 1] > p.offsets[i] || p.rev_offsets[i + 1] > p.rev_offsets[i];
       const bool has_wall = w.offsets[i + 1] > w.offsets[i];
-      if (!has_bond && !has_pair && !has_wall && sp.f_ext[i].isZero(0.0)) {
+      if (!has_bond && !has_pair && !has_wall && sp.f_ext[i].isZero(0.0) && sp.t_ext[i].isZero(0.0)) {
         sp.is_active[i] = 0;
         sp.f[i].setZero(), sp.t[i].setZero(), sp.power[i] = 0.0;
         continue;
