@@ -1,5 +1,5 @@
 // Validation of the Hertz-Mindlin contact and the rolling-resistance laws
-// against analytic solutions (issue 3, item 9).
+// against analytic solutions.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -155,7 +155,7 @@ TEST_CASE("A pair table entry the chosen rolling model ignores is refused, namin
   try {
     Simulation sim(std::move(scene), {});
     FAIL("no error");
-  } catch (const CoreError& e) {
+  } catch (const Error& e) {
     CHECK(e.id() == "core.model.204");
     CHECK_THAT(e.what(), Catch::Contains("('ball', 'ball')") && Catch::Contains("rolling model 'none'"));
   }
