@@ -31,6 +31,18 @@ find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Catch2 2 REQUIRED)
 find_package(OpenMP REQUIRED)
+# The run store of calibration/runner: SQLite files keyed by xxHash content hashes.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(SQLite3 REQUIRED)
+find_package(xxHash REQUIRED)
+# MPI mode (`mpirun -n K ricecal run STUDY`): on by default when an MPI is
+# installed (Debian: libopenmpi-dev openmpi-bin). The C API only.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX QUIET)
+option(RICECAL_MPI "Distribute a study's runs over MPI ranks" ${MPI_CXX_FOUND})
+if(RICECAL_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "RICECAL_MPI is on but no MPI was found: install libopenmpi-dev openmpi-bin, or -DRICECAL_MPI=OFF")
+endif()
 include(CTest)
 include(Catch)
 

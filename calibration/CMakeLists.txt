@@ -23,9 +23,25 @@ add_library(ricecal_calibration
   audit/scale_factor.cpp
   audit/slips.cpp
   regression/check.cpp
+  runner/command_simulator.cpp
+  runner/detail/child_process.cpp
+  runner/detail/execute.cpp
+  runner/detail/interrupt.cpp
+  runner/detail/thread_pool.cpp
+  runner/progress.cpp
+  runner/run_key.cpp
+  runner/run_store.cpp
   runner/runner.cpp
   study/builtin_simulator.cpp
 )
+# MPI mode: the real session with MPI, an inactive one without (same header).
+if(RICECAL_MPI)
+  target_sources(ricecal_calibration PRIVATE runner/mpi_session.cpp)
+  target_link_libraries(ricecal_calibration PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(ricecal_calibration PRIVATE runner/mpi_session_off.cpp)
+endif()
+target_link_libraries(ricecal_calibration PRIVATE ricecal_base SQLite::SQLite3 xxHash::xxHash)
 target_include_directories(ricecal_calibration PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ricecal_calibration PUBLIC ricecal_doe nlohmann_json::nlohmann_json PRIVATE ricecal_sims ricecal_options)
 target_compile_definitions(ricecal_calibration PRIVATE RICECAL_VERSION="${PROJECT_VERSION}")
@@ -48,7 +64,36 @@ target_link_libraries(ricecal PRIVATE ricecal_sims ricecal_calibration CLI11::CL
 set_target_properties(ricecal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # --- unit tests (beside the code they test) ---------------------------------------
+# In-process simulators for the runner's tests and benchmark (not in the library).
+add_library(ricecal_runner_testing STATIC runner/testing/test_simulators.cpp)
+target_link_libraries(ricecal_runner_testing PUBLIC ricecal_calibration PRIVATE ricecal_options)
+
 ricecal_add_test(NAME calibration_tests
   SOURCES analysis/analyze_file_test.cpp audit/audit_test.cpp audit/slips_test.cpp regression/check_test.cpp
-  LIBS ricecal_calibration)
+          runner/command_simulator_test.cpp runner/progress_test.cpp runner/run_key_test.cpp
+          runner/run_store_test.cpp runner/runner_test.cpp
+  LIBS ricecal_calibration ricecal_runner_testing SQLite::SQLite3)
 target_compile_options(calibration_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+target_compile_definitions(calibration_tests PRIVATE RICECAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The runner's overhead per run (a benchmark command, see runner/README.md).
+add_executable(runner_bench runner/runner_bench.cpp)
+target_link_libraries(runner_bench PRIVATE ricecal_runner_testing ricecal_options)
+
+# 2 MPI ranks against the thread pool, bit for bit.
+add_executable(runner_mpi_check runner/mpi_check.cpp)
+target_link_libraries(runner_mpi_check PRIVATE ricecal_runner_testing ricecal_options)
+if(RICECAL_MPI)
+  set(mpi_as_root "")
+  execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(uid STREQUAL "0")
+    set(mpi_as_root --allow-run-as-root)
+  endif()
+  add_test(NAME "calibration_mpi: 2 MPI ranks give the thread pool's numbers bit for bit"
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe ${mpi_as_root}
+                   $<TARGET_FILE:runner_mpi_check>)
+  # OpenMPI's own allocations are still held at exit: not ours to report.
+  set_tests_properties("calibration_mpi: 2 MPI ranks give the thread pool's numbers bit for bit"
+                       PROPERTIES LABELS calibration_mpi TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0"
+                                  PASS_REGULAR_EXPRESSION "agree with the thread pool bit for bit")
+endif()

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -39,5 +40,10 @@ class Simulator {
 // Builds the simulator a spec describes; throws calibration::Error naming
 // `path` when the spec is malformed or names no simulator.
 std::unique_ptr<Simulator> make_simulator(const nlohmann::json& spec, const std::string& path = "/simulator");
+
+// What builds simulators from specs: make_simulator, or (tests, benchmarks) a
+// function that knows extra in-process simulators and hands the rest on to
+// make_simulator. The runner and the MPI workers of one study use the same one.
+using SimulatorFactory = std::function<std::unique_ptr<Simulator>(const nlohmann::json& spec, const std::string& path)>;
 
 }  // namespace ricecal::calibration

@@ -1,6 +1,7 @@
 // The built-in virtual tests of sims/ behind the calibration's simulator
 // interface. This is the only file of calibration/ that includes sims/.
 #include "calibration/error.hpp"
+#include "calibration/runner/command_simulator.hpp"
 #include "calibration/runner/simulator.hpp"
 
 #include <sims_error.hpp>
@@ -42,6 +43,7 @@ class BuiltinSimulator final : public Simulator {
 }  // namespace
 
 std::unique_ptr<Simulator> make_simulator(const nlohmann::json& spec, const std::string& path) {
+  if (is_command_spec(spec)) return make_command_simulator(spec, path);
   if (!spec.is_object() || !spec.contains("test") || !spec["test"].is_string())
     throw Error("study.schema.103", path, "a simulator is {\"test\": NAME} (`ricecal sim --list` names them)");
   const std::string test = spec["test"].get<std::string>();
