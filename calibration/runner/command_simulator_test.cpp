@@ -119,7 +119,8 @@ TEST_CASE("each way an external program can fail is a failed run with a precise 
       {"string.sh", "#!/bin/bash\necho '{\"responses\": {\"y\": \"1.5\"}}' > \"$2\"\n",
        "wrote response \"y\" is a string, not a number"},
       {"huge.sh", "#!/bin/bash\necho '{\"responses\": {\"y\": 1e999}}' > \"$2\"\n",
-       "wrote an output file that is not valid JSON: [json.exception.out_of_range.406] number overflow parsing '1e999'"},
+       "wrote an output file that is not valid JSON: [json.exception.out_of_range.406] number overflow parsing "
+       "'1e999'"},
       {"noresp.sh", "#!/bin/bash\necho '[1, 2]' > \"$2\"\n", "wrote an output file without a \"responses\" object"},
       {"empty.sh", "#!/bin/bash\necho '{\"responses\": {}}' > \"$2\"\n", "wrote the simulator returned no responses"},
   };

@@ -7,8 +7,13 @@
 #include "calibration/runner/runner.hpp"
 #include "calibration/runner/testing/test_simulators.hpp"
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <exception>
+#include <thread>
+
+#include <unistd.h>
 
 using namespace ricecal::calibration;
 using nlohmann::json;
@@ -61,6 +66,39 @@ int check(MpiSession& mpi) {
   for (const auto& r : c) from_store += r.from_store;
   std::filesystem::remove_all(dir);
 
+  // A stop request on rank 0 (mpirun forwards SIGUSR1 to it): the runs in
+  // flight on the workers finish and are stored, then Interrupted.
+  std::vector<RunRequest> slow(rq.begin(), rq.begin() + 8);
+  for (auto& r : slow) r.settings["sleep_ms"] = 150;
+  const auto stop_dir = testing::fresh_test_dir("mpi_check_stop");
+  mpi_options.store = stop_dir / "runs.sqlite";
+  bool interrupted = false;
+  std::size_t stored = 0;
+  {
+    Runner stopping(mpi_options);
+    std::thread usr1([] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      ::kill(::getpid(), SIGUSR1);
+    });
+    try {
+      stopping.run(slow, "mpi stop");
+    } catch (const Interrupted&) {
+      interrupted = true;
+    }
+    usr1.join();
+    stored = stopping.stored_runs();
+  }
+  Runner resume(mpi_options);
+  const auto d = resume.run(slow, "mpi resume");
+  std::size_t resumed_from_store = 0;
+  for (const auto& r : d) resumed_from_store += r.from_store;
+  std::vector<RunResult> slow_pool;
+  {
+    Runner p(pool_options);
+    slow_pool = p.run(slow, "pool");
+  }
+  std::filesystem::remove_all(stop_dir);
+
   bool ok = true;
   auto expect = [&](bool cond, const char* what) {
     if (!cond) std::fprintf(stderr, "runner_mpi_check: FAILED: %s\n", what);
@@ -71,6 +109,9 @@ int check(MpiSession& mpi) {
   expect(b[25].attempts == 2 && b[25].output.ok, "a failure on a worker is retried there");
   expect(!b[24].output.ok && b[24].output.error == a[24].output.error, "a failure comes back with its reason");
   expect(from_store == rq.size() && numbers(c) == numbers(b), "rank 0 stored every run");
+  expect(interrupted && stored >= 1 && stored < slow.size(), "SIGUSR1 stops the batch after the runs in flight");
+  expect(resumed_from_store == stored && numbers(d) == numbers(slow_pool),
+         "the stopped batch resumes from the store and ends as the pool's");
   if (ok)
     std::printf("runner_mpi_check: %zu runs on %d ranks agree with the thread pool bit for bit\n", rq.size(),
                 mpi.size());

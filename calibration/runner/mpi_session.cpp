@@ -13,7 +13,9 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <map>
 #include <thread>
@@ -39,19 +41,24 @@ bool launched_by_mpi() {
   return false;
 }
 
-// Polls for a message: no sleep for the first ~100 µs, then sleeps that grow
-// to 1 ms, so an idle rank costs no CPU and a busy one answers at once.
+// Polls for a message: no sleep for the first ~100 probes, then sleeps of
+// 1/16 of the time waited so far (20 µs to 5 ms). A reply is seen within
+// ~6 % of a run's duration, and an idle rank costs next to no CPU.
 class Backoff {
  public:
   void reset() { n_ = 0; }
   void pause() {
-    if (++n_ < 100) return;  // ~1 µs per Iprobe
-    const long us = std::min(1000L, 20L << std::min(6, (n_ - 100) / 8));
-    std::this_thread::sleep_for(std::chrono::microseconds(us));
+    if (n_++ == 0) start_ = std::chrono::steady_clock::now();
+    if (n_ < 100) return;
+    const auto waited = std::chrono::steady_clock::now() - start_;
+    const auto sleep = std::clamp<std::chrono::steady_clock::duration>(waited / 16, std::chrono::microseconds(20),
+                                                                       std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(sleep);
   }
 
  private:
   int n_ = 0;
+  std::chrono::steady_clock::time_point start_;
 };
 
 std::string receive(int source, int tag, MPI_Status& st) {
@@ -135,6 +142,9 @@ bool MpiSession::built_with_mpi() { return true; }
 
 void MpiSession::serve(const SimulatorFactory& factory) {
   if (!is_worker()) return;
+  // mpirun forwards SIGUSR1 to every rank: rank 0 takes it as "stop after the
+  // runs in flight"; a worker finishes its run and lets rank 0 decide.
+  std::signal(SIGUSR1, SIG_IGN);
   std::map<std::string, std::unique_ptr<Simulator>> simulators;
   Backoff backoff;
   for (;;) {

@@ -15,6 +15,7 @@ namespace {
 
 // JSON pointer escaping of one key (RFC 6901: ~ -> ~0, / -> ~1).
 std::string pointer_token(const std::string& key) {
+  if (key.find_first_of("~/") == std::string::npos) return key;
   std::string t;
   for (char c : key) {
     if (c == '~')
@@ -35,22 +36,41 @@ void write_double(double v, std::string& out, const std::string& path) {
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   std::string_view text(buf, static_cast<std::size_t>(end - buf));
   out += text;
-  if (text.find_first_of(".eEn") == std::string_view::npos) out += ".0";
+  if (text.find_first_of(".eE") == std::string_view::npos) out += ".0";
 }
 
-void write(const nlohmann::json& v, std::string& out, const std::string& path) {
+// A string as nlohmann writes it; plain printable ASCII (nearly every key)
+// without going through the library.
+void write_string(const std::string& s, std::string& out) {
+  for (const char c : s)
+    if (c < 0x20 || c == '"' || c == '\\' || static_cast<unsigned char>(c) >= 0x7f) {
+      out += nlohmann::json(s).dump();
+      return;
+    }
+  out += '"';
+  out += s;
+  out += '"';
+}
+
+// `path` is the JSON pointer of `v`, grown and shrunk in place (it only
+// appears in an error message).
+void write(const nlohmann::json& v, std::string& out, std::string& path) {
   using T = nlohmann::json::value_t;
+  const std::size_t mark = path.size();
   switch (v.type()) {
     case T::object: {
       // nlohmann's default object is a std::map: iteration is in key order.
       out += '{';
       bool first = true;
-      for (const auto& [k, x] : v.items()) {
+      for (const auto& [k, x] : v.get_ref<const nlohmann::json::object_t&>()) {
         if (!first) out += ',';
         first = false;
-        out += nlohmann::json(k).dump();
+        write_string(k, out);
         out += ':';
-        write(x, out, path + "/" + pointer_token(k));
+        path += '/';
+        path += pointer_token(k);
+        write(x, out, path);
+        path.resize(mark);
       }
       out += '}';
       break;
@@ -59,7 +79,10 @@ void write(const nlohmann::json& v, std::string& out, const std::string& path) {
       out += '[';
       for (std::size_t i = 0; i < v.size(); ++i) {
         if (i) out += ',';
-        write(v[i], out, path + "/" + std::to_string(i));
+        path += '/';
+        path += std::to_string(i);
+        write(v[i], out, path);
+        path.resize(mark);
       }
       out += ']';
       break;
@@ -67,10 +90,11 @@ void write(const nlohmann::json& v, std::string& out, const std::string& path) {
     case T::number_float: write_double(v.get<double>(), out, path); break;
     case T::number_integer: out += std::to_string(v.get<std::int64_t>()); break;
     case T::number_unsigned: out += std::to_string(v.get<std::uint64_t>()); break;
+    case T::string: write_string(v.get_ref<const std::string&>(), out); break;
     case T::discarded:
     case T::binary:
       throw Error("runner.settings.311", path.empty() ? "/" : path, "not a JSON value that settings can hold");
-    default: out += v.dump(); break;  // null, booleans, strings
+    default: out += v.dump(); break;  // null, booleans
   }
 }
 
@@ -84,8 +108,9 @@ std::string hex128(XXH128_hash_t h) {
 }  // namespace
 
 std::string canonical_json(const nlohmann::json& value, const std::string& path) {
-  std::string out;
-  write(value, out, path);
+  std::string out, where = path;
+  out.reserve(1024);
+  write(value, out, where);
   return out;
 }
 

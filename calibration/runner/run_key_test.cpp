@@ -19,6 +19,9 @@ TEST_CASE("canonical JSON sorts keys, drops whitespace and keeps 1 and 1.0 apart
   CHECK(canonical_json(json(1.0)) == "1.0");
   CHECK(canonical_json(json(-0.0)) == "-0.0");
   CHECK(canonical_json(json(std::uint64_t{18446744073709551615ULL})) == "18446744073709551615");
+  // Strings are escaped as JSON requires (the same text nlohmann writes).
+  const json odd = {{"a\"b", "\u00fc\n\t\\"}, {"plain", "x/y~z"}};
+  CHECK(canonical_json(odd) == odd.dump());
 }
 
 TEST_CASE("canonical JSON writes the shortest text that reads back to the same double", "[calibration][runner]") {

@@ -57,9 +57,9 @@ class Runner {
   // Runs every request (results in request order, whatever order the runs
   // finish in). Requests already in the store are not run again; identical
   // requests in one batch run once. Each finished run is stored (one
-  // transaction) before it is reported. After SIGINT or SIGTERM no new run
-  // starts, the runs in flight finish and are stored, then `Interrupted` is
-  // thrown; a second signal ends the process at once.
+  // transaction) before it is reported. After SIGINT, SIGTERM or SIGUSR1 no
+  // new run starts, the runs in flight finish and are stored, then
+  // `Interrupted` is thrown; a second signal ends the process at once.
   std::vector<RunResult> run(std::span<const RunRequest> requests, const std::string& stage);
 
   // Runs held by the store (finished in this or an earlier invocation).

@@ -103,7 +103,7 @@ ChildOutcome run_child(const std::string& program, const std::vector<std::string
     ::sigprocmask(SIG_SETMASK, &none, nullptr);  // pool threads block SIGINT/SIGTERM
     struct sigaction dfl {};
     dfl.sa_handler = SIG_DFL;
-    for (int s : {SIGINT, SIGTERM, SIGPIPE, SIGQUIT}) ::sigaction(s, &dfl, nullptr);
+    for (int s : {SIGINT, SIGTERM, SIGPIPE, SIGQUIT, SIGUSR1, SIGUSR2, SIGHUP}) ::sigaction(s, &dfl, nullptr);
     ::dup2(in, 0);
     ::dup2(o, 1);
     ::dup2(e, 2);

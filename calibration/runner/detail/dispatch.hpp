@@ -41,8 +41,8 @@ class Dispatch {
   virtual std::optional<Finished> collect(std::chrono::milliseconds wait) = 0;
 };
 
-// `threads` threads, each running one run at a time (SIGINT and SIGTERM are
-// blocked in them, so the runner's thread receives the signals).
+// `threads` threads, each running one run at a time (the stop signals are
+// blocked in them, so the runner's thread receives them).
 std::unique_ptr<Dispatch> make_thread_pool(int threads);
 
 // One run at a time on each worker rank of an active session (rank 0 only).

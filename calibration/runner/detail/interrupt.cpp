@@ -18,7 +18,7 @@ std::atomic<int> g_signals{0};
 
 std::mutex g_install_mutex;
 int g_depth = 0;
-struct sigaction g_old_int, g_old_term;
+struct sigaction g_old_int, g_old_term, g_old_usr1;
 
 extern "C" void on_signal(int sig) {
   if (g_signals.fetch_add(1) == 0) return;  // first: stop after the runs in flight
@@ -45,6 +45,7 @@ InterruptGuard::InterruptGuard() {
   sa.sa_flags = SA_RESTART;
   ::sigaction(SIGINT, &sa, &g_old_int);
   ::sigaction(SIGTERM, &sa, &g_old_term);
+  ::sigaction(SIGUSR1, &sa, &g_old_usr1);
 }
 
 InterruptGuard::~InterruptGuard() {
@@ -52,6 +53,7 @@ InterruptGuard::~InterruptGuard() {
   if (--g_depth > 0) return;
   ::sigaction(SIGINT, &g_old_int, nullptr);
   ::sigaction(SIGTERM, &g_old_term, nullptr);
+  ::sigaction(SIGUSR1, &g_old_usr1, nullptr);
 }
 
 bool stop_requested() { return g_signals.load() > 0; }

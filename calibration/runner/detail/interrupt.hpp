@@ -1,9 +1,11 @@
 #pragma once
-// SIGINT and SIGTERM while a batch runs. The first asks the runner to stop:
-// no new run starts, the runs in flight finish and are stored. The second
-// kills the external programs in flight (their process groups) and ends the
-// process by the signal's default action: every run reported finished is
-// already durable in the store, so nothing finished is lost.
+// SIGINT, SIGTERM and SIGUSR1 while a batch runs. The first asks the runner
+// to stop: no new run starts, the runs in flight finish and are stored. The
+// second kills the external programs in flight (their process groups) and
+// ends the process by the signal's default action: every run reported
+// finished is already durable in the store, so nothing finished is lost.
+// SIGUSR1 is there for MPI mode: mpirun answers SIGINT by killing every rank,
+// but forwards SIGUSR1 to them, so `kill -USR1 MPIRUN_PID` stops gracefully.
 #include <sys/types.h>
 
 namespace ricecal::calibration::detail {
@@ -18,7 +20,7 @@ class InterruptGuard {
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 };
 
-// True once SIGINT or SIGTERM arrived under the guard.
+// True once one of the signals arrived under the guard.
 bool stop_requested();
 
 // The process groups of the external programs running now, which the second

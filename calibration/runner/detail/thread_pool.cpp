@@ -50,6 +50,7 @@ class ThreadPool final : public Dispatch {
     sigemptyset(&block);
     sigaddset(&block, SIGINT);
     sigaddset(&block, SIGTERM);
+    sigaddset(&block, SIGUSR1);
     pthread_sigmask(SIG_BLOCK, &block, nullptr);
     for (;;) {
       Job job;
