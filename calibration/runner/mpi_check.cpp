@@ -76,8 +76,15 @@ int check(MpiSession& mpi) {
   std::size_t stored = 0;
   {
     Runner stopping(mpi_options);
-    std::thread usr1([] {
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    std::thread usr1([store = mpi_options.store] {
+      // Once a run is stored (the handlers are installed): the next is in flight.
+      for (;;) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        try {
+          if (std::filesystem::exists(store) && RunStore(store).size() > 0) break;
+        } catch (const std::exception&) {  // being created
+        }
+      }
       ::kill(::getpid(), SIGUSR1);
     });
     try {

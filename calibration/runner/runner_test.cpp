@@ -177,8 +177,11 @@ TEST_CASE("after SIGINT the runs in flight finish and are stored, then Interrupt
   std::uint64_t ran = 0;
   {
     Runner r(options(2, dir / "runs.sqlite"));
-    std::thread ctrl_c([] {
-      std::this_thread::sleep_for(std::chrono::milliseconds(220));  // the second pair is in flight
+    std::thread ctrl_c([started] {
+      // Once the first runs are under way (the handlers are installed), and
+      // typically while the second pair is in flight.
+      while (testing::test_simulator_runs() == started) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      std::this_thread::sleep_for(std::chrono::milliseconds(220));
       ::kill(::getpid(), SIGINT);
     });
     CHECK_THROWS_AS(r.run(rq, "screening"), Interrupted);
