@@ -83,9 +83,11 @@ TEST_CASE("a command simulator runs the program on the settings and reads its re
 TEST_CASE("the worked example wraps a python program", "[calibration][runner]") {
   const std::string root = RICECAL_SOURCE_DIR;
   const json settings = json::parse(std::ifstream(root + "/calibration/runner/examples/beam_bending_settings.json"));
+  const auto work = testing::fresh_test_dir("example");
   const json spec = {
       {"command", {"python3", root + "/calibration/runner/examples/beam_bending.py", "{input}", "{output}"}},
-      {"timeout_s", 60}};
+      {"timeout_s", 60},
+      {"work_dir", work.string()}};
   const RunOutput out = make_simulator(spec)->run(settings, 1);  // through the one factory
   INFO(out.error);
   REQUIRE(out.ok);
@@ -97,6 +99,8 @@ TEST_CASE("the worked example wraps a python program", "[calibration][runner]") 
   CHECK_FALSE(bad.ok);
   CHECK(bad.error.find("exited with code 2") != std::string::npos);
   CHECK(bad.error.find("the settings have no \"beam\" block") != std::string::npos);
+  CHECK(fs::is_empty(work));
+  fs::remove_all(work);
 }
 
 TEST_CASE("each way an external program can fail is a failed run with a precise reason", "[calibration][runner]") {

@@ -66,7 +66,7 @@ TEST_CASE("progress off a terminal is a start line, failures, and an end line", 
   std::fclose(f);
 }
 
-TEST_CASE("progress on a terminal redraws one line; disabled progress is silent", "[calibration][runner]") {
+TEST_CASE("progress on a terminal redraws one line, and disabled progress is silent", "[calibration][runner]") {
   std::FILE* f = std::tmpfile();
   {
     Progress p(true, "surface", 3, f, 1);

@@ -59,7 +59,7 @@ TEST_CASE("the run key changes with identity, settings or seed, and only with th
   CHECK(content_hash("") != content_hash(" "));
 }
 
-TEST_CASE("a file's content hash follows its bytes; a folder or missing file has none", "[calibration][runner]") {
+TEST_CASE("a file's content hash follows its bytes, and a folder or missing file has none", "[calibration][runner]") {
   const auto dir = testing::fresh_test_dir("filehash");
   const auto f = dir / "script.sh";
   std::ofstream(f) << "echo 1\n";

@@ -169,7 +169,7 @@ TEST_CASE("a NaN in a request's settings is an error naming the run and the sett
   }
 }
 
-TEST_CASE("after SIGINT the runs in flight finish and are stored, then Interrupted; a rerun resumes",
+TEST_CASE("after SIGINT the runs in flight finish and are stored, then Interrupted, and a rerun resumes",
           "[calibration][runner]") {
   const auto dir = testing::fresh_test_dir("runner_sigint");
   const auto rq = batch(10, 0, {{"sleep_ms", 150}});
