@@ -23,11 +23,32 @@ add_library(ricecal_calibration
   audit/scale_factor.cpp
   audit/slips.cpp
   regression/check.cpp
+  regression/study_check.cpp
   runner/runner.cpp
+  study/analytic_simulator.cpp
   study/builtin_simulator.cpp
+  study/design_runs.cpp
+  study/detail/schema_cursor.cpp
+  study/optimum_stage.cpp
+  study/path_stage.cpp
+  study/reachability.cpp
+  study/report_sections.cpp
+  study/screening_stage.cpp
+  study/stage_reader.cpp
+  study/stage_registry.cpp
+  study/study_context.cpp
+  study/study_plots.cpp
+  study/study_reader.cpp
+  study/study_report.cpp
+  study/study_result.cpp
+  study/study_run.cpp
+  study/study_tables.cpp
+  study/surface_stage.cpp
+  study/units.cpp
+  study/verification_stage.cpp
 )
 target_include_directories(ricecal_calibration PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ricecal_calibration PUBLIC ricecal_doe nlohmann_json::nlohmann_json PRIVATE ricecal_sims ricecal_options)
+target_link_libraries(ricecal_calibration PUBLIC ricecal_doe ricecal_base nlohmann_json::nlohmann_json PRIVATE ricecal_sims ricecal_options)
 target_compile_definitions(ricecal_calibration PRIVATE RICECAL_VERSION="${PROJECT_VERSION}")
 # GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O3 (GCC bug 105329).
 target_compile_options(ricecal_calibration PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
@@ -39,7 +60,9 @@ add_executable(ricecal
   cli/check_verb.cpp
   cli/design_verb.cpp
   cli/main.cpp
+  cli/report_verb.cpp
   cli/reproduce_verb.cpp
+  cli/run_verb.cpp
   cli/sim_verb.cpp
   cli/verb_registry.cpp
 )

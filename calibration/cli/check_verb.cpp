@@ -32,7 +32,9 @@ void add_check_verb(CLI::App& app, int& exit_code) {
     double rtol = 1e-6;
   };
   auto args = std::make_shared<Args>();
-  sub->add_option("RESULT", args->result, "result JSON from `ricecal analyze FILE --json`")->required();
+  sub->add_option("RESULT", args->result,
+                  "result JSON from `ricecal analyze FILE --json`, or a study's study-result.json from `ricecal run`")
+      ->required();
   sub->add_option("--against", args->golden, "golden result JSON")->required();
   sub->add_option("--rtol", args->rtol, "relative tolerance (default 1e-6)");
   sub->callback([args, &exit_code] {

@@ -12,13 +12,14 @@
 //      (e.g. `check` found moved coefficients)
 //   2  bad input or usage (message on stderr names the field and the fix)
 //   3  internal error (a bug: please report it)
+//   130 interrupted (SIGINT): what finished is saved; the message says how to resume
 #include <CLI/CLI.hpp>
 
 #include <span>
 
 namespace ricecal::cli {
 
-enum ExitCode : int { kOk = 0, kDifference = 1, kBadInput = 2, kInternal = 3 };
+enum ExitCode : int { kOk = 0, kDifference = 1, kBadInput = 2, kInternal = 3, kInterrupted = 130 };
 
 struct Verb {
   const char* name;                            // subcommand name

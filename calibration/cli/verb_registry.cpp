@@ -9,7 +9,9 @@ void add_analyze_verb(CLI::App& app, int& exit_code);
 void add_bench_verb(CLI::App& app, int& exit_code);
 void add_check_verb(CLI::App& app, int& exit_code);
 void add_design_verb(CLI::App& app, int& exit_code);
+void add_report_verb(CLI::App& app, int& exit_code);
 void add_reproduce_verb(CLI::App& app, int& exit_code);
+void add_run_verb(CLI::App& app, int& exit_code);
 void add_sim_verb(CLI::App& app, int& exit_code);
 
 static const Verb kVerbs[] = {
@@ -17,7 +19,9 @@ static const Verb kVerbs[] = {
     {"bench", add_bench_verb},
     {"check", add_check_verb},
     {"design", add_design_verb},
+    {"report", add_report_verb},
     {"reproduce", add_reproduce_verb},
+    {"run", add_run_verb},
     {"sim", add_sim_verb},
     {"version",
      +[](CLI::App& app, int& exit_code) {

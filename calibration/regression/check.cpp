@@ -5,6 +5,7 @@
 
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/error.hpp"
+#include "calibration/regression/study_check.hpp"
 
 namespace ricecal::calibration {
 
@@ -123,6 +124,7 @@ void require_result(const Json& j, const std::string& what) {
 }  // namespace
 
 std::vector<MovedValue> check_result(const Json& result, const Json& golden, const CheckOptions& options) {
+  if (is_study_result(golden) || is_study_result(result)) return check_study_result(result, golden, options);
   if (auto m = options.validate(); !m.empty()) throw Error("check.input.401", "--rtol", m.front());
   require_result(golden, "golden");
   require_result(result, "result");

@@ -27,6 +27,7 @@ struct CheckOptions {
 };
 
 // Throws calibration::Error check.input.401 when either document is not a ricecal-result/1.
+// Study results (ricecal-study-result/1) go to check_study_result (study_check.hpp).
 std::vector<MovedValue> check_result(const nlohmann::ordered_json& result, const nlohmann::ordered_json& golden,
                                      const CheckOptions& options = {});
 

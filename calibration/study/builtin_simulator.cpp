@@ -2,7 +2,9 @@
 // interface. This is the only file of calibration/ that includes sims/.
 #include "calibration/error.hpp"
 #include "calibration/runner/simulator.hpp"
+#include "calibration/study/analytic_simulator.hpp"
 
+#include <bond_classes.hpp>
 #include <sims_error.hpp>
 #include <virtual_tests.hpp>
 
@@ -16,7 +18,13 @@ class BuiltinSimulator final : public Simulator {
  public:
   explicit BuiltinSimulator(std::string test) : test_(std::move(test)) {}
   std::string identity() const override { return "ricecal-sims/" RICECAL_VERSION ":" + test_; }
-  nlohmann::json default_settings() const override { return sims::find_virtual_test(test_)->defaults(); }
+  nlohmann::json default_settings() const override {
+    nlohmann::json d = sims::find_virtual_test(test_)->defaults();
+    // Every test reads the bond table; its defaults do not list it yet, so factor pointers
+    // into /bonds are checked against the article's table here.
+    if (!d.contains("bonds")) d["bonds"] = sims::to_json(sims::BondTable::article());
+    return d;
+  }
   RunOutput run(const nlohmann::json& settings, std::uint64_t seed) const override {
     RunOutput out;
     nlohmann::json s = settings;
@@ -42,6 +50,7 @@ class BuiltinSimulator final : public Simulator {
 }  // namespace
 
 std::unique_ptr<Simulator> make_simulator(const nlohmann::json& spec, const std::string& path) {
+  if (spec.is_object() && spec.contains("analytic")) return make_analytic_simulator(spec, path);
   if (!spec.is_object() || !spec.contains("test") || !spec["test"].is_string())
     throw Error("study.schema.103", path, "a simulator is {\"test\": NAME} (`ricecal sim --list` names them)");
   const std::string test = spec["test"].get<std::string>();

@@ -1,0 +1,121 @@
+#include "calibration/study/analytic_simulator.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "calibration/error.hpp"
+
+namespace ricecal::calibration {
+
+using nlohmann::json;
+
+namespace {
+
+struct Kind {
+  const char* name;
+  json (*defaults)();
+  json (*run)(const json& settings, std::uint64_t seed);  // {"responses": ..., "detail": ...}; throws on bad settings
+};
+
+double number(const json& s, const std::string& block, const std::string& key) {
+  if (!s.contains(block) || !s[block].is_object() || !s[block].contains(key) || !s[block][key].is_number())
+    throw std::runtime_error("/" + block + "/" + key + ": missing or not a number");
+  return s[block][key].get<double>();
+}
+
+// Box-Muller on mt19937_64's raw output: the same numbers on every platform
+// (std::normal_distribution's algorithm is not specified).
+double gaussian(std::uint64_t seed) {
+  std::mt19937_64 g(seed * 0x9E3779B97F4A7C15ULL + 12345);
+  const double u1 = (static_cast<double>(g() >> 11) + 1.0) / 9007199254740993.0;
+  const double u2 = static_cast<double>(g() >> 11) / 9007199254740992.0;
+  return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+}
+
+json bowl_defaults() {
+  return {{"x", {{"a", 0.0}, {"b", 0.0}, {"c", 0.0}, {"d", 0.0}, {"e", 0.0}}},
+          {"centre", {{"a", 1.0}, {"b", 2.0}, {"c", 0.0}, {"d", 0.0}, {"e", 0.0}}},
+          {"weight", {{"a", 1.0}, {"b", 0.5}, {"c", 0.2}, {"d", 0.0}, {"e", 0.0}}},
+          {"y0", 0.5},
+          {"noise_sd", 0.0}};
+}
+
+json bowl_run(const json& s, std::uint64_t seed) {
+  double y = s.at("y0").get<double>(), d2 = 0;
+  for (auto it = s.at("x").begin(); it != s.at("x").end(); ++it) {
+    const double dx = it->get<double>() - number(s, "centre", it.key());
+    y += number(s, "weight", it.key()) * dx * dx;
+    d2 += dx * dx;
+  }
+  y += s.at("noise_sd").get<double>() * gaussian(seed);
+  return {{"responses", {{"y", y}, {"distance", std::sqrt(d2)}}}, {"detail", json::object()}};
+}
+
+json power_defaults() {
+  return {{"x", {{"a", 1.0}, {"b", 1.0}, {"c", 1.0}}},
+          {"ref", {{"a", 1.0}, {"b", 1.0}, {"c", 1.0}}},
+          {"power", {{"a", 1.0}, {"b", 2.0}, {"c", 0.0}}},
+          {"y0", 1.0},
+          {"noise_rel", 0.0}};
+}
+
+json power_run(const json& s, std::uint64_t seed) {
+  double y = s.at("y0").get<double>();
+  for (auto it = s.at("x").begin(); it != s.at("x").end(); ++it) {
+    const double x = it->get<double>(), ref = number(s, "ref", it.key());
+    if (!(x > 0) || !(ref > 0)) throw std::runtime_error("/x/" + it.key() + ": a power law needs positive values");
+    y *= std::pow(x / ref, number(s, "power", it.key()));
+  }
+  y *= 1 + s.at("noise_rel").get<double>() * gaussian(seed);
+  json d = json::array(), f = json::array();
+  for (int i = 0; i <= 20; ++i) d.push_back(i / 20.0), f.push_back(y * i / 20.0);
+  return {{"responses", {{"y", y}}}, {"detail", {{"curve", {{"displacement", d}, {"y", f}}}}}};
+}
+
+// Alphabetical.
+const Kind kKinds[] = {
+    {"bowl", bowl_defaults, bowl_run},
+    {"power_law", power_defaults, power_run},
+};
+
+class AnalyticSimulator final : public Simulator {
+ public:
+  explicit AnalyticSimulator(const Kind& k) : kind_(k) {}
+  std::string identity() const override { return std::string("ricecal-analytic/1:") + kind_.name; }
+  json default_settings() const override { return kind_.defaults(); }
+  RunOutput run(const json& settings, std::uint64_t seed) const override {
+    RunOutput out;
+    try {
+      json s = kind_.defaults();
+      s.merge_patch(settings);
+      json r = kind_.run(s, seed);
+      out.responses = r["responses"];
+      out.detail = r["detail"];
+      out.ok = true;
+    } catch (const std::exception& e) {
+      out.error = e.what();
+    }
+    return out;
+  }
+
+ private:
+  const Kind& kind_;
+};
+
+}  // namespace
+
+std::unique_ptr<Simulator> make_analytic_simulator(const json& spec, const std::string& path) {
+  for (auto it = spec.begin(); it != spec.end(); ++it)
+    if (it.key() != "analytic")
+      throw Error("study.schema.101", path + "/" + it.key(),
+                  "unknown key \"" + it.key() + "\"; an analytic simulator is {\"analytic\": NAME}");
+  const std::string name = spec["analytic"].is_string() ? spec["analytic"].get<std::string>() : "";
+  for (const Kind& k : kKinds)
+    if (name == k.name) return std::make_unique<AnalyticSimulator>(k);
+  std::string list;
+  for (const Kind& k : kKinds) list += (list.empty() ? "" : ", ") + std::string(k.name);
+  throw Error("study.schema.107", path + "/analytic",
+              "unknown analytic simulator " + spec["analytic"].dump() + "; there are: " + list);
+}
+
+}  // namespace ricecal::calibration

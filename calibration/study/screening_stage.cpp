@@ -1,0 +1,189 @@
+// Screening: a two-level design over every factor (Plackett-Burman by default,
+// as the article's Tables 4 and 10), the linear fit with its Type III ANOVA,
+// each factor's effect (the response change from its low to its high level,
+// 2·b in coded units) with t and p, the significant factors, and the seed
+// scatter at the centre so effects can be read against the noise of one run.
+#include <algorithm>
+#include <cmath>
+
+#include "calibration/analysis/printed_value.hpp"
+#include "calibration/analysis/result_json.hpp"
+#include "calibration/error.hpp"
+#include "calibration/study/design_runs.hpp"
+#include "calibration/study/stages.hpp"
+#include "doe/factorial.hpp"
+#include "doe/plackett_burman.hpp"
+
+namespace ricecal::calibration {
+
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+doe::Design screening_design(const ScreeningOptions& o, std::vector<doe::Coding> coding, const std::string& where) {
+  try {
+    if (o.design == "plackett_burman")
+      return doe::plackett_burman(std::move(coding), static_cast<std::size_t>(o.runs),
+                                  static_cast<std::size_t>(o.centre_points));
+    if (o.design == "fractional_factorial")
+      return doe::fractional_factorial(std::move(coding), o.generators, static_cast<std::size_t>(o.centre_points));
+    return doe::full_factorial(std::move(coding), static_cast<std::size_t>(o.centre_points));
+  } catch (const std::exception& e) {
+    throw Error("study.schema.104", where, std::string("the screening design cannot be built: ") + e.what());
+  }
+}
+
+// Seed scatter of every response: pooled over replicated design points, or from
+// `n` seeds at the centre when the design has one seed per point.
+Json seed_scatter(const ScreeningOptions& o, StudyContext& ctx, const Evaluation& design, std::size_t rows) {
+  const Study& s = ctx.study();
+  Json out = Json::object();
+  if (s.seeds.replicates > 1) {
+    for (std::size_t q = 0; q < s.responses.size(); ++q) {
+      double ss = 0;
+      std::size_t df = 0;
+      for (std::size_t p = 0; p < design.points.size(); ++p) {
+        ss += std::pow(design.sd(q, p), 2) * static_cast<double>(design.seeds[p].size() - 1);
+        df += design.seeds[p].size() - 1;
+      }
+      const double sd = std::sqrt(ss / static_cast<double>(df));
+      out[s.responses[q].name] = {{"sd", sd},
+                                  {"from", "replicates"},
+                                  {"seeds", s.seeds.replicates},
+                                  {"effect_se", 2 * sd / std::sqrt(static_cast<double>(rows))}};
+    }
+    return out;
+  }
+  if (o.scatter_seeds < 2) return out;
+  std::vector<std::uint64_t> seeds;
+  for (int r = 0; r < o.scatter_seeds; ++r) seeds.push_back(s.seeds.base + static_cast<std::uint64_t>(r));
+  std::vector<double> centre;
+  for (const auto& f : s.factors) centre.push_back(f.centre());
+  const Evaluation e = ctx.evaluate_common({centre}, seeds, "screening scatter");
+  for (std::size_t q = 0; q < s.responses.size(); ++q) {
+    const double sd = e.sd(q, 0);
+    out[s.responses[q].name] = {{"sd", sd},
+                                {"mean", e.mean(q, 0)},
+                                {"values", e.values[q][0]},
+                                {"from", "centre seeds"},
+                                {"seeds", seeds},
+                                // An effect is a difference of two means of N/2 runs: se = 2·sd/√N.
+                                {"effect_se", 2 * sd / std::sqrt(static_cast<double>(rows))}};
+  }
+  return out;
+}
+
+}  // namespace
+
+void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
+  const auto& o = std::get<ScreeningOptions>(spec.options);
+  const Study& s = ctx.study();
+  std::vector<std::size_t> all;
+  std::vector<doe::Coding> coding;
+  for (std::size_t f = 0; f < s.factors.size(); ++f) {
+    all.push_back(f);
+    coding.push_back(factor_coding(s.factors[f], s.factors[f].low, s.factors[f].high));
+  }
+  const doe::Design design = screening_design(o, coding, spec.pointer);
+  std::vector<std::vector<double>> points;
+  std::vector<double> centre;
+  for (const auto& f : s.factors) centre.push_back(f.centre());
+  for (std::size_t i = 0; i < design.runs(); ++i)
+    points.push_back(point_from_coded(s, centre, all, coding, design.coded.row(static_cast<Eigen::Index>(i))));
+  const Evaluation runs = ctx.evaluate(points, design_seeds(s, design.coded), "screening");
+  const std::size_t rows = points.size() * static_cast<std::size_t>(s.seeds.replicates);
+
+  const std::size_t q = goal_response(s, o.response);
+  const StudyResponse& resp = s.responses[q];
+  {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& p : runs.values[q])
+      for (double v : p) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (!(hi - lo > 1e-12 * std::max(std::abs(hi), 1e-300)))
+      throw Error("study.stage.302", spec.pointer,
+                  "the response " + resp.name + " is " + shortest_text(lo) +
+                      " at every screening run: no factor changes it inside these ranges. Widen the ranges "
+                      "(\"scale\": \"log\" searches orders of magnitude) toward where it changes");
+  }
+  const AnalyzeFile file =
+      analysis_file(s, "screening fit", all, coding, design.coded, runs, "linear", false, 0.10, 1.0 - o.alpha);
+  const Analysis analysis = timed_analysis(ctx, file, spec.pointer);
+  const doe::Fit& fit = analysis.responses[q].full;
+
+  ScreeningOutcome out;
+  out.coding = coding;
+  out.response = q;
+  out.linear = fit.beta.segment(1, static_cast<Eigen::Index>(s.factors.size()));
+  out.intercept = fit.beta(0);
+  const double mean = fit.statistics.mean;
+  const Json scatter = seed_scatter(o, ctx, runs, rows);
+
+  Json effects = Json::array();
+  std::vector<std::size_t> order(s.factors.size());
+  for (std::size_t f = 0; f < order.size(); ++f) order[f] = f;
+  auto t_of = [&](std::size_t f) { return std::abs(fit.coefficients[1 + f].t); };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return t_of(a) > t_of(b); });
+  // t critical: the CI half-width over the standard error (the fit's CI level is 1 − alpha).
+  const auto& c1 = fit.coefficients[1];
+  const double t_crit = c1.std_error > 0 ? (c1.ci_high - c1.estimate) / c1.std_error : NAN;
+  std::vector<std::string> no_effect;
+  for (std::size_t f : order) {
+    const auto& c = fit.coefficients[1 + f];
+    const double effect = 2 * c.estimate;
+    const double pct = mean != 0 ? 100 * effect / std::abs(mean) : NAN;
+    const bool none = std::isfinite(pct) && std::abs(pct) < o.no_effect_pct;
+    if (none) no_effect.push_back(s.factors[f].name);
+    effects.push_back({{"factor", s.factors[f].name},
+                       {"coefficient", c.estimate},
+                       {"effect", effect},
+                       {"effect_pct_of_mean", pct},
+                       {"std_error", c.std_error},
+                       {"t", c.t},
+                       {"p", c.p},
+                       {"significant", c.p < o.alpha},
+                       {"no_effect", none}});
+  }
+  if (!o.significant.empty()) {
+    for (const auto& n : o.significant) out.significant.push_back(s.factor_index(n));
+    state.notes.push_back("screening: significant factors given by the study (" + std::to_string(o.significant.size()) +
+                          "), not chosen by p-value");
+  } else {
+    for (std::size_t f : order)
+      if (fit.coefficients[1 + f].p < o.alpha && static_cast<int>(out.significant.size()) < o.max_significant)
+        out.significant.push_back(f);
+    std::size_t beyond = 0;
+    for (std::size_t f : order)
+      if (fit.coefficients[1 + f].p < o.alpha) ++beyond;
+    if (beyond > out.significant.size())
+      state.notes.push_back("screening: " + std::to_string(beyond) + " factors are significant at alpha " +
+                            shortest_text(o.alpha) + "; the " + std::to_string(out.significant.size()) +
+                            " with the largest |t| are carried on (max_significant)");
+    if (out.significant.empty()) {
+      out.significant.push_back(order.front());
+      state.notes.push_back("screening: no factor is significant at alpha " + shortest_text(o.alpha) +
+                            "; the one with the largest |t| (" + s.factors[order.front()].name + ") is carried on");
+    }
+  }
+  Json sig = Json::array();
+  for (std::size_t f : out.significant) sig.push_back(s.factors[f].name);
+
+  Json rec;
+  rec["kind"] = "screening";
+  rec["pointer"] = spec.pointer;
+  rec["design"] = {
+      {"kind", design.kind}, {"runs", design.runs()}, {"centre_points", design.centre_points}, {"notes", design.notes}};
+  rec["response"] = resp.name;
+  rec["alpha"] = o.alpha;
+  rec["t_critical"] = t_crit;
+  rec["table"] = design_table(s, all, design.coded, runs, analysis);
+  rec["effects"] = effects;
+  rec["seed_scatter"] = scatter;
+  rec["significant"] = sig;
+  rec["no_effect"] = no_effect;
+  rec["no_effect_pct"] = o.no_effect_pct;
+  rec["analysis"] = result_json(file, analysis);
+  state.stages.push_back(rec);
+  state.screening = std::move(out);
+}
+
+}  // namespace ricecal::calibration

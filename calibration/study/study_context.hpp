@@ -1,0 +1,82 @@
+#pragma once
+// What the stages of one study share: the study, its simulators and the
+// resolved settings every run starts from, the runner, the clock, and one way
+// to run a batch of design points (`evaluate`): every point x seed x test in
+// one Runner::run call, so a pool or MPI ranks can run them side by side.
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "calibration/runner/runner.hpp"
+#include "calibration/study/study.hpp"
+
+namespace ricecal::calibration {
+
+// Where the wall time of a study went (seconds).
+struct StudyTiming {
+  double runner = 0;      // inside Runner::run (simulations, the store, scheduling)
+  double simulation = 0;  // summed wall time of the runs executed now (over every job)
+  double statistics = 0;  // fits, ANOVA, elimination, optimisation, reachability searches
+  int executed = 0;       // runs executed now
+  int from_store = 0;     // runs found in the store
+  int retried = 0;        // runs that failed once and were run again
+};
+
+// The runs of a batch of design points: values[response][point][seed].
+struct Evaluation {
+  std::vector<std::vector<double>> points;        // [point][factor], actual units, every factor of the study
+  std::vector<std::vector<std::uint64_t>> seeds;  // [point][replicate]; every point has as many
+  std::vector<std::vector<std::vector<double>>> values;
+  std::vector<std::vector<std::vector<nlohmann::json>>> details;  // [test][point][seed] (when kept)
+  double mean(std::size_t response, std::size_t point) const;
+  double sd(std::size_t response, std::size_t point) const;  // 0 for one seed
+};
+
+class StudyContext {
+ public:
+  // Builds the simulators and checks every setting pointer (factors, fixed) against
+  // their settings (study.schema.108, naming the pointer and what exists there).
+  // No run happens (and nothing is written) before attach().
+  StudyContext(const Study& study, int jobs);
+  void attach(Runner& runner) { runner_ = &runner; }
+
+  const Study& study() const { return study_; }
+  int jobs() const { return jobs_; }
+  StudyTiming& timing() { return timing_; }
+  const StudyTiming& timing() const { return timing_; }
+  const std::string& identity(std::size_t test) const { return identities_[test]; }
+
+  // Runs every point with every seed on every test that a response reads.
+  // Throws study.run.201 (a run failed twice) or study.run.202 (no number under a response's key).
+  Evaluation evaluate(const std::vector<std::vector<double>>& points,
+                      const std::vector<std::vector<std::uint64_t>>& seeds, const std::string& stage,
+                      bool keep_details = false);
+  // Every point with the same seeds.
+  Evaluation evaluate_common(const std::vector<std::vector<double>>& points, const std::vector<std::uint64_t>& seeds,
+                             const std::string& stage, bool keep_details = false);
+
+  // The settings of one run (for the report and `ricecal sim`): resolved base + fixed + factors.
+  nlohmann::json run_settings(std::size_t test, const std::vector<double>& point) const;
+
+  // The study's centre: every factor at its held value (screening centre unless "hold").
+  std::vector<double> held_point() const;
+
+ private:
+  const Study& study_;
+  Runner* runner_ = nullptr;
+  int jobs_;
+  StudyTiming timing_;
+  std::vector<std::string> identities_;
+  std::vector<nlohmann::json> base_;                          // per test: defaults + study settings + fixed
+  std::vector<std::vector<std::vector<std::string>>> where_;  // [factor][test] pointers present in that test
+  std::vector<bool> needed_;                                  // per test: some response reads it
+};
+
+// Seconds since `start` (steady clock).
+double seconds_since(std::chrono::steady_clock::time_point start);
+
+}  // namespace ricecal::calibration

@@ -1,0 +1,140 @@
+// report.md: what was run, the calibrated parameters against the published
+// ones and the verification error first (what a reader wants), then every
+// stage in order with its tables, ANOVA, equations and plots, the reachability
+// findings, the notes on automatic choices, and where the time went.
+#include "calibration/study/study_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "calibration/analysis/atomic_write.hpp"
+#include "calibration/study/report_sections.hpp"
+
+namespace ricecal::calibration {
+
+using Json = nlohmann::ordered_json;
+
+std::string readable(double v, int digits) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "–" : (v > 0 ? "inf" : "-inf");
+  char b[48];
+  const double a = std::abs(v);
+  if (a != 0 && (a < 1e-3 || a >= 1e6))
+    std::snprintf(b, sizeof b, "%.*e", digits - 1, v);
+  else
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+namespace {
+
+std::string summary(const Json& r) {
+  std::string md = "## Result\n\n";
+  const Json& c = r["calibration"];
+  if (c["from"] == "none") return md + "No calibrated point yet (the study stopped before an optimum).\n\n";
+  if (c.value("flagged", false))
+    md +=
+        "**Warning: the target was not reachable inside the surface's region; the point below is the boundary "
+        "point nearest the target, not a calibration.**\n\n";
+  md += "Calibrated point (from the " + c["from"].get<std::string>() + "):\n\n";
+  md += "| factor | value | unit | role | published (article) | ratio to published |\n|---|---|---|---|---|---|\n";
+  for (const auto& f : c["factors"]) {
+    const std::string role = f["varied"].get<bool>()      ? "calibrated"
+                             : f["no_effect"].get<bool>() ? "held (no effect in this model)"
+                                                          : "held";
+    md += "| " + f["name"].get<std::string>() + " | " + readable(f["value"].get<double>()) + " | " +
+          f["unit"].get<std::string>() + " | " + role + " | " +
+          (f.contains("article") ? readable(f["article"].get<double>()) : "") + " | " +
+          (f.contains("ratio_to_article") ? readable(f["ratio_to_article"].get<double>(), 3) + "x" : "") + " |\n";
+  }
+  md += "\n";
+  for (const auto& s : r["stages"])
+    if (s["kind"] == "verification")
+      for (const auto& q : s["responses"]) {
+        if (!q.contains("measured")) continue;
+        md += "Verification: " + q["name"].get<std::string>() + " = " + readable(q["mean"].get<double>()) + " " +
+              q["unit"].get<std::string>() + " (mean of " + std::to_string(q["values"].size()) +
+              " fresh seeds) against " + readable(q["measured"].get<double>()) + " measured: **relative error " +
+              readable(q["rel_error_pct"].get<double>(), 3) + " %**";
+        if (q.contains("rel_error_vs_target_pct"))
+          md += " (" + readable(q["rel_error_vs_target_pct"].get<double>(), 3) + " % against the target " +
+                readable(q["target"].get<double>()) + ")";
+        md += ".\n\n";
+      }
+  std::string none;
+  for (const auto& f : c["factors"])
+    if (f["no_effect"].get<bool>()) none += (none.empty() ? "" : ", ") + f["name"].get<std::string>();
+  if (!none.empty()) {
+    double pct = 0.1;
+    for (const auto& s : r["stages"])
+      if (s["kind"] == "screening") pct = s["no_effect_pct"].get<double>();
+    md += "No effect in this model (screening effect below " + readable(pct) + " % of the mean response): " + none +
+          ".\n\n";
+  }
+  return md;
+}
+
+std::string timing(const Json& r) {
+  const Json& t = r["timing"];
+  const Json& n = r["runs"];
+  const double wall = t["wall_s"].get<double>(), runner = t["runner_s"].get<double>(),
+               sim = t["simulation_s"].get<double>(), stats = t["statistics_s"].get<double>();
+  const int jobs = t["jobs"].get<int>();
+  const int executed = n["executed"].get<int>();
+  std::string md = "## Time and runs\n\n";
+  md += "| | seconds |\n|---|---|\n";
+  md += "| wall time of the study | " + readable(wall) + " |\n";
+  md += "| inside the runner (simulations, store, scheduling) | " + readable(runner) + " |\n";
+  md += "| simulation time summed over runs (" + std::to_string(jobs) + " jobs) | " + readable(sim) + " |\n";
+  md += "| statistics (fits, ANOVA, elimination, optimisation, reachability) | " + readable(stats) + " |\n";
+  md += "| other (set-up, result JSON, report; this report's own time is not counted) | " +
+        readable(t["other_s"].get<double>()) + " |\n\n";
+  md += "Runs: " + std::to_string(executed) + " executed now, " + std::to_string(n["from_store"].get<int>()) +
+        " taken from the run store, " + std::to_string(n["retried"].get<int>()) + " retried after a failure.";
+  if (executed > 0) {
+    const double ideal = sim / std::max(1, std::min(jobs, executed));
+    md += " Runner overhead per executed run: " + readable(std::max(0.0, runner - ideal) / executed, 3) +
+          " s (runner time minus simulation time / jobs).";
+  }
+  return md + "\n\n";
+}
+
+}  // namespace
+
+std::string render_report(const Json& r, const PlotSet& plots) {
+  std::string md =
+      "# " +
+      (r["title"].get<std::string>().empty() ? r["study_file"].get<std::string>() : r["title"].get<std::string>()) +
+      "\n\n";
+  if (!r["description"].get<std::string>().empty()) md += r["description"].get<std::string>() + "\n\n";
+  const std::string status = r["status"].get<std::string>();
+  md += "Study `" + r["study_file"].get<std::string>() + "`, ricecal " + r["ricecal_version"].get<std::string>() +
+        ". Status: **" + status + "**";
+  if (r.contains("error")) md += " — " + r["error"].get<std::string>();
+  md += ".\n\n";
+  if (status == "interrupted")
+    md +=
+        "The finished runs are in the run store (`runs.sqlite`); run the study again to resume: nothing finished "
+        "is run twice.\n\n";
+  md += summary(r);
+  md += setup_section(r);
+  for (const auto& s : r["stages"]) md += stage_section(r, s, plots);
+  md += reachability_section(r);
+  if (!r["notes"].empty()) {
+    md += "## Notes on automatic choices\n\n";
+    for (const auto& n : r["notes"]) md += "- " + n.get<std::string>() + "\n";
+    md += "\n";
+  }
+  md += timing(r);
+  if (!plots.note.empty()) md += "Plots: " + plots.note + ".\n";
+  return md;
+}
+
+void write_study_report(const Json& result, const std::filesystem::path& folder, bool draw) {
+  const PlotSet plots = write_plots(result, folder / "plots", draw);
+  std::error_code ec;
+  std::filesystem::create_directories(folder / "csv", ec);
+  for (const auto& [name, text] : study_tables(result)) write_file_atomically(folder / "csv" / name, text);
+  write_file_atomically(folder / "report.md", render_report(result, plots));
+}
+
+}  // namespace ricecal::calibration
