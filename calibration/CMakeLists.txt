@@ -73,5 +73,6 @@ set_target_properties(ricecal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 # --- unit tests (beside the code they test) ---------------------------------------
 ricecal_add_test(NAME calibration_tests
   SOURCES analysis/analyze_file_test.cpp audit/audit_test.cpp audit/slips_test.cpp regression/check_test.cpp
+          study/study_pipeline_test.cpp study/study_reader_test.cpp
   LIBS ricecal_calibration)
 target_compile_options(calibration_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)

@@ -10,6 +10,7 @@
 // the result is the same on any number of jobs.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "calibration/analysis/printed_value.hpp"
@@ -110,8 +111,10 @@ void run_path(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
     for (std::size_t j : out.factors) {
       const StudyFactor& f = s.factors[j];
       if (p[j] < f.limit_low || p[j] > f.limit_high || (f.log && !(p[j] > 0)) || !std::isfinite(p[j])) {
-        why = f.name + " would be " + shortest_text(p[j]) + " " + f.unit + ", outside its limits [" +
-              shortest_text(f.limit_low) + ", " + shortest_text(f.limit_high) + "]";
+        char b[96];
+        std::snprintf(b, sizeof b, "%.4g%s%s, outside its limits [%.4g, %.4g]", p[j], f.unit.empty() ? "" : " ",
+                      f.unit.c_str(), f.limit_low, f.limit_high);
+        why = f.name + " would be " + b;
         return false;
       }
     }

@@ -158,9 +158,10 @@ std::string screening(const Json& r, const Json& s, const PlotSet& plots) {
     md += "; seed scatter beside them: one run's response varies by sd " + num(sc[resp]["sd"]) + " " +
           unit_of(r, resp) + " between seeds (" + sc[resp]["from"].get<std::string>() +
           "), so an effect is uncertain by ±" + num(sc[resp]["effect_se"]) + " from the seeds alone";
-  md +=
-      "):\n\n| factor | effect | % of mean | t | p | significant | |effect| / seed se "
-      "|\n|---|---|---|---|---|---|---|\n";
+  const bool oat = s.value("no_effect_from", "") == "one_at_a_time";
+  md += "):\n\n| factor | effect | % of mean | t | p | significant | |effect| / seed se |" +
+        std::string(oat ? " alone, low → high | % of centre |" : "") + "\n|---|---|---|---|---|---|---|" +
+        (oat ? "---|---|" : "") + "\n";
   for (const auto& e : s["effects"]) {
     std::string ratio;
     if (scatter && sc[resp]["effect_se"].get<double>() > 0)
@@ -169,8 +170,20 @@ std::string screening(const Json& r, const Json& s, const PlotSet& plots) {
       ratio = "seed has no effect";
     md += "| " + e["factor"].get<std::string>() + " | " + num(e["effect"]) + " | " + num(e["effect_pct_of_mean"], 3) +
           " | " + num(e["t"], 3) + " | " + p_value(e["p"]) + " | " + (e["significant"].get<bool>() ? "yes" : "no") +
-          (e["no_effect"].get<bool>() ? " (no effect)" : "") + " | " + ratio + " |\n";
+          (e["no_effect"].get<bool>() ? " (no effect)" : "") + " | " + ratio + " |";
+    if (oat) {
+      const Json& a = e["one_at_a_time"];
+      md += " " + num(a["low"]) + " → " + num(a["high"]) + " | " + num(a["change_pct"], 3) +
+            (a["within_seed_scatter"].get<bool>() ? " (within the seed scatter)" : "") + " |";
+    }
+    md += "\n";
   }
+  if (oat)
+    md += "\n\"Alone\": the factor at its low and at its high level with every other factor at the centre (" +
+          num(s["one_at_a_time_centre"]) +
+          " there). The design's effects mix in interactions (Plackett-Burman columns are partially aliased with "
+          "two-factor interactions); these do not, and they decide \"no effect\" (below " +
+          num(s["no_effect_pct"]) + " % of the centre).\n";
   std::string sig;
   for (const auto& n : names(s["significant"])) sig += (sig.empty() ? "" : ", ") + n;
   md += "\nCarried on: **" + sig + "** (alpha " + num(s["alpha"]) + ").\n\n";

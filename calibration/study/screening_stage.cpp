@@ -61,7 +61,8 @@ Json seed_scatter(const ScreeningOptions& o, StudyContext& ctx, const Evaluation
   for (const auto& f : s.factors) centre.push_back(f.centre());
   const Evaluation e = ctx.evaluate_common({centre}, seeds, "screening scatter");
   for (std::size_t q = 0; q < s.responses.size(); ++q) {
-    const double sd = e.sd(q, 0);
+    // Round-off of a seed-independent simulator is no scatter.
+    const double sd = e.sd(q, 0) > 1e-12 * std::abs(e.mean(q, 0)) ? e.sd(q, 0) : 0.0;
     out[s.responses[q].name] = {{"sd", sd},
                                 {"mean", e.mean(q, 0)},
                                 {"values", e.values[q][0]},
@@ -117,6 +118,22 @@ void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) 
   out.intercept = fit.beta(0);
   const double mean = fit.statistics.mean;
   const Json scatter = seed_scatter(o, ctx, runs, rows);
+  // One factor at a time, the others at the centre: each factor's own effect, which the
+  // two-level design mixes with interactions (Plackett-Burman aliasing is partial, not zero).
+  std::vector<double> oat_low, oat_high;
+  double oat_centre = NAN;
+  if (o.one_at_a_time) {
+    std::vector<std::vector<double>> pts{centre};
+    for (std::size_t f = 0; f < s.factors.size(); ++f) {
+      pts.push_back(centre), pts.back()[f] = s.factors[f].low;
+      pts.push_back(centre), pts.back()[f] = s.factors[f].high;
+    }
+    const Evaluation e = ctx.evaluate_common(pts, {s.seeds.base}, "screening one-at-a-time");
+    oat_centre = e.mean(q, 0);
+    for (std::size_t f = 0; f < s.factors.size(); ++f)
+      oat_low.push_back(e.mean(q, 1 + 2 * f)), oat_high.push_back(e.mean(q, 2 + 2 * f));
+  }
+  const double seed_sd = scatter.contains(resp.name) ? scatter[resp.name]["sd"].get<double>() : 0.0;
 
   Json effects = Json::array();
   std::vector<std::size_t> order(s.factors.size());
@@ -131,17 +148,29 @@ void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) 
     const auto& c = fit.coefficients[1 + f];
     const double effect = 2 * c.estimate;
     const double pct = mean != 0 ? 100 * effect / std::abs(mean) : NAN;
-    const bool none = std::isfinite(pct) && std::abs(pct) < o.no_effect_pct;
+    Json e = {{"factor", s.factors[f].name},
+              {"coefficient", c.estimate},
+              {"effect", effect},
+              {"effect_pct_of_mean", pct},
+              {"std_error", c.std_error},
+              {"t", c.t},
+              {"p", c.p},
+              {"significant", c.p < o.alpha}};
+    bool none = std::isfinite(pct) && std::abs(pct) < o.no_effect_pct;
+    if (o.one_at_a_time) {
+      const double change = oat_high[f] - oat_low[f];
+      const double change_pct = oat_centre != 0 ? 100 * change / std::abs(oat_centre) : NAN;
+      none = std::isfinite(change_pct) && std::abs(change_pct) < o.no_effect_pct;
+      // A difference of two single runs scatters by √2 · sd; within 2 of those it is not seen.
+      e["one_at_a_time"] = {{"low", oat_low[f]},
+                            {"high", oat_high[f]},
+                            {"change", change},
+                            {"change_pct", change_pct},
+                            {"within_seed_scatter", seed_sd > 0 && std::abs(change) < 2 * std::sqrt(2.0) * seed_sd}};
+    }
+    e["no_effect"] = none;
     if (none) no_effect.push_back(s.factors[f].name);
-    effects.push_back({{"factor", s.factors[f].name},
-                       {"coefficient", c.estimate},
-                       {"effect", effect},
-                       {"effect_pct_of_mean", pct},
-                       {"std_error", c.std_error},
-                       {"t", c.t},
-                       {"p", c.p},
-                       {"significant", c.p < o.alpha},
-                       {"no_effect", none}});
+    effects.push_back(e);
   }
   if (!o.significant.empty()) {
     for (const auto& n : o.significant) out.significant.push_back(s.factor_index(n));
@@ -180,6 +209,8 @@ void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) 
   rec["seed_scatter"] = scatter;
   rec["significant"] = sig;
   rec["no_effect"] = no_effect;
+  rec["no_effect_from"] = o.one_at_a_time ? "one_at_a_time" : "design";
+  if (o.one_at_a_time) rec["one_at_a_time_centre"] = oat_centre;
   rec["no_effect_pct"] = o.no_effect_pct;
   rec["analysis"] = result_json(file, analysis);
   state.stages.push_back(rec);

@@ -23,6 +23,8 @@ struct ScreeningOptions {
   int max_significant = 3;                 // keep at most this many significant factors (largest |t| first)
   std::vector<std::string> significant;    // override: the factors to carry on, whatever the p-values say
   int scatter_seeds = 3;                   // seeds run at the centre to show the seed scatter (0 = none)
+  bool one_at_a_time = true;               // also each factor alone at low and high (2k runs): its effect
+                                           // free of the design's aliasing with interactions
   double no_effect_pct = 0.1;              // |effect| below this % of the mean response = "no effect"
   std::string response;                    // response the choice is made on ("" = the first with a goal)
 };

@@ -79,7 +79,7 @@ struct Writer {
            const std::string& body) {
     write_file_atomically(dir / (name + ".dat"), data);
     std::string gp = "# " + title + "\n# redraw: cd plots && gnuplot " + name + ".gp\n";
-    gp += "set datafile separator whitespace\nset grid\nset key off\n";
+    gp += "set datafile separator whitespace\nset grid\nset key outside bottom center horizontal\n";
     gp += "set terminal svg size 800,560 dynamic enhanced font 'Sans,12' background rgb 'white'\n";
     gp += "set output '" + name + ".svg.tmp'\n" + body + "\nunset output\n";
     gp += "set terminal pngcairo size 800,560 enhanced font 'Sans,10'\nset output '" + name + ".png.tmp'\n" + body +

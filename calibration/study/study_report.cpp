@@ -67,8 +67,10 @@ std::string summary(const Json& r) {
     double pct = 0.1;
     for (const auto& s : r["stages"])
       if (s["kind"] == "screening") pct = s["no_effect_pct"].get<double>();
-    md += "No effect in this model (screening effect below " + readable(pct) + " % of the mean response): " + none +
-          ".\n\n";
+    md +=
+        "No effect in this model (changing the factor alone over its screening range moves the response by less "
+        "than " +
+        readable(pct) + " %): " + none + ".\n\n";
   }
   return md;
 }

@@ -10,6 +10,7 @@
 // on_unreachable = "continue", and then every later stage is flagged.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/analysis/result_json.hpp"
@@ -25,6 +26,14 @@ namespace ricecal::calibration {
 using Json = nlohmann::ordered_json;
 
 namespace {
+
+constexpr int kMaxJump = 4;  // path steps a region moves at most at once
+
+std::string short_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
 
 doe::Design surface_design(const SurfaceOptions& o, const std::string& design, std::vector<doe::Coding> coding,
                            const std::string& where) {
@@ -113,7 +122,23 @@ void run_surface(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
     }
   };
   place(step);
+  // Whether the path step's point lies inside every path factor's physical limits.
+  auto centre_inside = [&](int st, std::string& why) {
+    for (std::size_t f : path->factors) {
+      const StudyFactor& fac = s.factors[f];
+      const double v = fac.unscale(scaled_on_path(f, st));
+      if (v <= fac.limit_low || v >= fac.limit_high || !std::isfinite(v)) {
+        why = fac.name + " would be " + short_number(v) + (fac.unit.empty() ? "" : " " + fac.unit) + " at path step " +
+              std::to_string(st) + ", outside its limits [" + short_number(fac.limit_low) + ", " +
+              short_number(fac.limit_high) + "]";
+        return false;
+      }
+    }
+    return true;
+  };
 
+  // How far the design reaches in coded units (a central composite's axial points lie at ±α).
+  const double extent = surface_design(o, design, doe::default_coding(k), spec.pointer).coded.cwiseAbs().maxCoeff();
   Json attempts = Json::array();
   Analysis analysis;
   AnalyzeFile file;
@@ -130,8 +155,8 @@ void run_surface(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
         throw Error("study.stage.301", resp.pointer + (resp.target ? "/target" : ""),
                     "the surface region would be centred outside the limits of " + f.name + "; the target " +
                         shortest_text(target) + " is not reachable inside the factors' physical limits");
-      if (h >= std::min(lo_room, hi_room)) {
-        h = 0.999 * std::min(lo_room, hi_room);
+      if (h * extent >= std::min(lo_room, hi_room)) {
+        h = 0.999 * std::min(lo_room, hi_room) / extent;
         state.notes.push_back("surface: the half-range of " + f.name + " is shrunk to stay inside its limits");
       }
       coding.push_back(factor_coding_scaled(f, centre[j], h));
@@ -174,27 +199,37 @@ void run_surface(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
       state.reachability.push_back(finding);
       break;
     }
-    const std::string range_text = "the surface reaches [" + shortest_text(rr.low) + ", " + shortest_text(rr.high) +
-                                   "] " + resp.unit + " inside its region, not the target " + shortest_text(target);
-    if (o.extend == "none" || extension >= o.max_extensions) {
-      finding["why"] = range_text + (o.extend == "none" ? " (extend: none)"
-                                                        : " after " + std::to_string(extension) + " region moves");
+    const std::string range_text = "the surface reaches [" + short_number(rr.low) + ", " + short_number(rr.high) + "]" +
+                                   (resp.unit.empty() ? "" : " " + resp.unit) + " inside its region, not the target " +
+                                   short_number(target);
+    // Out of reach and no move left: an error naming the target, or (on_unreachable "continue") a flagged surface.
+    auto give_up = [&](const std::string& why) {
+      finding["why"] = range_text + "; " + why;
       state.reachability.push_back(finding);
       if (o.on_unreachable == "error") {
-        Json rec = {{"kind", "surface"},
-                    {"pointer", spec.pointer},
-                    {"response", resp.name},
-                    {"attempts", attempts},
-                    {"reached", false}};
-        state.stages.push_back(rec);
+        Json names = Json::array();
+        for (std::size_t f : out.factors) names.push_back(s.factors[f].name);
+        state.stages.push_back({{"kind", "surface"},
+                                {"pointer", spec.pointer},
+                                {"response", resp.name},
+                                {"factors", names},
+                                {"reached", false},
+                                {"attempts", attempts}});
         throw Error("study.stage.301", resp.pointer + (resp.target ? "/target" : ""),
-                    range_text +
-                        "; widen the factors' ranges or limits, allow more \"max_extensions\", or set "
+                    range_text + "; " + why +
+                        ". Widen the factors' ranges or limits, allow more \"max_extensions\", or set "
                         "\"on_unreachable\": \"continue\" for a flagged boundary optimum");
       }
       out.reached = false;
       state.notes.push_back("surface: " + range_text +
                             "; the optimum below lies on the region's boundary and is NOT a calibration");
+    };
+    if (o.extend == "none") {
+      give_up("the region does not move (extend: none)");
+      break;
+    }
+    if (extension >= o.max_extensions) {
+      give_up("the region has moved " + std::to_string(extension) + " times (max_extensions)");
       break;
     }
     // Move the region toward the target.
@@ -206,9 +241,22 @@ void run_surface(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
               path->delta(path_index(out.factors[j])) * scr->coding[out.factors[j]].half_range / coding[j].half_range,
               -1.0, 1.0);
       const doe::Fit& fit = analysis.responses[q].final_fit();
-      const int dir = std::abs(fit.predict(along) - target) <= std::abs(fit.predict(-along) - target) ? 1 : -1;
-      step += dir;
-      finding["why"] = range_text + "; the region moves one path step to step " + std::to_string(step);
+      const double up = fit.predict(along), down = fit.predict(-along), here = fit.predict(along * 0.0);
+      const int dir = std::abs(up - target) <= std::abs(down - target) ? 1 : -1;
+      // As many steps as a straight line through the surface's slope along the path needs
+      // (at least one, at most kMaxJump: a quadratic extrapolates badly), and no further than
+      // the factors' physical limits allow.
+      const double slope = 0.5 * std::abs(up - down);
+      int jump = slope > 0 ? std::clamp(static_cast<int>(std::ceil(std::abs(target - here) / slope)), 1, kMaxJump) : 1;
+      std::string blocked;
+      while (jump > 0 && !centre_inside(step + dir * jump, blocked)) --jump;
+      if (jump == 0) {
+        give_up("the region cannot move further along the path: " + blocked);
+        break;
+      }
+      step += dir * jump;
+      finding["why"] = range_text + "; the region moves " + std::to_string(jump) + " path step" +
+                       (jump > 1 ? "s" : "") + " to step " + std::to_string(step);
       place(step);
     } else {
       for (std::size_t j = 0; j < k; ++j) centre[j] += coding[j].half_range * rr.nearest(static_cast<Eigen::Index>(j));
