@@ -19,7 +19,7 @@ function(ricecal_expect)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-foreach(verb analyze check design reproduce)
+foreach(verb analyze check design report reproduce run)
   ricecal_expect(NAME "cli: ricecal ${verb} --help exits 0" EXIT 0 MATCH "Usage" ARGS ${verb} --help)
 endforeach()
 ricecal_expect(NAME "cli: analyze prints the Design-Expert ANOVA page" EXIT 0
@@ -92,3 +92,41 @@ endforeach()
 # The seed article reproduced from studies/paper, with the audit's verdicts.
 ricecal_add_test(NAME paper_tests SOURCES paper_reproduction_test.cpp LIBS ricecal_calibration)
 target_compile_options(paper_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+
+# --- studies (ricecal run, report, check on a study result) --------------------------
+ricecal_expect(NAME "cli: run of the analytic bowl completes and finds its minimum" EXIT 0
+               MATCH "complete.*a +1 .*b +2 .*report:"
+               ARGS run studies/step-01-analytic-bowl/study.json -q --no-plots --output ${CMAKE_CURRENT_BINARY_DIR}/study-bowl)
+foreach(bad "unknown_key;study.schema.101. /factors/1/lo: unknown key"
+            "missing_range;study.schema.102. /factors/0: missing required key \"high\""
+            "low_above_high;study.schema.104. /factors/1/high: 2 must be greater than low 3"
+            "nan_value;study.schema.105. /factors/1/high: \"NaN\" is not a finite number"
+            "no_such_setting;study.schema.108. /factors/2/setting: \"/x/cc\" names no setting.*\"/x\" has: a, b, c"
+            "stage_needs_earlier;study.schema.109. /stages/0: this stage needs a \"screening\" stage"
+            "target_outside_range;study.schema.110. /responses/0/measured/mean: target 100 lies outside")
+  list(GET bad 0 name)
+  list(GET bad 1 match)
+  ricecal_expect(NAME "cli: run of a study with ${name} exits 2 naming the JSON path" EXIT 2 MATCH "${match}"
+                 ARGS run tests/data/studies/bad/${name}.json -q --no-plots --output ${CMAKE_CURRENT_BINARY_DIR}/study-bad-${name})
+endforeach()
+ricecal_expect(NAME "cli: run of a study whose target is out of reach exits 2 after reporting what finished" EXIT 2
+               MATCH "what finished is reported in.*study.stage.301. /responses/0/measured/mean: the surface reaches"
+               ARGS run tests/data/studies/bad/unreachable_target.json -q --no-plots --output ${CMAKE_CURRENT_BINARY_DIR}/study-unreachable)
+ricecal_expect(NAME "cli: report of a folder without a study result exits 2" EXIT 2 MATCH "study.io.100"
+               ARGS report tests/data)
+ricecal_expect(NAME "cli: check of a study result against an analyze golden exits 2" EXIT 2 MATCH "not a study result"
+               ARGS check tests/golden/study-step-01-analytic-bowl.golden.json --against tests/golden/07_pb_threshing.golden.json)
+
+# Goldens of studies: the analytic worked examples and a 30 mm bending sample on the DEM
+# (about 20 s of CPU), re-run and checked value by value (ricecal check on the study result).
+foreach(pair "study-step-01-analytic-bowl;studies/step-01-analytic-bowl/study.json"
+             "study-step-03-log-factors;studies/step-03-log-factors/study.json"
+             "study-bending-short-sample;tests/data/studies/bending-short-sample.json")
+  list(GET pair 0 name)
+  list(GET pair 1 study)
+  add_test(NAME "golden: ${study} matches tests/golden/${name}"
+           COMMAND ${CMAKE_COMMAND} -DRICECAL=$<TARGET_FILE:ricecal> -DSTUDY=${study}
+                   -DGOLDEN=tests/golden/${name}.golden.json -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/study_golden_check.cmake
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()

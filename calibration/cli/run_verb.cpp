@@ -10,7 +10,6 @@
 #include <iostream>
 #include <memory>
 
-#include "calibration/analysis/printed_value.hpp"
 #include "calibration/runner/runner.hpp"
 #include "calibration/study/study.hpp"
 #include "calibration/study/study_run.hpp"
@@ -19,27 +18,35 @@ namespace ricecal::cli {
 
 namespace {
 
+std::string g6(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
 void print_summary(const nlohmann::ordered_json& r, const std::filesystem::path& dir) {
-  using calibration::shortest_text;
   std::printf("study %s: %s\n", r["study_file"].get<std::string>().c_str(), r["status"].get<std::string>().c_str());
   const auto& c = r["calibration"];
   if (c.contains("factors")) {
     std::printf("calibrated point (%s)%s:\n", c["from"].get<std::string>().c_str(),
                 c.value("flagged", false) ? " [FLAGGED: target out of reach]" : "");
     for (const auto& f : c["factors"])
-      std::printf("  %-12s %-14s %-8s%s\n", f["name"].get<std::string>().c_str(),
-                  shortest_text(f["value"].get<double>()).c_str(), f["unit"].get<std::string>().c_str(),
+      std::printf("  %-12s %-12s %-6s%s%s\n", f["name"].get<std::string>().c_str(),
+                  g6(f["value"].get<double>()).c_str(), f["unit"].get<std::string>().c_str(),
                   f.contains("ratio_to_article")
-                      ? (" (" + shortest_text(f["ratio_to_article"].get<double>()) + "x the article's)").c_str()
-                      : "");
+                      ? (" " + g6(f["ratio_to_article"].get<double>()) + "x the article's").c_str()
+                      : "",
+                  f["varied"].get<bool>()      ? ""
+                  : f["no_effect"].get<bool>() ? " (held; no effect)"
+                                               : " (held)");
   }
   for (const auto& s : r["stages"])
     if (s["kind"] == "verification")
       for (const auto& q : s["responses"])
         if (q.contains("rel_error_pct"))
           std::printf("verification: %s = %s (measured %s): relative error %.3g %%\n",
-                      q["name"].get<std::string>().c_str(), shortest_text(q["mean"].get<double>()).c_str(),
-                      shortest_text(q["measured"].get<double>()).c_str(), q["rel_error_pct"].get<double>());
+                      q["name"].get<std::string>().c_str(), g6(q["mean"].get<double>()).c_str(),
+                      g6(q["measured"].get<double>()).c_str(), q["rel_error_pct"].get<double>());
   std::printf("runs: %d executed, %d from the store; wall %.1f s\nreport: %s\n", r["runs"]["executed"].get<int>(),
               r["runs"]["from_store"].get<int>(), r["timing"]["wall_s"].get<double>(),
               (dir / "report.md").string().c_str());

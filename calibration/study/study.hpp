@@ -80,6 +80,7 @@ struct StudyResponse {
   int importance = 3;
   std::optional<std::pair<double, double>> range;  // the response's physical range (e.g. [0, 100] for a rate)
   std::string pointer;
+  std::string target_pointer;  // where the target was written ("/responses/0/target" or ".../measured/mean")
 };
 
 struct StudySeeds {

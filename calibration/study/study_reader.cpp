@@ -225,6 +225,7 @@ StudyResponse read_response(const SchemaCursor& c, const Study& s) {
   }
   if (r.target) {
     const SchemaCursor at = c.has("target") ? c.at("target") : c.at("measured").at("mean");
+    r.target_pointer = at.pointer();
     if (r.range && (*r.target < r.range->first || *r.target > r.range->second))
       at.fail("study.schema.110", "target " + shortest_text(*r.target) + " lies outside the response's range [" +
                                       shortest_text(r.range->first) + ", " + shortest_text(r.range->second) +

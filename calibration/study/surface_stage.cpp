@@ -152,7 +152,7 @@ void run_surface(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
       const double lo_room = f.log ? INFINITY : centre[j] - f.scale(f.limit_low);
       const double hi_room = std::isfinite(f.limit_high) ? f.scale(f.limit_high) - centre[j] : INFINITY;
       if (std::min(lo_room, hi_room) <= 0)
-        throw Error("study.stage.301", resp.pointer + (resp.target ? "/target" : ""),
+        throw Error("study.stage.301", (resp.target_pointer.empty() ? resp.pointer : resp.target_pointer),
                     "the surface region would be centred outside the limits of " + f.name + "; the target " +
                         shortest_text(target) + " is not reachable inside the factors' physical limits");
       if (h * extent >= std::min(lo_room, hi_room)) {
@@ -215,7 +215,7 @@ void run_surface(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
                                 {"factors", names},
                                 {"reached", false},
                                 {"attempts", attempts}});
-        throw Error("study.stage.301", resp.pointer + (resp.target ? "/target" : ""),
+        throw Error("study.stage.301", (resp.target_pointer.empty() ? resp.pointer : resp.target_pointer),
                     range_text + "; " + why +
                         ". Widen the factors' ranges or limits, allow more \"max_extensions\", or set "
                         "\"on_unreachable\": \"continue\" for a flagged boundary optimum");
