@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 preset="${1:-release}"
 
 packages=(cmake ninja-build g++ ccache libeigen3-dev libgsl-dev libnlopt-cxx-dev
-          nlohmann-json3-dev catch2 libcli11-dev)
+          nlohmann-json3-dev catch2 libcli11-dev gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

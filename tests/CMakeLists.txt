@@ -112,6 +112,11 @@ endforeach()
 ricecal_expect(NAME "cli: run of a study whose target is out of reach exits 2 after reporting what finished" EXIT 2
                MATCH "what finished is reported in.*study.stage.301. /responses/0/measured/mean: the surface reaches"
                ARGS run tests/data/studies/bad/unreachable_target.json -q --no-plots --output ${CMAKE_CURRENT_BINARY_DIR}/study-unreachable)
+foreach(study bending-primary bending-secondary bending-tertiary threshing-45 step-01-analytic-bowl/study
+              step-02-bending-primary-fast/study step-03-log-factors/study)
+  ricecal_expect(NAME "cli: studies/${study}.json is a valid study" EXIT 0 MATCH "valid"
+                 ARGS run studies/${study}.json --check)
+endforeach()
 ricecal_expect(NAME "cli: report of a folder without a study result exits 2" EXIT 2 MATCH "study.io.100"
                ARGS report tests/data)
 ricecal_expect(NAME "cli: check of a study result against an analyze golden exits 2" EXIT 2 MATCH "not a study result"

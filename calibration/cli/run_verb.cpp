@@ -12,6 +12,7 @@
 
 #include "calibration/runner/runner.hpp"
 #include "calibration/study/study.hpp"
+#include "calibration/study/study_context.hpp"
 #include "calibration/study/study_run.hpp"
 
 namespace ricecal::cli {
@@ -60,7 +61,7 @@ void add_run_verb(CLI::App& app, int& exit_code) {
   struct Args {
     std::string study, output;
     int jobs = 0;
-    bool json = false, no_plots = false, quiet = false;
+    bool json = false, no_plots = false, quiet = false, check = false;
   };
   auto a = std::make_shared<Args>();
   sub->add_option("STUDY", a->study, "study file (\"format\": \"ricecal-study/1\")")->required();
@@ -70,8 +71,18 @@ void add_run_verb(CLI::App& app, int& exit_code) {
   sub->add_flag("--json", a->json, "print the result JSON (ricecal-study-result/1) instead of the summary");
   sub->add_flag("--no-plots", a->no_plots, "write the plot scripts but do not run gnuplot");
   sub->add_flag("-q,--quiet", a->quiet, "no progress lines");
+  sub->add_flag("--check", a->check, "only validate the study (schema, setting pointers) and list its stages");
   sub->callback([a, &exit_code] {
     const calibration::Study study = calibration::read_study(a->study);
+    if (a->check) {
+      const calibration::StudyContext context(study, 1);  // builds the simulators, checks every pointer
+      std::printf("%s: valid; %zu factors, %zu responses, stages:", a->study.c_str(), study.factors.size(),
+                  study.responses.size());
+      for (const auto& s : study.stages) std::printf(" %s", s.kind.c_str());
+      std::printf("\n");
+      exit_code = kOk;
+      return;
+    }
     calibration::RunStudyOptions o;
     o.jobs = a->jobs;
     o.output = a->output;

@@ -142,6 +142,12 @@ std::vector<std::string> names(const Json& a) {
   return v;
 }
 
+std::string point_text(const Json& p) {
+  std::string t;
+  for (auto it = p.begin(); it != p.end(); ++it) t += (t.empty() ? "" : ", ") + it.key() + " " + num(it.value());
+  return t;
+}
+
 std::string screening(const Json& r, const Json& s, const PlotSet& plots) {
   const std::string resp = s["response"].get<std::string>();
   std::string md = "## Screening\n\n" + s["design"]["kind"].get<std::string>() + " design, " +
@@ -150,13 +156,14 @@ std::string screening(const Json& r, const Json& s, const PlotSet& plots) {
   md += "Effects on " + resp + " (change from the factor's low to its high level; t and p of the linear fit";
   const Json& sc = s["seed_scatter"];
   const bool scatter = sc.contains(resp);
+  const std::string at = s.value("probe_is_centre", true) ? "the centre" : "the probe point";
   if (scatter && sc[resp]["sd"].get<double>() == 0)
-    md += "; the seed does not change " + resp + ": " +
+    md += "; the seed does not change " + resp + " at " + at + ": " +
           num(sc[resp]["seeds"].is_array() ? Json(sc[resp]["seeds"].size()) : sc[resp]["seeds"]) +
-          " seeds at the centre gave the same value";
+          " seeds gave the same value";
   else if (scatter)
     md += "; seed scatter beside them: one run's response varies by sd " + num(sc[resp]["sd"]) + " " +
-          unit_of(r, resp) + " between seeds (" + sc[resp]["from"].get<std::string>() +
+          unit_of(r, resp) + " between seeds at " + at + " (" + sc[resp]["from"].get<std::string>() +
           "), so an effect is uncertain by ±" + num(sc[resp]["effect_se"]) + " from the seeds alone";
   const bool oat = s.value("no_effect_from", "") == "one_at_a_time";
   md += "):\n\n| factor | effect | % of mean | t | p | significant | |effect| / seed se |" +
@@ -179,8 +186,10 @@ std::string screening(const Json& r, const Json& s, const PlotSet& plots) {
     md += "\n";
   }
   if (oat)
-    md += "\n\"Alone\": the factor at its low and at its high level with every other factor at the centre (" +
-          num(s["one_at_a_time_centre"]) +
+    md += "\n\"Alone\": the factor at its low and at its high level with every other factor at " +
+          std::string(s.value("probe_is_centre", true) ? "the centre"
+                                                       : "the probe point " + point_text(s["probe_point"])) +
+          " (" + num(s["one_at_a_time_centre"]) +
           " there). The design's effects mix in interactions (Plackett-Burman columns are partially aliased with "
           "two-factor interactions); these do not, and they decide \"no effect\" (below " +
           num(s["no_effect_pct"]) + " % of the centre).\n";

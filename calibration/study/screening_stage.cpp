@@ -35,7 +35,8 @@ doe::Design screening_design(const ScreeningOptions& o, std::vector<doe::Coding>
 
 // Seed scatter of every response: pooled over replicated design points, or from
 // `n` seeds at the centre when the design has one seed per point.
-Json seed_scatter(const ScreeningOptions& o, StudyContext& ctx, const Evaluation& design, std::size_t rows) {
+Json seed_scatter(const ScreeningOptions& o, StudyContext& ctx, const Evaluation& design, std::size_t rows,
+                  const std::vector<double>& probe) {
   const Study& s = ctx.study();
   Json out = Json::object();
   if (s.seeds.replicates > 1) {
@@ -57,16 +58,14 @@ Json seed_scatter(const ScreeningOptions& o, StudyContext& ctx, const Evaluation
   if (o.scatter_seeds < 2) return out;
   std::vector<std::uint64_t> seeds;
   for (int r = 0; r < o.scatter_seeds; ++r) seeds.push_back(s.seeds.base + static_cast<std::uint64_t>(r));
-  std::vector<double> centre;
-  for (const auto& f : s.factors) centre.push_back(f.centre());
-  const Evaluation e = ctx.evaluate_common({centre}, seeds, "screening scatter");
+  const Evaluation e = ctx.evaluate_common({probe}, seeds, "screening scatter");
   for (std::size_t q = 0; q < s.responses.size(); ++q) {
     // Round-off of a seed-independent simulator is no scatter.
     const double sd = e.sd(q, 0) > 1e-12 * std::abs(e.mean(q, 0)) ? e.sd(q, 0) : 0.0;
     out[s.responses[q].name] = {{"sd", sd},
                                 {"mean", e.mean(q, 0)},
                                 {"values", e.values[q][0]},
-                                {"from", "centre seeds"},
+                                {"from", o.probe.empty() ? "centre seeds" : "seeds at the probe point"},
                                 {"seeds", seeds},
                                 // An effect is a difference of two means of N/2 runs: se = 2·sd/√N.
                                 {"effect_se", 2 * sd / std::sqrt(static_cast<double>(rows))}};
@@ -117,16 +116,18 @@ void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) 
   out.linear = fit.beta.segment(1, static_cast<Eigen::Index>(s.factors.size()));
   out.intercept = fit.beta(0);
   const double mean = fit.statistics.mean;
-  const Json scatter = seed_scatter(o, ctx, runs, rows);
+  std::vector<double> probe = centre;
+  for (const auto& [name, v] : o.probe) probe[s.factor_index(name)] = v;
+  const Json scatter = seed_scatter(o, ctx, runs, rows, probe);
   // One factor at a time, the others at the centre: each factor's own effect, which the
   // two-level design mixes with interactions (Plackett-Burman aliasing is partial, not zero).
   std::vector<double> oat_low, oat_high;
   double oat_centre = NAN;
   if (o.one_at_a_time) {
-    std::vector<std::vector<double>> pts{centre};
+    std::vector<std::vector<double>> pts{probe};
     for (std::size_t f = 0; f < s.factors.size(); ++f) {
-      pts.push_back(centre), pts.back()[f] = s.factors[f].low;
-      pts.push_back(centre), pts.back()[f] = s.factors[f].high;
+      pts.push_back(probe), pts.back()[f] = s.factors[f].low;
+      pts.push_back(probe), pts.back()[f] = s.factors[f].high;
     }
     const Evaluation e = ctx.evaluate_common(pts, {s.seeds.base}, "screening one-at-a-time");
     oat_centre = e.mean(q, 0);
@@ -211,6 +212,8 @@ void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) 
   rec["no_effect"] = no_effect;
   rec["no_effect_from"] = o.one_at_a_time ? "one_at_a_time" : "design";
   if (o.one_at_a_time) rec["one_at_a_time_centre"] = oat_centre;
+  rec["probe_point"] = point_json(s, probe);
+  rec["probe_is_centre"] = o.probe.empty();
   rec["no_effect_pct"] = o.no_effect_pct;
   rec["analysis"] = result_json(file, analysis);
   state.stages.push_back(rec);

@@ -25,6 +25,8 @@ struct ScreeningOptions {
   int scatter_seeds = 3;                   // seeds run at the centre to show the seed scatter (0 = none)
   bool one_at_a_time = true;               // also each factor alone at low and high (2k runs): its effect
                                            // free of the design's aliasing with interactions
+  std::map<std::string, double> probe;     // where the scatter and one-at-a-time runs sit: these factor values,
+                                           // the rest at the centre (default: the centre)
   double no_effect_pct = 0.1;              // |effect| below this % of the mean response = "no effect"
   std::string response;                    // response the choice is made on ("" = the first with a goal)
 };

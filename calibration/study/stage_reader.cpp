@@ -62,7 +62,7 @@ std::map<std::string, double> factor_values(const SchemaCursor& c, const Study& 
 
 ScreeningOptions read_screening(const SchemaCursor& c, const Study& s) {
   c.require_object({"kind", "note", "design", "runs", "generators", "centre_points", "alpha", "max_significant",
-                    "significant", "scatter_seeds", "one_at_a_time", "no_effect_pct", "response"});
+                    "significant", "scatter_seeds", "one_at_a_time", "probe_point", "no_effect_pct", "response"});
   ScreeningOptions o;
   if (auto d = c.find("design")) o.design = d->one_of({"plackett_burman", "fractional_factorial", "full_factorial"});
   const int k = static_cast<int>(s.factors.size());
@@ -104,6 +104,7 @@ ScreeningOptions read_screening(const SchemaCursor& c, const Study& s) {
   o.scatter_seeds = static_cast<int>(c.integer_or("scatter_seeds", 3, 0, 50));
   if (o.scatter_seeds == 1) c.at("scatter_seeds").fail("study.schema.104", "a scatter needs at least 2 seeds (or 0)");
   o.one_at_a_time = c.boolean_or("one_at_a_time", true);
+  if (auto p = c.find("probe_point")) o.probe = factor_values(*p, s);
   o.no_effect_pct = c.number_or("no_effect_pct", 0.1);
   if (auto r = c.find("response")) o.response = response_name(*r, s);
   return o;

@@ -138,7 +138,7 @@ TEST_CASE("An unreachable target stops the study with an error naming the target
   } catch (const Error& e) {
     where = "[" + e.id() + "] " + e.location();
   }
-  CHECK(where == "[study.stage.301] /responses/0/target");
+  CHECK(where == "[study.stage.301] /responses/0/measured/mean");  // where the target comes from
   const auto saved = ricecal::read_json_file(
       (scratch("unreachable-probe").parent_path() / "ricecal-study-test-unreachable" / kStudyResultFile).string(),
       "test");
