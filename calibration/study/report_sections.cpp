@@ -24,9 +24,10 @@ std::string p_value(const Json& v) {
   return p < 1e-4 ? "< 0.0001" : readable(p, 3);
 }
 
+// " N" for a response in N, "" for a unitless one (to follow a number).
 std::string unit_of(const Json& r, const std::string& response) {
   for (const auto& q : r["responses"])
-    if (q["name"] == response) return q["unit"].get<std::string>();
+    if (q["name"] == response) return q["unit"].get<std::string>().empty() ? "" : " " + q["unit"].get<std::string>();
   return "";
 }
 
@@ -162,13 +163,13 @@ std::string screening(const Json& r, const Json& s, const PlotSet& plots) {
           num(sc[resp]["seeds"].is_array() ? Json(sc[resp]["seeds"].size()) : sc[resp]["seeds"]) +
           " seeds gave the same value";
   else if (scatter)
-    md += "; seed scatter beside them: one run's response varies by sd " + num(sc[resp]["sd"]) + " " +
-          unit_of(r, resp) + " between seeds at " + at + " (" + sc[resp]["from"].get<std::string>() +
-          "), so an effect is uncertain by ±" + num(sc[resp]["effect_se"]) + " from the seeds alone";
+    md += "; seed scatter beside them: one run's response varies by sd " + num(sc[resp]["sd"]) + unit_of(r, resp) +
+          " between seeds at " + at + " (" + sc[resp]["from"].get<std::string>() + "), so an effect is uncertain by ±" +
+          num(sc[resp]["effect_se"]) + " from the seeds alone";
   const bool oat = s.value("no_effect_from", "") == "one_at_a_time";
   md += "):\n\n| factor | effect | % of mean | t | p | significant | |effect| / seed se |" +
-        std::string(oat ? " alone, low → high | % of centre |" : "") + "\n|---|---|---|---|---|---|---|" +
-        (oat ? "---|---|" : "") + "\n";
+        std::string(oat ? " alone, low → high | change, % of centre | largest move, % |" : "") +
+        "\n|---|---|---|---|---|---|---|" + (oat ? "---|---|---|" : "") + "\n";
   for (const auto& e : s["effects"]) {
     std::string ratio;
     if (scatter && sc[resp]["effect_se"].get<double>() > 0)
@@ -180,7 +181,8 @@ std::string screening(const Json& r, const Json& s, const PlotSet& plots) {
           (e["no_effect"].get<bool>() ? " (no effect)" : "") + " | " + ratio + " |";
     if (oat) {
       const Json& a = e["one_at_a_time"];
-      md += " " + num(a["low"]) + " → " + num(a["high"]) + " | " + num(a["change_pct"], 3) +
+      md += " " + num(a["low"]) + " → " + num(a["high"]) + " | " + num(a["change_pct"], 3) + " | " +
+            num(a["largest_deviation_pct"], 3) +
             (a["within_seed_scatter"].get<bool>() ? " (within the seed scatter)" : "") + " |";
     }
     md += "\n";
@@ -191,8 +193,9 @@ std::string screening(const Json& r, const Json& s, const PlotSet& plots) {
                                                        : "the probe point " + point_text(s["probe_point"])) +
           " (" + num(s["one_at_a_time_centre"]) +
           " there). The design's effects mix in interactions (Plackett-Burman columns are partially aliased with "
-          "two-factor interactions); these do not, and they decide \"no effect\" (below " +
-          num(s["no_effect_pct"]) + " % of the centre).\n";
+          "two-factor interactions); these do not, and they decide \"no effect\" (neither end moves the response from "
+          "the centre's value by " +
+          num(s["no_effect_pct"]) + " % or more).\n";
   std::string sig;
   for (const auto& n : names(s["significant"])) sig += (sig.empty() ? "" : ", ") + n;
   md += "\nCarried on: **" + sig + "** (alpha " + num(s["alpha"]) + ").\n\n";
@@ -208,7 +211,7 @@ std::string path(const Json& r, const Json& s, const PlotSet& plots) {
                    (s["method"] == "corner" ? "" : s["direction"].get<std::string>()) + " over ";
   std::string f;
   for (const auto& n : names(s["factors"])) f += (f.empty() ? "" : ", ") + n;
-  md += f + (s.contains("target") ? ", toward the target " + num(s["target"]) + " " + unit_of(r, resp) : "") + ".\n\n";
+  md += f + (s.contains("target") ? ", toward the target " + num(s["target"]) + unit_of(r, resp) : "") + ".\n\n";
   md += "| step |";
   std::string rule = "|---|";
   for (const auto& n : names(s["factors"])) md += " " + n + " |", rule += "---|";
@@ -234,8 +237,7 @@ std::string surface(const Json& r, const Json& s, const PlotSet& plots) {
       first = false;
     }
     md += " (" + a["design"]["kind"].get<std::string>() + ", " + num(a["design"]["runs"]) + " runs). The fitted " +
-          resp + " reaches " + num(a["reachable"]["low"]) + " … " + num(a["reachable"]["high"]) + " " +
-          unit_of(r, resp) +
+          resp + " reaches " + num(a["reachable"]["low"]) + " … " + num(a["reachable"]["high"]) + unit_of(r, resp) +
           (a["reachable"]["reached"].get<bool>() ? ", which contains the target.\n\n" : ": target out of reach.\n\n");
   }
   const Json& last = s["attempts"].back();
@@ -256,8 +258,8 @@ std::string optimum(const Json& r, const Json& s) {
           (coded.contains(it.key()) ? num(coded[it.key()], 3) : "held") + " |\n";
   md += "\n| response | predicted | 95 % prediction interval | d |\n|---|---|---|---|\n";
   for (auto it = s["predicted"].begin(); it != s["predicted"].end(); ++it)
-    md += "| " + it.key() + " | " + num(it.value()["mean"]) + " " + unit_of(r, it.key()) + " | " +
-          num(it.value()["pi_low"]) + " … " + num(it.value()["pi_high"]) + " | " + num(it.value()["d"], 3) + " |\n";
+    md += "| " + it.key() + " | " + num(it.value()["mean"]) + unit_of(r, it.key()) + " | " + num(it.value()["pi_low"]) +
+          " … " + num(it.value()["pi_high"]) + " | " + num(it.value()["d"], 3) + " |\n";
   return md + "\n";
 }
 

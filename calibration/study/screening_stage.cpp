@@ -161,13 +161,17 @@ void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) 
     if (o.one_at_a_time) {
       const double change = oat_high[f] - oat_low[f];
       const double change_pct = oat_centre != 0 ? 100 * change / std::abs(oat_centre) : NAN;
-      none = std::isfinite(change_pct) && std::abs(change_pct) < o.no_effect_pct;
+      // Either end against the centre, so that pure curvature (same value at both ends) is an effect too.
+      const double deviation = std::max(std::abs(oat_high[f] - oat_centre), std::abs(oat_low[f] - oat_centre));
+      const double deviation_pct = oat_centre != 0 ? 100 * deviation / std::abs(oat_centre) : NAN;
+      none = std::isfinite(deviation_pct) && deviation_pct < o.no_effect_pct;
       // A difference of two single runs scatters by √2 · sd; within 2 of those it is not seen.
       e["one_at_a_time"] = {{"low", oat_low[f]},
                             {"high", oat_high[f]},
                             {"change", change},
                             {"change_pct", change_pct},
-                            {"within_seed_scatter", seed_sd > 0 && std::abs(change) < 2 * std::sqrt(2.0) * seed_sd}};
+                            {"largest_deviation_pct", deviation_pct},
+                            {"within_seed_scatter", seed_sd > 0 && deviation < 2 * std::sqrt(2.0) * seed_sd}};
     }
     e["no_effect"] = none;
     if (none) no_effect.push_back(s.factors[f].name);

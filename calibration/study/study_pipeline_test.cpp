@@ -79,8 +79,8 @@ TEST_CASE("A study on the analytic bowl recovers its minimum through screening, 
   const Json r = run(bowl(), "bowl");
   CHECK(r["status"] == "complete");
   const Json& scr = stage(r, "screening");
-  CHECK(scr["significant"] == Json::array({"b", "a"}));  // c, d, e have no linear effect here
-  CHECK(scr["no_effect"] == Json::array({"c", "d", "e"}));
+  CHECK(scr["significant"] == Json::array({"b", "a"}));  // c's effect is pure curvature, d and e have none
+  CHECK(scr["no_effect"] == Json::array({"d", "e"}));
   CHECK(stage(r, "path")["reached"] == true);
   const Json& p = stage(r, "optimum")["point"];
   CHECK(p["a"].get<double>() == Approx(1.0).margin(1e-4));
