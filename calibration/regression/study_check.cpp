@@ -105,6 +105,13 @@ std::vector<MovedValue> check_study_result(const Json& result, const Json& golde
         c.table(p + "/table", ga[k]["table"], ra[k]["table"]);
         c.analysis(p, ga[k]["analysis"], ra[k]["analysis"]);
       }
+    } else if (kind == "least_squares") {
+      for (std::size_t k = 0; k < g["parameters"].size() && k < r["parameters"].size(); ++k) {
+        const std::string p = kind + "/" + g["parameters"][k]["factor"].get<std::string>();
+        c.number(p + "/value", g["parameters"][k]["value"], r["parameters"][k]["value"]);
+        c.number(p + "/std_error", g["parameters"][k]["std_error"], r["parameters"][k]["std_error"]);
+      }
+      c.number(kind + "/chi2", g["chi2"], r["chi2"]);
     } else if (kind == "verification") {
       for (std::size_t k = 0; k < g["responses"].size() && k < r["responses"].size(); ++k) {
         const std::string p = kind + "/" + g["responses"][k]["name"].get<std::string>();

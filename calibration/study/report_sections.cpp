@@ -286,6 +286,40 @@ std::string verification(const Json& r, const Json& s, const PlotSet& plots) {
   return md + images(plots, "verification");
 }
 
+std::string least_squares(const Json& r, const Json& s) {
+  std::string md =
+      "## Least squares\n\nThe factors fitted directly to the measured values (Levenberg-Marquardt, every run "
+      "with seed " +
+      num(s["seed"]) + "): " + (s["converged"].get<bool>() ? "converged" : "**not converged**") + " after " +
+      num(s["iterations"]) + " iterations, " + num(s["evaluations"]) + " runs (" + s["stop_reason"].get<std::string>() +
+      "); chi2 " + num(s["chi2"]) + " on " + num(s["dof"]) +
+      " degrees of freedom.\n\n| factor | estimate | standard error | published |\n|---|---|---|---|\n";
+  for (const auto& p : s["parameters"])
+    md += "| " + p["factor"].get<std::string>() + " | " + num(p["value"]) + " " + p["unit"].get<std::string>() + " | " +
+          num(p["std_error"], 3) +
+          (p.contains("factor_of_one_se") ? " (×/÷ " + num(p["factor_of_one_se"], 3) + ")" : "") +
+          (p["at_bound"].get<bool>() ? " (on a bound: not meaningful)" : "") + " | " + num(p.value("article", Json())) +
+          " |\n";
+  md += "\n| response | measured | its standard error | simulated | residual / se |\n|---|---|---|---|---|\n";
+  for (const auto& q : s["residuals"])
+    md += "| " + q["response"].get<std::string>() + " | " + num(q["measured"]) +
+          unit_of(r, q["response"].get<std::string>()) + " | " + num(q["se"], 3) + " | " + num(q["simulated"]) + " | " +
+          num(q["standardized"], 3) + " |\n";
+  if (s["parameters"].size() > 1) {
+    md += "\nCorrelation of the estimates:\n\n|";
+    for (const auto& p : s["parameters"]) md += " | " + p["factor"].get<std::string>();
+    md += " |\n|---|";
+    for (std::size_t i = 0; i < s["parameters"].size(); ++i) md += "---|";
+    md += "\n";
+    for (std::size_t i = 0; i < s["parameters"].size(); ++i) {
+      md += "| " + s["parameters"][i]["factor"].get<std::string>();
+      for (const auto& c : s["correlation"][i]) md += " | " + num(c, 3);
+      md += " |\n";
+    }
+  }
+  return md + "\n";
+}
+
 }  // namespace
 
 std::string setup_section(const Json& r) {
@@ -327,6 +361,7 @@ std::string stage_section(const Json& r, const Json& s, const PlotSet& plots) {
   if (kind == "surface") return surface(r, s, plots);
   if (kind == "optimum") return optimum(r, s);
   if (kind == "verification") return verification(r, s, plots);
+  if (kind == "least_squares") return least_squares(r, s);
   return "## " + kind + "\n\n```\n" + s.dump(1) + "\n```\n\n";
 }
 

@@ -215,7 +215,7 @@ VerificationOptions read_verification(const SchemaCursor& c, const Study& s) {
 
 LeastSquaresOptions read_least_squares(const SchemaCursor& c, const Study& s) {
   c.require_object({"kind", "note", "factors", "start", "start_point", "relative_step", "max_iterations", "tolerance",
-                    "central_differences", "seed"});
+                    "central_differences", "seed", "box_half_ranges"});
   LeastSquaresOptions o;
   if (auto f = c.find("factors")) o.factors = factor_list(*f, s);
   if (auto st = c.find("start")) o.start = st->one_of({"optimum", "centre"});
@@ -225,6 +225,7 @@ LeastSquaresOptions read_least_squares(const SchemaCursor& c, const Study& s) {
   if (auto t = c.find("tolerance")) o.tolerance = t->positive();
   o.central_differences = c.boolean_or("central_differences", false);
   o.seed = static_cast<std::uint64_t>(c.integer_or("seed", 0, 0, 1LL << 40));
+  if (auto b = c.find("box_half_ranges")) o.box_half_ranges = b->positive();
   bool any = false;
   for (const auto& r : s.responses) {
     if (!r.measured) continue;

@@ -1,0 +1,161 @@
+// Least squares: the factors fitted directly to the measured values, without a
+// response surface: minimise χ² = Σ ((measured − simulated)/se)² over the factors
+// (se = sd/√n of each measurement) by bounded Levenberg-Marquardt with finite-
+// difference sensitivities (doe/levenberg_marquardt.hpp); every Jacobian's runs go
+// to the runner as one batch and all runs share one seed (common random numbers,
+// so a difference quotient sees the parameter, not the seed). The parameters'
+// standard errors come from (JᵀJ)⁻¹ at the estimate. Parameters are coded as in
+// the screening (log10 for log factors); the search box is ±box_half_ranges around
+// the screening centre, cut at the physical limits.
+#include <cmath>
+
+#include "calibration/analysis/printed_value.hpp"
+#include "calibration/error.hpp"
+#include "calibration/study/design_runs.hpp"
+#include "calibration/study/stages.hpp"
+#include "doe/error.hpp"
+#include "doe/levenberg_marquardt.hpp"
+
+namespace ricecal::calibration {
+
+using Json = nlohmann::ordered_json;
+
+void run_least_squares(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
+  const auto& o = std::get<LeastSquaresOptions>(spec.options);
+  const Study& s = ctx.study();
+  std::vector<std::size_t> factors;
+  if (!o.factors.empty())
+    for (const auto& n : o.factors) factors.push_back(s.factor_index(n));
+  else if (state.surface)
+    factors = state.surface->factors;
+  else if (state.screening)
+    factors = state.screening->significant;
+  else
+    for (std::size_t f = 0; f < s.factors.size(); ++f) factors.push_back(f);
+  const std::size_t k = factors.size();
+  std::vector<doe::Coding> coding;
+  for (std::size_t f : factors) coding.push_back(factor_coding(s.factors[f], s.factors[f].low, s.factors[f].high));
+
+  // The start: the optimum (or the last calibrated point), else the held values; overrides on top.
+  std::vector<double> base = ctx.held_point();
+  if ((o.start == "optimum" || o.start.empty()) && state.optimum) base = state.optimum->point;
+  for (const auto& [name, v] : o.start_point) base[s.factor_index(name)] = v;
+
+  doe::LeastSquaresProblem problem;
+  problem.lower.resize(static_cast<Eigen::Index>(k));
+  problem.upper.resize(static_cast<Eigen::Index>(k));
+  problem.start.resize(static_cast<Eigen::Index>(k));
+  for (std::size_t j = 0; j < k; ++j) {
+    const StudyFactor& f = s.factors[factors[j]];
+    double lo = -o.box_half_ranges, hi = o.box_half_ranges;
+    if (f.limit_low > 0 || (!f.log && std::isfinite(f.limit_low)))
+      lo = std::max(lo, coding[j].to_coded(f.scale(f.limit_low)));
+    if (std::isfinite(f.limit_high)) hi = std::min(hi, coding[j].to_coded(f.scale(f.limit_high)));
+    const auto J = static_cast<Eigen::Index>(j);
+    problem.lower(J) = lo;
+    problem.upper(J) = hi;
+    problem.start(J) = std::clamp(coding[j].to_coded(f.scale(base[factors[j]])), lo, hi);
+  }
+  std::vector<std::size_t> measured;
+  for (std::size_t q = 0; q < s.responses.size(); ++q)
+    if (s.responses[q].measured) measured.push_back(q);
+  auto se = [&](std::size_t q) {
+    const Measured& m = *s.responses[q].measured;
+    return *m.sd / std::sqrt(static_cast<double>(m.n.value_or(1)));
+  };
+  const std::uint64_t seed = o.seed ? o.seed : s.seeds.base;
+  auto to_point = [&](const Eigen::VectorXd& theta) { return point_from_coded(s, base, factors, coding, theta); };
+  problem.evaluate = [&](const std::vector<Eigen::VectorXd>& thetas) {
+    std::vector<std::vector<double>> pts;
+    for (const auto& t : thetas) pts.push_back(to_point(t));
+    const Evaluation e = ctx.evaluate_common(pts, {seed}, "least squares");
+    std::vector<Eigen::VectorXd> out;
+    for (std::size_t i = 0; i < thetas.size(); ++i) {
+      Eigen::VectorXd r(static_cast<Eigen::Index>(measured.size()));
+      for (std::size_t m = 0; m < measured.size(); ++m)
+        r(static_cast<Eigen::Index>(m)) =
+            (s.responses[measured[m]].measured->mean - e.mean(measured[m], i)) / se(measured[m]);
+      out.push_back(r);
+    }
+    return out;
+  };
+  doe::LeastSquaresOptions lo;
+  lo.relative_step = o.relative_step;
+  lo.max_iterations = o.max_iterations;
+  lo.tolerance = o.tolerance;
+  lo.central_differences = o.central_differences;
+  doe::LeastSquaresFit fit;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double runner_before = ctx.timing().runner;
+  try {
+    fit = doe::levenberg_marquardt(problem, lo);
+  } catch (const doe::Error& e) {
+    throw Error("study.stage.302", spec.pointer, std::string("the least-squares fit cannot go on: ") + e.what());
+  }
+  // The fit's own time, without the simulations it asked for.
+  ctx.timing().statistics += seconds_since(t0) - (ctx.timing().runner - runner_before);
+
+  PointOutcome p;
+  p.from = "least_squares";
+  p.point = to_point(fit.estimate);
+  Json params = Json::array();
+  for (std::size_t j = 0; j < k; ++j) {
+    const StudyFactor& f = s.factors[factors[j]];
+    const auto J = static_cast<Eigen::Index>(j);
+    const double v = p.point[factors[j]], se_coded = fit.standard_errors(J);
+    // Delta method: d actual / d coded = half-range (linear) or ln(10)·half-range·value (log10).
+    const double se_actual =
+        f.log ? std::log(10.0) * coding[j].half_range * v * se_coded : coding[j].half_range * se_coded;
+    Json j2 = {{"factor", f.name},
+               {"value", v},
+               {"unit", f.unit},
+               {"std_error", se_actual},
+               {"coded", fit.estimate(J)},
+               {"coded_std_error", se_coded},
+               {"at_bound", static_cast<bool>(fit.at_bound[j])}};
+    if (f.log) j2["factor_of_one_se"] = std::pow(10.0, coding[j].half_range * se_coded);
+    if (f.article) j2["article"] = *f.article;
+    params.push_back(j2);
+  }
+  Json corr = Json::array();
+  for (std::size_t a = 0; a < k; ++a) {
+    Json row = Json::array();
+    for (std::size_t b = 0; b < k; ++b) {
+      const auto A = static_cast<Eigen::Index>(a), B = static_cast<Eigen::Index>(b);
+      const double d = std::sqrt(fit.covariance(A, A) * fit.covariance(B, B));
+      row.push_back(d > 0 ? fit.covariance(A, B) / d : 0.0);
+    }
+    corr.push_back(row);
+  }
+  Json residuals = Json::array();
+  for (std::size_t m = 0; m < measured.size(); ++m) {
+    const StudyResponse& r = s.responses[measured[m]];
+    const double res = fit.residuals(static_cast<Eigen::Index>(m));
+    const double simulated = r.measured->mean - res * se(measured[m]);
+    residuals.push_back({{"response", r.name},
+                         {"measured", r.measured->mean},
+                         {"se", se(measured[m])},
+                         {"simulated", simulated},
+                         {"standardized", res}});
+    p.predicted[r.name] = {{"mean", simulated}};
+  }
+  Json rec;
+  rec["kind"] = "least_squares";
+  rec["pointer"] = spec.pointer;
+  rec["seed"] = seed;
+  rec["parameters"] = params;
+  rec["correlation"] = corr;
+  rec["residuals"] = residuals;
+  rec["chi2"] = fit.chi2;
+  rec["dof"] = fit.dof;
+  rec["converged"] = fit.converged;
+  rec["stop_reason"] = fit.stop_reason;
+  rec["iterations"] = fit.iterations;
+  rec["evaluations"] = fit.evaluations;
+  rec["point"] = point_json(s, p.point);
+  state.stages.push_back(rec);
+  if (!fit.converged) state.notes.push_back("least_squares: not converged (" + fit.stop_reason + ")");
+  state.least_squares = std::move(p);
+}
+
+}  // namespace ricecal::calibration
