@@ -172,7 +172,7 @@ Evaluation StudyContext::evaluate(const std::vector<std::vector<double>>& points
     e.details.assign(study_.tests.size(), std::vector<std::vector<json>>(points.size(), std::vector<json>(reps)));
   for (std::size_t i = 0; i < results.size(); ++i) {
     const RunResult& r = results[i];
-    if (r.from_store) {
+    if (r.from_store || r.attempts == 0) {  // stored earlier, or an identical request in this batch ran
       ++timing_.from_store;
     } else {
       ++timing_.executed;

@@ -22,7 +22,7 @@ struct StudyTiming {
   double simulation = 0;  // summed wall time of the runs executed now (over every job)
   double statistics = 0;  // fits, ANOVA, elimination, optimisation, reachability searches
   int executed = 0;       // runs executed now
-  int from_store = 0;     // runs found in the store
+  int from_store = 0;     // runs found in the store (or identical to another run of the same batch)
   int retried = 0;        // runs that failed once and were run again
 };
 

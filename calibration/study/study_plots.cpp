@@ -79,10 +79,11 @@ struct Writer {
            const std::string& body) {
     write_file_atomically(dir / (name + ".dat"), data);
     std::string gp = "# " + title + "\n# redraw: cd plots && gnuplot " + name + ".gp\n";
-    gp += "set datafile separator whitespace\nset grid\nset key outside bottom center horizontal\n";
-    gp += "set terminal svg size 800,560 dynamic enhanced font 'Sans,12' background rgb 'white'\n";
+    // noenhanced: names such as peak_force_N are text, not subscripts.
+    gp += "set datafile separator whitespace\nset grid\nset key inside top left box opaque\n";
+    gp += "set terminal svg size 800,560 dynamic noenhanced font 'Sans,12' background rgb 'white'\n";
     gp += "set output '" + name + ".svg.tmp'\n" + body + "\nunset output\n";
-    gp += "set terminal pngcairo size 800,560 enhanced font 'Sans,10'\nset output '" + name + ".png.tmp'\n" + body +
+    gp += "set terminal pngcairo size 800,560 noenhanced font 'Sans,10'\nset output '" + name + ".png.tmp'\n" + body +
           "\nunset output\n";
     write_file_atomically(dir / (name + ".gp"), gp);
     set.plots.push_back({name, title, stage_name, false});
@@ -100,6 +101,7 @@ void pareto(Writer& w, const Json& r) {
   std::string body = "set title " +
                      quote("Pareto chart of standardized effects on " + (*s)["response"].get<std::string>()) +
                      "\nset ylabel '|t| = |effect| / its standard error'\nset style fill solid 0.6\nset boxwidth 0.6\n"
+                     "set key inside top right box opaque\n"
                      "set yrange [0:*]\nset xtics rotate by -30\n";
   if ((*s)["t_critical"].is_number())
     body += "tcrit = " + num((*s)["t_critical"].get<double>()) + "\n";
@@ -124,7 +126,10 @@ void path(Writer& w, const Json& r) {
   std::string body =
       "set title " +
       quote("Path (" + (*s)["method"].get<std::string>() + ", " + (*s)["direction"].get<std::string>() + ")") +
-      "\nset xlabel 'path step'\nset ylabel " + quote(axis(resp, unit_of(r, resp))) + "\n";
+      "\nset xlabel 'path step'\nset xtics 1\nset ylabel " + quote(axis(resp, unit_of(r, resp))) + "\n" +
+      // The key in the corner the responses leave free.
+      ((*s)["direction"] == "descent" ? "set key inside top right box opaque\n"
+                                      : "set key inside bottom right box opaque\n");
   std::string plot = "plot 'path.dat' using 1:2 with linespoints pt 7 lc rgb '#3070b0' title " + quote(resp) +
                      ", '' using ($3 > 0 ? $1 : NaN):2 with points pt 6 ps 2.5 lc rgb 'black' title 'chosen step'";
   if (s->contains("target"))
