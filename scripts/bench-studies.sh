@@ -27,7 +27,7 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 t, n = r["timing"], r["runs"]
 print(f"   status {r['status']}; runs {n['executed']} executed, {n['from_store']} from the store")
-print(f"   wall {t['wall_s']:.0f} s = runner {t['runner_s']:.0f} s (simulation {t['simulation_s']:.0f} s summed over "
+print(f"   CPU {t.get('cpu_s', 0):.0f} s; wall {t['wall_s']:.0f} s = runner {t['runner_s']:.0f} s (simulation {t['simulation_s']:.0f} s summed over "
       f"{t['jobs']} jobs) + statistics {t['statistics_s']:.2f} s + other {t['other_s']:.2f} s")
 for f in r["calibration"].get("factors", []):
     a = f" = {f['ratio_to_article']:.3g} x the article's {f['article']:.4g}" if "article" in f else ""

@@ -81,7 +81,7 @@ struct LeastSquaresOptions {
   double tolerance = 1e-8;                    // relative change of chi2 / step at which the fit stops
   bool central_differences = false;           // central instead of forward differences
   std::uint64_t seed = 0;                     // common seed of every run (0 = the study's base seed)
-  double box_half_ranges = 5;                 // search box: the screening centre ± this many half-ranges, within the limits
+  double box_half_ranges = 5;  // search box: the screening centre ± this many half-ranges, within the limits
 };
 
 using StageOptions = std::variant<ScreeningOptions, PathOptions, SurfaceOptions, OptimumOptions, VerificationOptions,

@@ -1,5 +1,7 @@
 #include "calibration/study/study_context.hpp"
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <numeric>
 
@@ -13,6 +15,17 @@ using nlohmann::json;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double process_cpu_seconds() {
+  double t = 0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    if (getrusage(who, &u) == 0)
+      t += static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+  return t;
 }
 
 double Evaluation::mean(std::size_t r, std::size_t p) const {

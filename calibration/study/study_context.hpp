@@ -16,6 +16,13 @@
 
 namespace ricecal::calibration {
 
+// Seconds since `start` (steady clock).
+double seconds_since(std::chrono::steady_clock::time_point start);
+
+// CPU seconds (user + system) of this process and its finished children: on a shared
+// machine the honest measure of what a study cost, beside its wall time.
+double process_cpu_seconds();
+
 // Where the wall time of a study went (seconds).
 struct StudyTiming {
   double runner = 0;      // inside Runner::run (simulations, the store, scheduling)
@@ -49,6 +56,7 @@ class StudyContext {
   StudyTiming& timing() { return timing_; }
   const StudyTiming& timing() const { return timing_; }
   const std::string& identity(std::size_t test) const { return identities_[test]; }
+  double cpu_at_start() const { return cpu_at_start_; }
 
   // Runs every point with every seed on every test that a response reads.
   // Throws study.run.201 (a run failed twice) or study.run.202 (no number under a response's key).
@@ -69,6 +77,7 @@ class StudyContext {
   const Study& study_;
   Runner* runner_ = nullptr;
   int jobs_;
+  double cpu_at_start_ = process_cpu_seconds();
   StudyTiming timing_;
   std::vector<std::string> identities_;
   std::vector<nlohmann::json> base_;                          // per test: defaults + study settings + fixed
@@ -76,7 +85,5 @@ class StudyContext {
   std::vector<bool> needed_;                                  // per test: some response reads it
 };
 
-// Seconds since `start` (steady clock).
-double seconds_since(std::chrono::steady_clock::time_point start);
 
 }  // namespace ricecal::calibration

@@ -85,8 +85,10 @@ std::string timing(const Json& r) {
   std::string md = "## Time and runs\n\n";
   md += "| | seconds |\n|---|---|\n";
   md += "| wall time of the study | " + readable(wall) + " |\n";
+  if (t.contains("cpu_s"))
+    md += "| CPU time of the study (user + system, every thread) | " + readable(t["cpu_s"].get<double>()) + " |\n";
   md += "| inside the runner (simulations, store, scheduling) | " + readable(runner) + " |\n";
-  md += "| simulation time summed over runs (" + std::to_string(jobs) + " jobs) | " + readable(sim) + " |\n";
+  md += "| simulation wall time summed over runs (" + std::to_string(jobs) + " jobs) | " + readable(sim) + " |\n";
   md += "| statistics (fits, ANOVA, elimination, optimisation, reachability) | " + readable(stats) + " |\n";
   md += "| other (set-up, result JSON, report; this report's own time is not counted) | " +
         readable(t["other_s"].get<double>()) + " |\n\n";

@@ -117,6 +117,7 @@ Json study_result(const Study& s, const StudyState& st, const StudyContext& ctx,
                  {"simulation_s", t.simulation},
                  {"statistics_s", t.statistics},
                  {"other_s", std::max(0.0, wall - t.runner - t.statistics)},
+                 {"cpu_s", process_cpu_seconds() - ctx.cpu_at_start()},
                  {"jobs", ctx.jobs()}};
   r["runs"] = {{"executed", t.executed}, {"from_store", t.from_store}, {"retried", t.retried}};
   r["study"] = s.source;
