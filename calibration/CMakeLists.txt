@@ -22,6 +22,9 @@ add_library(ricecal_calibration
   audit/comparison.cpp
   audit/scale_factor.cpp
   audit/slips.cpp
+  diagnosis/covariate_settings.cpp
+  diagnosis/measurements.cpp
+  diagnosis/measurements_csv.cpp
   regression/check.cpp
   regression/study_check.cpp
   runner/runner.cpp
@@ -29,6 +32,7 @@ add_library(ricecal_calibration
   study/builtin_simulator.cpp
   study/design_runs.cpp
   study/detail/schema_cursor.cpp
+  study/least_squares_stage.cpp
   study/optimum_stage.cpp
   study/path_stage.cpp
   study/reachability.cpp
@@ -48,7 +52,9 @@ add_library(ricecal_calibration
   study/verification_stage.cpp
 )
 target_include_directories(ricecal_calibration PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ricecal_calibration PUBLIC ricecal_doe ricecal_base nlohmann_json::nlohmann_json PRIVATE ricecal_sims ricecal_options)
+target_link_libraries(ricecal_calibration PUBLIC ricecal_doe nlohmann_json::nlohmann_json PRIVATE ricecal_sims ricecal_options)
+# The measurements reader reads its files through base/json_text.hpp.
+target_link_libraries(ricecal_calibration PRIVATE ricecal_base)
 target_compile_definitions(ricecal_calibration PRIVATE RICECAL_VERSION="${PROJECT_VERSION}")
 # GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O3 (GCC bug 105329).
 target_compile_options(ricecal_calibration PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
@@ -76,3 +82,5 @@ ricecal_add_test(NAME calibration_tests
           study/study_pipeline_test.cpp study/study_reader_test.cpp
   LIBS ricecal_calibration)
 target_compile_options(calibration_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# The measurements reader's tests (tag [calibration]).
+target_sources(calibration_tests PRIVATE diagnosis/measurements_test.cpp)

@@ -274,10 +274,13 @@ std::string verification(const Json& r, const Json& s, const PlotSet& plots) {
     md += "| " + q["name"].get<std::string>() + " | " + runs + " | " + num(q["mean"]) + " | " + num(q["sd"], 3) +
           " | " + num(q.value("measured", Json())) + " | " +
           (q.contains("rel_error_pct") ? num(q["rel_error_pct"], 3) + " %" : "") + " | " +
-          (q.contains("predicted") ? num(q["predicted"]["mean"]) + " (" + num(q["predicted"]["pi_low"]) + " … " +
-                                         num(q["predicted"]["pi_high"]) + ")" +
-                                         (q["inside_prediction_interval"].get<bool>() ? "" : " **outside**")
-                                   : "") +
+          (q.contains("predicted")
+               ? num(q["predicted"]["mean"]) +
+                     (q.contains("inside_prediction_interval")
+                          ? " (" + num(q["predicted"]["pi_low"]) + " … " + num(q["predicted"]["pi_high"]) + ")" +
+                                (q["inside_prediction_interval"].get<bool>() ? "" : " **outside**")
+                          : "")
+               : "") +
           " |\n";
   }
   md += "\n";

@@ -7,6 +7,7 @@ namespace ricecal::calibration {
 
 namespace {
 const StageKind kStages[] = {
+    {"least_squares", "the factors fitted directly to the measured values, with standard errors", run_least_squares},
     {"optimum", "desirability optimum of the surface model toward the goals", run_optimum},
     {"path", "steepest ascent/descent (or the corner path) toward the target", run_path},
     {"screening", "Plackett-Burman screening: effects, p-values, significant factors", run_screening},

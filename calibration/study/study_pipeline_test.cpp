@@ -1,6 +1,7 @@
 // Studies on the analytic simulators, whose answers are known, through every stage.
 #include <catch2/catch.hpp>
 
+#include <Eigen/Dense>
 #include <filesystem>
 
 #include "base/json_text.hpp"
@@ -208,4 +209,47 @@ TEST_CASE("The report renders from the stored result alone", "[calibration][stud
                      Catch::Contains("Equation in actual factors"));
   const auto tables = study_tables(r);
   CHECK(tables.size() >= 5);
+}
+
+TEST_CASE("Least squares on two tests sharing the factors recovers them with the delta-method standard errors",
+          "[calibration][study]") {
+  // y1 = a·b² and y2 = a/b measured at a = 3, b = 2 (12 and 1.5, se 0.1 each): two equations, two unknowns.
+  const json j = json::parse(R"({
+    "format": "ricecal-study/1",
+    "simulator": [{"name": "squared", "analytic": "power_law"},
+                  {"name": "ratio", "analytic": "power_law"}],
+    "factors": [
+      {"name": "a", "low": 1, "high": 4, "setting": "/x/a", "scale": "log"},
+      {"name": "b", "low": 1, "high": 4, "setting": "/x/b", "scale": "log"}
+    ],
+    "responses": [
+      {"name": "y1", "key": "y", "test": "squared", "measured": {"mean": 12, "sd": 0.1}},
+      {"name": "y2", "key": "y", "test": "ratio", "measured": {"mean": 1.5, "sd": 0.1}}
+    ],
+    "stages": [{"kind": "least_squares", "factors": ["a", "b"], "central_differences": true},
+               {"kind": "verification", "runs": 1}]
+  })");
+  json k = j;  // the second test's own powers: a/b
+  k["simulator"][1]["settings"] = {{"power", {{"a", 1}, {"b", -1}, {"c", 0}}}};
+  const Json r = run(k, "lsq");
+  REQUIRE(r["status"] == "complete");
+  const Json& ls = stage(r, "least_squares");
+  CHECK(ls["converged"] == true);
+  const Json& pa = ls["parameters"][0];
+  const Json& pb = ls["parameters"][1];
+  CHECK(pa["value"].get<double>() == Approx(3.0).epsilon(1e-6));
+  CHECK(pb["value"].get<double>() == Approx(2.0).epsilon(1e-6));
+  CHECK(ls["chi2"].get<double>() < 1e-10);
+  // Independent reference: J = ∂(f/σ)/∂(ln a, ln b) = [[12·1, 12·2], [1.5·1, 1.5·(−1)]]/0.1;
+  // Cov(ln a, ln b) = (JᵀJ)⁻¹; se(a) = a·√Cov₁₁, se(b) = b·√Cov₂₂ (delta method).
+  Eigen::Matrix2d J;
+  J << 120, 240, 15, -15;
+  const Eigen::Matrix2d cov = (J.transpose() * J).inverse();
+  CHECK(pa["std_error"].get<double>() == Approx(3.0 * std::sqrt(cov(0, 0))).epsilon(1e-3));
+  CHECK(pb["std_error"].get<double>() == Approx(2.0 * std::sqrt(cov(1, 1))).epsilon(1e-3));
+  CHECK(ls["correlation"][0][1].get<double>() == Approx(cov(0, 1) / std::sqrt(cov(0, 0) * cov(1, 1))).epsilon(1e-3));
+  const Json& v = stage(r, "verification");
+  CHECK(v["at"] == "least_squares");
+  CHECK(v["responses"][0]["mean"].get<double>() == Approx(12).epsilon(1e-6));
+  CHECK(v["responses"][1]["mean"].get<double>() == Approx(1.5).epsilon(1e-6));
 }

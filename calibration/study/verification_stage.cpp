@@ -50,8 +50,9 @@ void run_verification(const StageSpec& spec, StudyContext& ctx, StudyState& stat
     if (at.predicted.contains(r.name)) {
       const auto& p = at.predicted[r.name];
       j["predicted"] = p;
-      j["inside_prediction_interval"] =
-          e.mean(q, 0) >= p["pi_low"].get<double>() && e.mean(q, 0) <= p["pi_high"].get<double>();
+      if (p.contains("pi_low"))
+        j["inside_prediction_interval"] =
+            e.mean(q, 0) >= p["pi_low"].get<double>() && e.mean(q, 0) <= p["pi_high"].get<double>();
     }
     responses.push_back(j);
   }
