@@ -25,6 +25,7 @@ add_library(ricecal_calibration
   diagnosis/measurements.cpp
   diagnosis/measurements_csv.cpp
   regression/check.cpp
+  regression/study_check.cpp
   runner/command_simulator.cpp
   runner/detail/child_process.cpp
   runner/detail/execute.cpp
@@ -34,7 +35,28 @@ add_library(ricecal_calibration
   runner/run_key.cpp
   runner/run_store.cpp
   runner/runner.cpp
+  study/analytic_simulator.cpp
   study/builtin_simulator.cpp
+  study/design_runs.cpp
+  study/detail/schema_cursor.cpp
+  study/least_squares_stage.cpp
+  study/optimum_stage.cpp
+  study/path_stage.cpp
+  study/reachability.cpp
+  study/report_sections.cpp
+  study/screening_stage.cpp
+  study/stage_reader.cpp
+  study/stage_registry.cpp
+  study/study_context.cpp
+  study/study_plots.cpp
+  study/study_reader.cpp
+  study/study_report.cpp
+  study/study_result.cpp
+  study/study_run.cpp
+  study/study_tables.cpp
+  study/surface_stage.cpp
+  study/units.cpp
+  study/verification_stage.cpp
 )
 # MPI mode: the real session with MPI, an inactive one without (same header).
 if(RICECAL_MPI)
@@ -57,7 +79,9 @@ add_executable(ricecal
   cli/check_verb.cpp
   cli/design_verb.cpp
   cli/main.cpp
+  cli/report_verb.cpp
   cli/reproduce_verb.cpp
+  cli/run_verb.cpp
   cli/sim_verb.cpp
   cli/verb_registry.cpp
 )
@@ -74,6 +98,7 @@ ricecal_add_test(NAME calibration_tests
   SOURCES analysis/analysis_test.cpp analysis/analyze_file_test.cpp audit/audit_test.cpp audit/slips_test.cpp regression/check_test.cpp
           runner/command_simulator_test.cpp runner/progress_test.cpp runner/run_key_test.cpp
           runner/run_store_test.cpp runner/runner_test.cpp
+          study/study_pipeline_test.cpp study/study_reader_test.cpp
   LIBS ricecal_calibration ricecal_runner_testing SQLite::SQLite3)
 target_compile_options(calibration_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 target_compile_definitions(calibration_tests PRIVATE RICECAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

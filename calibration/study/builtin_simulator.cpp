@@ -3,6 +3,7 @@
 #include "calibration/error.hpp"
 #include "calibration/runner/command_simulator.hpp"
 #include "calibration/runner/simulator.hpp"
+#include "calibration/study/analytic_simulator.hpp"
 
 #include "sims/error.hpp"
 #include "sims/lab/virtual_test.hpp"
@@ -44,6 +45,7 @@ class BuiltinSimulator final : public Simulator {
 
 std::unique_ptr<Simulator> make_simulator(const nlohmann::json& spec, const std::string& path) {
   if (is_command_spec(spec)) return make_command_simulator(spec, path);
+  if (spec.is_object() && spec.contains("analytic")) return make_analytic_simulator(spec, path);
   if (!spec.is_object() || !spec.contains("test") || !spec["test"].is_string())
     throw Error("study.schema.103", path, "a simulator is {\"test\": NAME} (`ricecal sim --list` names them)");
   const std::string test = spec["test"].get<std::string>();
