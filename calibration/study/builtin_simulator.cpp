@@ -26,9 +26,15 @@ class BuiltinSimulator final : public Simulator {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       nlohmann::json r = sims::run_virtual_test(test_, s);
-      out.responses = r.at("responses");
+      // The run store takes numbers; the rest of a test's responses (its mode, what limited
+      // the step, nested indicators, a response the run could not measure: null) stays in
+      // the run's detail, where the report and `ricecal compare` can read it.
+      nlohmann::json numbers = nlohmann::json::object(), other = nlohmann::json::object();
+      for (const auto& [key, v] : r.at("responses").items()) (v.is_number() ? numbers : other)[key] = v;
       r.erase("responses");
+      out.responses = std::move(numbers);
       out.detail = std::move(r);
+      if (!other.empty()) out.detail["other_responses"] = std::move(other);
       out.ok = true;
     } catch (const std::exception& e) {
       out.error = e.what();

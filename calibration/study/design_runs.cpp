@@ -59,8 +59,8 @@ AnalyzeFile analysis_file(const Study& study, const std::string& title, const st
   }
   file.model.kind = model;
   file.options.eliminate = eliminate;
-  file.options.alpha_out = alpha_out;
-  file.options.confidence = confidence;
+  file.options.elimination.alpha_out = alpha_out;
+  file.options.fit().confidence = confidence;
   return file;
 }
 

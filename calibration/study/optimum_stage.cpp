@@ -22,7 +22,7 @@ void run_optimum(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
   const SurfaceOutcome& surf = *state.surface;
   AnalyzeFile file = surf.file;
   file.title = "surface optimum";
-  file.options.confidence = o.confidence;
+  file.options.fit().confidence = o.confidence;
   file.optimizer.seed = o.seed;
   file.optimizer.random_starts = static_cast<std::size_t>(o.random_starts);
   file.optimizer.max_solutions = static_cast<std::size_t>(o.max_solutions);

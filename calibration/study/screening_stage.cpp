@@ -139,12 +139,19 @@ void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) 
   Json effects = Json::array();
   std::vector<std::size_t> order(s.factors.size());
   for (std::size_t f = 0; f < order.size(); ++f) order[f] = f;
-  auto t_of = [&](std::size_t f) { return std::abs(fit.coefficients[1 + f].t); };
+  // An exact screening fit (a formula, or a response with no noise: residual at rounding
+  // level) leaves t and p undefined; the factors are then ranked by the size of their effect.
+  const bool exact_fit = !std::isfinite(fit.coefficients[1].p);
+  auto t_of = [&](std::size_t f) {
+    const auto& c = fit.coefficients[1 + f];
+    return exact_fit ? std::abs(c.estimate) : std::abs(c.t);
+  };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return t_of(a) > t_of(b); });
   // t critical: the CI half-width over the standard error (the fit's CI level is 1 − alpha).
   const auto& c1 = fit.coefficients[1];
   const double t_crit = c1.std_error > 0 ? (c1.ci_high - c1.estimate) / c1.std_error : NAN;
   std::vector<std::string> no_effect;
+  std::vector<bool> has_effect(s.factors.size(), false);
   for (std::size_t f : order) {
     const auto& c = fit.coefficients[1 + f];
     const double effect = 2 * c.estimate;
@@ -175,12 +182,21 @@ void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) 
     }
     e["no_effect"] = none;
     if (none) no_effect.push_back(s.factors[f].name);
+    has_effect[f] = !none && std::isfinite(pct) && std::abs(pct) >= o.no_effect_pct;
     effects.push_back(e);
   }
   if (!o.significant.empty()) {
     for (const auto& n : o.significant) out.significant.push_back(s.factor_index(n));
     state.notes.push_back("screening: significant factors given by the study (" + std::to_string(o.significant.size()) +
                           "), not chosen by p-value");
+  } else if (exact_fit) {
+    for (std::size_t f : order)
+      if (has_effect[f] && static_cast<int>(out.significant.size()) < o.max_significant) out.significant.push_back(f);
+    state.notes.push_back(
+        "screening: the linear fit is exact (residual at rounding level), so t and p are undefined; "
+        "the factors with an effect of " +
+        shortest_text(o.no_effect_pct) + " % of the mean or more are carried on, largest first");
+    if (out.significant.empty()) out.significant.push_back(order.front());
   } else {
     for (std::size_t f : order)
       if (fit.coefficients[1 + f].p < o.alpha && static_cast<int>(out.significant.size()) < o.max_significant)
