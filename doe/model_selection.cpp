@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <numeric>
 
 #include "doe/error.hpp"
@@ -12,8 +13,6 @@
 namespace ricecal::doe {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string num(double v) {
   char b[32];
@@ -56,7 +55,7 @@ double gaussian_minus_two_log_likelihood(double rss, int n) {
   require_chi2(rss, "rss");
   require_count(n, 1, "n");
   if (rss == 0) throw Error("doe.select.422", "rss", "is 0: the likelihood with estimated σ is unbounded");
-  return n * (std::log(2 * kPi * rss / n) + 1);
+  return n * (std::log(2 * std::numbers::pi * rss / n) + 1);
 }
 
 // --- evidence words ---------------------------------------------------------------------------------
