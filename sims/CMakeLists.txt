@@ -48,6 +48,7 @@ ricecal_add_test(NAME sims_tests
     lab/bending_test.cpp
     lab/lab_settings_test.cpp
     lab/particle_factory_test.cpp
+    lab/run_options_test.cpp
     lab/stack_test.cpp
     lab/tensile_shear_test.cpp
     lab/threshing_step_test.cpp

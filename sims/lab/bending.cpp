@@ -247,7 +247,7 @@ core::TimeStepEstimate ring_resolved_step(const BendingOptions& o, const PlantOp
                build_stalk_segment(plant.stalk(o.stalk), o.rings(plant), detail::stalk_bond_class(o.stalk),
                                    detail::stalk_part(o.stalk)),
                bonds, mats);
-  return core::estimate_time_step(scene, detail::core_options(run).max_rayleigh_fraction);
+  return core::estimate_time_step(scene, detail::core_options(run).time_step_settings());
 }
 
 // What the measurement reads at one instant.

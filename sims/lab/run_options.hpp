@@ -19,6 +19,15 @@ struct RunOptions {
   std::string damping = "none";       // "none" or "local" (PFC non-viscous; quasi-static tests only)
   std::string rolling_model = "cdt";  // rolling resistance: "cdt" (EDEM's standard, constant torque) or "epsd"
   double local_damping = 0.7;         // alpha of local damping, in [0, 1)
+  double epsd_viscous_damping = 0.0;  // eta_r of the epsd rolling dashpot, in [0, 1]
+  // Contact law and its limits (core::SimulationOptions; the defaults are core's, core/README.md).
+  std::string contact_model = "hertz_mindlin";  // "hertz_mindlin" (EDEM/LIGGGHTS Hertz-Mindlin) or "hooke"
+  double hooke_characteristic_speed_m_s = 0;    // hooke stiffness speed; 0 = the impact speed in use
+  bool total_tangential_limit = true;           // Coulomb limit on spring + dashpot (false: spring alone, LIGGGHTS)
+  bool clip_tensile_normal = true;              // the damped normal force is never tensile
+  double max_rayleigh_fraction = 0.4;           // stable contact step = this x the Rayleigh time
+  double steps_per_contact = 100;               // the automatic step resolves an impact in this many steps
+  double impact_speed_m_s = 0;                  // largest expected impact speed; 0 = from the scene
   double density_scale = 1.0;    // mass scaling (quasi-static only): rho x this, gravity / this so weights stay true
   int threads = 1;               // OpenMP threads inside the run (results identical for any count)
   std::int64_t seed = 1;         // varies the run where it has random parts (placement jitter, fills)

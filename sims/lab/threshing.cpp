@@ -177,7 +177,7 @@ core::TimeStepEstimate physical_step(const PlantGeometry* fine, const CoarsePlan
       return std::nullopt;
     });
   }
-  return core::estimate_time_step(scene, detail::core_options(run).max_rayleigh_fraction);
+  return core::estimate_time_step(scene, detail::core_options(run).time_step_settings());
 }
 }  // namespace
 
@@ -277,15 +277,15 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   r.rachis_spheres_per_body = o.rachis_spheres_per_body;
   r.grain_stalk_on_branch = o.grain_stalk_on_branch;
   r.twist_inertia_scale = o.twist_inertia_scale;
-  const std::vector<BodyStepLimit> limits = body_step_limits(scene, g, placed);
+  core::SimulationOptions sim_options = detail::core_options(run);
+  sim_options.skin_m = o.neighbour_skin_m;  // 0 = core's default; only the rebuild count changes, not the contacts
+  const std::vector<BodyStepLimit> limits = body_step_limits(scene, g, placed, sim_options.time_step_settings());
   for (std::size_t k = 0; k < std::min<std::size_t>(3, limits.size()); ++k)
     r.step_limiting_bodies.push_back(limits[k].describe());
   r.grain_stalk_density_scale = o.grain_stalk_density_scale;
   r.bodies = static_cast<int>(g.bodies.size());
   r.spheres_in_scene = scene.sphere_count();
   r.bond_count = scene.bond_count();
-  core::SimulationOptions sim_options = detail::core_options(run);
-  sim_options.skin_m = o.neighbour_skin_m;  // 0 = core's default; only the rebuild count changes, not the contacts
   core::Simulation sim(std::move(scene), sim_options);
   r.time_step_s = sim.time_step();
   r.step_limited_by = sim.time_step_estimate().limited_by;

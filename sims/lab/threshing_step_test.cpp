@@ -26,16 +26,18 @@ CoarseSpikeOptions fast_spike() {
 }
 }  // namespace
 
-TEST_CASE("The per-body step limits name the parts and their smallest equals core's bond limit", "[sims]") {
+TEST_CASE("The per-body step limits name the parts and their smallest equals core's bond and clump limit", "[sims]") {
   for (bool spike : {false, true}) {
     CoarsePlant plant = coarse_stalk_plant();
     if (spike) plant = coarsen_spike(plant, fast_spike());
     core::Scene scene;
     const PlacedGeometry placed =
         add_geometry(scene, plant, BondTable::article(), add_materials(scene, MaterialSet::article()));
-    const std::vector<BodyStepLimit> limits = body_step_limits(scene, plant.geometry, placed);
+    const core::TimeStepSettings settings;
+    const std::vector<BodyStepLimit> limits = body_step_limits(scene, plant.geometry, placed, settings);
     REQUIRE(!limits.empty());
-    CHECK(limits.front().limit_s == Approx(core::estimate_time_step(scene, 0.4).bond_limit_s).epsilon(1e-12));
+    const core::TimeStepEstimate e = core::estimate_time_step(scene, settings);
+    CHECK(limits.front().limit_s == Approx(std::min(e.bond_limit_s, e.clump_limit_s)).epsilon(1e-12));
     for (std::size_t k = 1; k < limits.size(); ++k) CHECK(limits[k].limit_s >= limits[k - 1].limit_s);
     // Fine spike: the grain stalk's rotation holds the step; coarse spike: no grain-stalk body is left.
     if (!spike) CHECK(limits.front().part == Part::grain_stalk);

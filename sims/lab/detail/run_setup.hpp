@@ -24,6 +24,14 @@ inline core::SimulationOptions core_options(const RunOptions& run, double gravit
   o.damping = run.damping;
   o.rolling_model = run.rolling_model;
   o.local_damping = run.local_damping;
+  o.epsd_viscous_damping = run.epsd_viscous_damping;
+  o.contact_model = run.contact_model;
+  o.hooke_characteristic_speed_m_s = run.hooke_characteristic_speed_m_s;
+  o.total_tangential_limit = run.total_tangential_limit;
+  o.clip_tensile_normal = run.clip_tensile_normal;
+  o.max_rayleigh_fraction = run.max_rayleigh_fraction;
+  o.steps_per_contact = run.steps_per_contact;
+  o.impact_speed_m_s = run.impact_speed_m_s;
   o.threads = run.threads;
   return o;
 }
