@@ -58,9 +58,16 @@ MaterialSet soft_spheres(double mu, double mu_roll) {
   }
   return m;
 }
+// 10 steps per contact: a heap's angle is set by friction and rolling resistance in lasting contacts, not by the
+// restitution of the fill's impacts, and core's default 100 (restitution within 1 % down to e = 0.1) puts these
+// soft spheres' step 8x below the stable one (1.6e-6 vs 1.3e-5 s). With 10 the stable step governs again.
+// Measured on studies/sims/stack-spheres-check.json: 17.0 / 20.3 deg (seeds 1 / 2) at 10, 14.5 / 16.5 deg at
+// 100, a shift inside the seed scatter these tests allow for.
+constexpr double kHeapStepsPerContact = 10;
 RunOptions epsd_run() {
   RunOptions run;
   run.rolling_model = "epsd";
+  run.steps_per_contact = kHeapStepsPerContact;
   return run;
 }
 }  // namespace
@@ -149,9 +156,7 @@ TEST_CASE(
   o.factory_height_m = 0.005;
   MaterialSet m = MaterialSet::article();
   m.materials["grain"].youngs_modulus_Pa = 2.87e7;
-  RunOptions run;
-  run.rolling_model = "epsd";
-  const StackResult r = run_stack(o, plant, m, run);
+  const StackResult r = run_stack(o, plant, m, epsd_run());
   INFO("angle " << r.repose_angle_deg);
   CHECK(r.particles == 72);
   CHECK(std::isfinite(r.repose_angle_deg));

@@ -92,7 +92,7 @@ struct ThreshingResult {
   double physical_stable_step_s = 0;       // of this model at physical densities and inertia
   double ring_resolved_stable_step_s = 0;  // of the ring-resolved plant with the fine spike (the article's model)
   std::string step_limited_by;             // what limits the stable step (core's estimate)
-  std::vector<std::string> step_limiting_bodies;  // the three smallest per-body bond limits (threshing_step.hpp)
+  std::vector<std::string> step_limiting_bodies;  // the three smallest per-body limits (threshing_step.hpp)
   int branch_spheres_per_body = 1, rachis_spheres_per_body = 1;  // coarse spike settings used
   bool grain_stalk_on_branch = false;
   double twist_inertia_scale = 1;
