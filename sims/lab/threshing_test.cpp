@@ -193,8 +193,14 @@ TEST_CASE("Threshing on the coarse spike: 0 % with unbreakable and 100 % with ze
 // 3 ms impact of the short plant (fine: every sphere its own body, grain-stalk
 // density x25 as in threshing-coarse.json). Compared: the pendulum's energy
 // transfer and the grain bonds' peak normal stress (median and max over the
-// 68 grains). Measured (Release): grain stalk on branch 1.3 % / 0.0 % / 0.6 %;
-// rachis segments of 7 0.2 % / 7 % / 0.0 %; branch segments of 2 2.3 % / 2.7 % / 0.4 %.
+// 68 grains). Measured (Release, core's contact defaults): grain stalk on branch 0.6 % / 2.0 % / 2.3 %;
+// rachis segments of 7 0.2 % / 4.2 % / 0.1 %; branch segments of 2 0.7 % / 4.7 % / 7.3 %.
+// The max of branch segments of 2 depends on the contact law: fine vs coarse at release 30 / 40 / 45 deg
+// (no grain detached; 50 and 60 deg detach one) +0.5 / -9.5 / -7.3 % with core's defaults (total
+// tangential limit, tensile clip; each of the two alone gives -8.9 / -7.7 % at 45 deg), +0.6 / +1.6 /
+// -0.4 % with the LIGGGHTS law (both off), while energy and median stay within 2 % / 5 %: the
+// rigid pair changes which of the struck grain's contacts stick or slide, and only the new
+// limits cap the dashpot of a sliding contact. Its tolerance (10 %) covers that measured spread.
 // Branch segments of 8 (the fast path) are NOT equivalent this early on the
 // stiff short plant (+28 % energy, x2.9 median stress): their check is the
 // whole plant over 30 ms (sims_long_tests, README).
@@ -232,7 +238,7 @@ TEST_CASE(
   {  // branch segments of 2 spheres
     ThreshingOptions o = fine;
     o.branch_spheres_per_body = 2;
-    compare(short_impact(o, 3e-3), 0.05, 0.06, 0.05);
+    compare(short_impact(o, 3e-3), 0.05, 0.06, 0.10);
   }
 }
 
