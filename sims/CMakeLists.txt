@@ -9,9 +9,14 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/article_defa
 
 add_library(ricecal_sims
   article_data.cpp
+  effects/effect_registry.cpp
+  effects/effect_settings.cpp
+  effects/loading_rate.cpp
+  effects/moisture.cpp
   error.cpp
   field_table.cpp
   lab/bending.cpp
+  lab/bending_analytic.cpp
   lab/bending_curve.cpp
   lab/derive_bonds.cpp
   lab/heap_profile.cpp
@@ -43,7 +48,10 @@ target_link_libraries(ricecal_sims PUBLIC ricecal_base ricecal_core nlohmann_jso
 
 ricecal_add_test(NAME sims_tests
   SOURCES
+    effects/effect_dem_test.cpp
+    effects/effect_test.cpp
     field_table_test.cpp
+    lab/bending_analytic_test.cpp
     lab/bending_fast_path_test.cpp
     lab/bending_test.cpp
     lab/lab_settings_test.cpp

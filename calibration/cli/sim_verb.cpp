@@ -8,6 +8,7 @@
 #include "verb.hpp"
 
 #include "base/json_text.hpp"
+#include "sims/effects/effect.hpp"
 #include "sims/error.hpp"
 #include "sims/lab/virtual_test.hpp"
 
@@ -109,14 +110,24 @@ void add_sim_verb(CLI::App& app, int& exit_code) {
   auto json = std::make_shared<bool>(false);
   auto list = std::make_shared<bool>(false);
   auto defaults = std::make_shared<bool>(false);
+  auto effects = std::make_shared<bool>(false);
   sub->add_option("test", *test, "test name (see --list)");
   sub->add_option("settings", *settings, "settings JSON file (optional)");
   sub->add_flag("--json", *json, "print the full result as JSON");
   sub->add_flag("--list", *list, "list the tests and their settings");
   sub->add_flag("--defaults", *defaults, "print the test's default settings as JSON");
+  sub->add_flag("--effects", *effects, "list the physical effects a settings file can switch on (--json: the catalog)");
   sub->callback([=, &exit_code] {
     if (*list) {
       print_list();
+      exit_code = kOk;
+      return;
+    }
+    if (*effects) {
+      if (*json)
+        std::printf("%s\n", ricecal::sims::effect_catalog().dump(2).c_str());
+      else
+        for (const auto& line : ricecal::sims::describe_effects()) std::printf("%s\n", line.c_str());
       exit_code = kOk;
       return;
     }

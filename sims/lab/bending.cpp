@@ -425,7 +425,7 @@ nlohmann::json run_bending_settings(const nlohmann::json& s, const ProgressObser
   const BendingOptions o =
       s.contains("bending") ? bending_options_from_json(s["bending"], "/bending") : BendingOptions::article();
   const BendingResult r = run_bending(o, c.plant, c.bonds, c.materials, c.run, progress);
-  nlohmann::json out = lab_result("bending", r.responses(), r.warnings);
+  nlohmann::json out = lab_result("bending", r.responses(), c, r.warnings);
   out["curve"] = r.curve_json();
   out["curve_points"] = r.curve.size();
   if (!c.run.csv_path.empty()) out["curve_csv"] = c.run.csv_path;

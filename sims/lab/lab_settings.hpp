@@ -2,12 +2,17 @@
 // The blocks every virtual test's settings file may carry besides the test's
 // own block:
 //   {"test": NAME?, BLOCK: {...}, "plant": {...}, "bonds": {...},
-//    "materials": {...}, "contacts": {...}, "run": {...}}
+//    "materials": {...}, "contacts": {...}, "run": {...},
+//    "effects": {...}, "covariates": {...}}
 // Every key is optional (defaults: the article's, and the test's
 // acceleration from data/article_defaults.json "acceleration"); unknown keys
 // are errors naming their JSON path. The test's own block and "run" are
 // validated by the test's run function, the plant, bonds and materials here
-// (once: the engine receives them as they are).
+// (once: the engine receives them as they are). The effects
+// (effects/effect.hpp) are read and checked here too; their parameter
+// transforms are applied to the bonds and materials, and what they could not
+// read (a covariate not given) is in `warnings`.
+#include "sims/effects/effect.hpp"
 #include "sims/lab/run_options.hpp"
 #include "sims/plant/bond_classes.hpp"
 #include "sims/plant/material_set.hpp"
@@ -25,6 +30,8 @@ struct LabSettings {
   BondTable bonds = BondTable::article();
   MaterialSet materials = MaterialSet::article();
   RunOptions run;
+  ActiveEffects effects;              // empty: the base model
+  std::vector<std::string> warnings;  // from the effects
 };
 
 // The run block of a test before any settings file: its acceleration ("bending", "tensile", ...).
@@ -40,6 +47,9 @@ nlohmann::json lab_defaults(const std::string& test);
 
 // The result every test returns: {"test", "responses", "warnings"}.
 nlohmann::json lab_result(const std::string& test, nlohmann::json responses, const std::vector<std::string>& warnings);
+// The same, with the settings' warnings (the effects') before the run's.
+nlohmann::json lab_result(const std::string& test, nlohmann::json responses, const LabSettings& settings,
+                          const std::vector<std::string>& warnings);
 
 // "key unit range help" lines of the common blocks, for `ricecal sim --list`.
 std::vector<std::string> describe_common_blocks();

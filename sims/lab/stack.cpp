@@ -379,7 +379,7 @@ nlohmann::json run_stack_settings(const std::string& kind, const nlohmann::json&
   StackOptions o = StackOptions::article(kind);
   if (s.contains("stack")) o = stack_options_from_json(s["stack"], "/stack", o);
   const StackResult r = run_stack(o, c.plant, c.materials, c.run, progress);
-  return lab_result(test, r.responses(), r.warnings);
+  return lab_result(test, r.responses(), c, r.warnings);
 }
 
 }  // namespace ricecal::sims

@@ -274,7 +274,7 @@ nlohmann::json run_sample_test_settings(const std::string& kind, const nlohmann:
   SampleTestOptions o = SampleTestOptions::article(kind);
   if (s.contains(kind)) o = sample_options_from_json(s[kind], "/" + kind, o);
   const SampleTestResult r = run_sample_test(o, c.plant, c.bonds, c.materials, c.run, progress);
-  nlohmann::json out = lab_result(kind, r.responses(), r.warnings);
+  nlohmann::json out = lab_result(kind, r.responses(), c, r.warnings);
   out["curve"] = r.curve_json();
   return out;
 }

@@ -424,10 +424,10 @@ nlohmann::json run_threshing_settings(const nlohmann::json& s, const ProgressObs
       s.contains("threshing") ? threshing_options_from_json(s["threshing"], "/threshing") : ThreshingOptions::article();
   if (o.seeds == 1) {
     const ThreshingResult r = run_threshing(o, c.plant, c.bonds, c.materials, c.run, 5, progress);
-    return lab_result("threshing", r.responses(), r.warnings);
+    return lab_result("threshing", r.responses(), c, r.warnings);
   }
   const ThreshingSeeds r = run_threshing_seeds(o, c.plant, c.bonds, c.materials, c.run, progress);
-  return lab_result("threshing", r.responses(), r.warnings);
+  return lab_result("threshing", r.responses(), c, r.warnings);
 }
 
 }  // namespace ricecal::sims

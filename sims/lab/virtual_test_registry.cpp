@@ -2,6 +2,7 @@
 // names the test, says what it measures, names its settings block and points
 // at the functions of its file pair in lab/.
 #include "sims/lab/bending.hpp"
+#include "sims/lab/bending_analytic.hpp"
 #include "sims/lab/derive_bonds.hpp"
 #include "sims/lab/lab_settings.hpp"
 #include "sims/lab/plant_report.hpp"
@@ -17,11 +18,15 @@ namespace {
 using nlohmann::json;
 std::vector<std::string> no_block() { return {}; }
 
-const std::array<VirtualTest, 9> kTests{{
+const std::array<VirtualTest, 10> kTests{{
     {"bending",
      "three-point bending of a stalk segment: peak_force_N, slope_N_m over the quasi-static part (from "
      "quasi_static_from_m), the force-displacement curve",
      "bending", true, bending_defaults, run_bending_settings, bending_fields},
+    {"bending-analytic",
+     "three-point bending by the ring-bond beam formula in microseconds: peak_force_N (descent or first bond "
+     "failure), beam_stiffness_N_m; honours the effects",
+     "bending", true, bending_analytic_defaults, run_bending_analytic_settings, bending_fields},
     {"derive-bonds", "bond parameters from Eqs 1-10 and Tables A1, A4-A6 beside Table A7, with a verdict per row", "",
      true, derive_bonds_defaults, run_derive_bonds, no_block},
     {"plant", "the whole-plant geometry: counts per part and bond class; a VTK file with run.vtk_prefix", "", true,
