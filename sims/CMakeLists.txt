@@ -9,10 +9,17 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/article_defa
 
 add_library(ricecal_sims
   article_data.cpp
+  effects/air_drag.cpp
+  effects/bond_plasticity.cpp
+  effects/bond_strength_scatter.cpp
   effects/effect_registry.cpp
   effects/effect_settings.cpp
   effects/loading_rate.cpp
   effects/moisture.cpp
+  effects/node_stiffening.cpp
+  effects/pivot_friction.cpp
+  effects/stalk_site.cpp
+  effects/stalk_taper.cpp
   error.cpp
   field_table.cpp
   lab/bending.cpp
@@ -49,6 +56,7 @@ target_link_libraries(ricecal_sims PUBLIC ricecal_base ricecal_core nlohmann_jso
 ricecal_add_test(NAME sims_tests
   SOURCES
     effects/effect_dem_test.cpp
+    effects/effect_physics_test.cpp
     effects/effect_test.cpp
     field_table_test.cpp
     lab/bending_analytic_test.cpp

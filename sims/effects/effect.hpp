@@ -109,7 +109,8 @@ struct Effect {
   void (*transform)(const EffectValues&, const EffectConditions&, BondTable&, MaterialSet&) = nullptr;
   // dem hooks (nullptr: not used). `seed`: /run/seed.
   void (*bond)(const EffectValues&, const BondSite&, std::uint64_t seed, BondParameters&) = nullptr;
-  RingScale (*ring)(const EffectValues&, double axial_m, double sample_length_m) = nullptr;
+  // `middle_m`: the axial position of the sample's middle (the same origin as axial_m).
+  RingScale (*ring)(const EffectValues&, double axial_m, double middle_m) = nullptr;
   double (*pivot_torque)(const EffectValues&, const PendulumState&) = nullptr;  // N m opposing the swing, >= 0
 };
 
@@ -134,7 +135,7 @@ struct ActiveEffects {
   // The dem hooks, over every active effect that has one.
   void bond(const BondSite& site, std::uint64_t seed, BondParameters& p) const;
   bool has_bond_hook() const;
-  RingScale ring(double axial_m, double sample_length_m) const;
+  RingScale ring(double axial_m, double middle_m) const;
   bool has_ring_hook() const;
   double pivot_torque(const PendulumState& s) const;
   bool has_pivot_hook() const;

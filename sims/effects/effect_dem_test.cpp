@@ -61,3 +61,29 @@ TEST_CASE("DEM bending: loading_rate acts as the bond table it computes, bit for
   CHECK(with["responses"]["beam_stiffness_N_m"].get<double>() / base["responses"]["beam_stiffness_N_m"].get<double>() ==
         Approx(fs).epsilon(1e-12));
 }
+
+TEST_CASE("DEM bending: node_stiffening over the whole sample and unscattered strength scaling act as their bond table",
+          "[sims]") {
+  const BondParameters b = BondTable::article()[BondClass::primary_stalks];
+  auto with_bonds = [&](double fs, double fc) {
+    json s = cheap_bending();
+    s["bonds"] = {{"primary_stalks",
+                   {{"kn_N_m3", b.normal_stiffness_pa_per_m * fs},
+                    {"ks_N_m3", b.shear_stiffness_pa_per_m * fs},
+                    {"sigma_c_Pa", b.critical_normal_stress_pa * fc},
+                    {"tau_c_Pa", b.critical_shear_stress_pa * fc}}}};
+    return physics(run_virtual_test("bending", s));
+  };
+  json node = cheap_bending();
+  node["effects"] = {
+      {"node_stiffening",
+       {{"stiffness_factor", 2.0}, {"strength_factor", 0.5}, {"node_length_m", 0.05}, {"internode_length_m", 0.05}}}};
+  const json n = physics(run_virtual_test("bending", node)), by_hand = with_bonds(2.0, 0.5);
+  CHECK(n["curve"] == by_hand["curve"]);
+  CHECK(n["responses"]["peak_force_N"] == by_hand["responses"]["peak_force_N"]);
+  json scatter = cheap_bending();
+  scatter["effects"] = {{"bond_strength_scatter", {{"scale_ratio", 0.5}}}};
+  const json sc = physics(run_virtual_test("bending", scatter)), halved = with_bonds(1.0, 0.5);
+  CHECK(sc["curve"] == halved["curve"]);
+  CHECK(sc["responses"]["bonds_broken"] == halved["responses"]["bonds_broken"]);
+}

@@ -126,11 +126,11 @@ bool ActiveEffects::has_bond_hook() const {
   return false;
 }
 
-RingScale ActiveEffects::ring(double axial_m, double length_m) const {
+RingScale ActiveEffects::ring(double axial_m, double middle_m) const {
   RingScale r;
   for (const auto& v : active)
     if (v.effect->ring) {
-      const RingScale s = v.effect->ring(v, axial_m, length_m);
+      const RingScale s = v.effect->ring(v, axial_m, middle_m);
       r.circle *= s.circle, r.sphere *= s.sphere;
     }
   return r;

@@ -21,7 +21,9 @@ TEST_CASE("Effects catalog: alphabetical, every parameter's absent value inside 
     for (const auto& p : e->parameters) CHECK(p.limits.contains(p.absent));
     for (const char* t : e->tests) CHECK(find_virtual_test(t) != nullptr);
   }
-  const json& lr = cat[0];
+  json lr;
+  for (const auto& e : cat)
+    if (e["name"] == "loading_rate") lr = e;
   CHECK(lr["name"] == "loading_rate");
   CHECK(lr["kind"] == "parameter_transform");
   CHECK(lr["parameters"][0]["name"] == "stiffness_per_decade");

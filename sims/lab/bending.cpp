@@ -1,6 +1,7 @@
 #include "sims/lab/bending.hpp"
 
 #include "sims/article_data.hpp"
+#include "sims/effects/stalk_site.hpp"
 #include "sims/field_table.hpp"
 #include "sims/lab/detail/run_setup.hpp"
 #include "sims/lab/lab_settings.hpp"
@@ -160,7 +161,7 @@ struct Rig {
 };
 
 Rig build_rig(const BendingOptions& o, const PlantOptions& plant, const BondTable& bonds, const MaterialSet& materials,
-              const RunOptions& run) {
+              const RunOptions& run, const ActiveEffects& effects) {
   const StalkOptions& stalk = plant.stalk(o.stalk);
   const BondClass cls = detail::stalk_bond_class(o.stalk);
   const int rings = o.rings(plant), m = o.rings_per_body;
@@ -175,7 +176,10 @@ Rig build_rig(const BendingOptions& o, const PlantOptions& plant, const BondTabl
   const PlantGeometry& g = coarse.geometry;
   core::Scene scene;
   const SceneMaterials mats = add_materials(scene, materials, run.density_scale);
-  const PlacedGeometry placed = add_geometry(scene, coarse, bonds, mats);
+  const PlacedGeometry placed =
+      add_geometry(scene, coarse, bonds, mats, {},
+                   stalk_bond_hook(effects, coarse.geometry, Eigen::Vector3d(x0, 0, 0), Eigen::Vector3d::UnitX(), pitch,
+                                   stalk.spheres_per_ring, static_cast<std::uint64_t>(run.seed)));
 
   // Supports touch the lowest sphere surfaces, the probe starts the gap above the highest
   // (rings of an odd sphere count are not symmetric top to bottom).
@@ -357,7 +361,8 @@ void measure(const Rig& rig, const BendingOptions& o, BendingResult& r) {
 }  // namespace
 
 BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, const BondTable& bonds,
-                          const MaterialSet& materials, const RunOptions& run, const ProgressObserver& progress) {
+                          const MaterialSet& materials, const RunOptions& run, const ProgressObserver& progress,
+                          const ActiveEffects& effects) {
   const double cpu_start = detail::cpu_seconds(run);
   throw_if_any(o.validate(plant));
   throw_if_any(run.validate());
@@ -365,7 +370,7 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   if (relaxed && run.damping != "local")
     throw Error("sims.settings.216", "/run/damping",
                 "the relaxed bending mode settles each increment by local damping; set run.damping to \"local\"");
-  Rig rig = build_rig(o, plant, bonds, materials, run);
+  Rig rig = build_rig(o, plant, bonds, materials, run, effects);
   core::Simulation& sim = rig.sim;
   BendingResult r;
   r.mode = o.mode;
@@ -424,7 +429,7 @@ nlohmann::json run_bending_settings(const nlohmann::json& s, const ProgressObser
   const LabSettings c = read_lab_settings(s, "bending", "bending");
   const BendingOptions o =
       s.contains("bending") ? bending_options_from_json(s["bending"], "/bending") : BendingOptions::article();
-  const BendingResult r = run_bending(o, c.plant, c.bonds, c.materials, c.run, progress);
+  const BendingResult r = run_bending(o, c.plant, c.bonds, c.materials, c.run, progress, c.effects);
   nlohmann::json out = lab_result("bending", r.responses(), c, r.warnings);
   out["curve"] = r.curve_json();
   out["curve_points"] = r.curve.size();

@@ -25,6 +25,7 @@
 //
 // A run is three steps: build the rig (sample, supports, probe), drive the
 // probe (explicit or relaxed), measure the curve.
+#include "sims/effects/effect.hpp"
 #include "sims/lab/bending_curve.hpp"
 #include "sims/lab/progress.hpp"
 #include "sims/lab/run_options.hpp"
@@ -100,8 +101,12 @@ struct BendingResult {
   nlohmann::json curve_json() const;  // {"displacement_m": [...], "force_N": [...]}
 };
 
+// `effects`: the dem effects with a per-bond hook act on the sample's bonds
+// (BondSite: axial position from the first ring's centre, index ring layer x
+// spheres per ring + sphere, the same in the coarse stalk).
 BendingResult run_bending(const BendingOptions& options, const PlantOptions& plant, const BondTable& bonds,
-                          const MaterialSet& materials, const RunOptions& run, const ProgressObserver& progress = {});
+                          const MaterialSet& materials, const RunOptions& run, const ProgressObserver& progress = {},
+                          const ActiveEffects& effects = {});
 
 // `ricecal sim bending`: the block's field lines, the complete default
 // settings, and a run from a settings file's JSON.

@@ -15,7 +15,7 @@ json run(const json& s) { return run_virtual_test("bending-analytic", s)["respon
 json weak() { return {{"bonds", {{"primary_stalks", {{"sigma_c_Pa", 1e7}}}}}}; }
 }  // namespace
 
-TEST_CASE("bending-analytic: K x descent below failure, the first bond failure 4 M_c / L above it", "[sims]") {
+TEST_CASE("bending-analytic: K x descent below failure, the first bond failure 4 M_c / (L - p) above it", "[sims]") {
   const PlantOptions plant = PlantOptions::article();
   const BondTable bonds = BondTable::article();
   const BendingOptions o = BendingOptions::article();
@@ -27,7 +27,8 @@ TEST_CASE("bending-analytic: K x descent below failure, the first bond failure 4
   const double pi = std::numbers::pi, A = pi * b.radius_m * b.radius_m, I = pi * std::pow(b.radius_m, 4) / 4;
   const double Mc =
       b.critical_normal_stress_pa * 13 * (A * 0.64e-6 / 2 + I) / (0.8e-3 * std::cos(pi / 13) + b.radius_m);
-  CHECK(r.bending_failure_force_N == Approx(4 * Mc / 0.13).epsilon(1e-12));
+  // 375 rings: the midspan ring's two layers, p / 2 off the middle, carry (L - p) F / 4.
+  CHECK(r.bending_failure_force_N == Approx(4 * Mc / (0.13 - 0.4e-3)).epsilon(1e-12));
   CHECK(r.shear_failure_force_N == Approx(2 * 13 * A * b.critical_shear_stress_pa).epsilon(1e-12));
   // The article's 15 mm descent stays below the first failure (~3.7 N): the peak is K x 15 mm.
   CHECK(r.limited_by == "descent");

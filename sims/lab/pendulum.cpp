@@ -27,6 +27,37 @@ PendulumStart pendulum_start(double L, double release, double reach, double g) {
   return s;
 }
 
+PendulumStart pendulum_start_with_losses(const PendulumStart& lossless, double L, double release, double m,
+                                         const SwingLoss& loss, double g) {
+  PendulumStart s = lossless;
+  s.angular_velocity_rad_s = 0, s.free_swing_s = 0, s.reaches = false;
+  const double contact = lossless.angle_rad;  // negative, above -release
+  if (!(contact > -release)) return s;
+  const double I = m * L * L;
+  if (m * g * L * std::sin(release) <= loss(0.0)) return s;  // friction holds it at the release
+  // From the release at rest the swing goes toward +theta: the loss then opposes +theta.
+  auto accel = [&](double th, double w) { return (-m * g * L * std::sin(th) - loss(w) * (w >= 0 ? 1 : -1)) / I; };
+  constexpr double dt = 1e-5;
+  double th = -release, w = 0, t = 0;
+  for (long k = 0; k < 100000000L; ++k) {
+    const double k1t = w, k1w = accel(th, w);
+    const double k2t = w + 0.5 * dt * k1w, k2w = accel(th + 0.5 * dt * k1t, k2t);
+    const double k3t = w + 0.5 * dt * k2w, k3w = accel(th + 0.5 * dt * k2t, k3t);
+    const double k4t = w + dt * k3w, k4w = accel(th + dt * k3t, k4t);
+    const double th1 = th + dt / 6 * (k1t + 2 * k2t + 2 * k3t + k4t), w1 = w + dt / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
+    if (!(w1 > 0)) return s;  // stopped before the plants
+    if (th1 >= contact) {
+      const double f = (contact - th) / (th1 - th);
+      s.angular_velocity_rad_s = w + f * (w1 - w);
+      s.free_swing_s = t + f * dt;
+      s.reaches = true;
+      return s;
+    }
+    th = th1, w = w1, t += dt;
+  }
+  return s;
+}
+
 double pendulum_energy_J(double m, double L, double w, double angle, double g) {
   return 0.5 * m * L * L * w * w + m * g * L * (1 - std::cos(angle));
 }

@@ -239,7 +239,7 @@ nlohmann::json ThreshingResult::responses() const {
 
 ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& plant, const BondTable& bonds,
                               const MaterialSet& materials, const RunOptions& run, int held_rings,
-                              const ProgressObserver& progress) {
+                              const ProgressObserver& progress, const ActiveEffects& effects) {
   throw_if_any(o.validate());
   throw_if_any(run.validate());
   if (run.density_scale != 1)
@@ -248,7 +248,11 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   if (run.damping != "none")
     throw Error("sims.settings.251", "/run/damping", "local damping must be off for the impact test; use \"none\"");
   // --- the rig --------------------------------------------------------------
-  const Rig rig = build_plants(o, plant, run, held_rings);
+  Rig rig = build_plants(o, plant, run, held_rings);
+  auto loss = [&](double w) { return effects.pivot_torque({w, o.arm_length_m, o.pendulum_mass_kg}); };
+  if (effects.has_pivot_hook())
+    rig.start = pendulum_start_with_losses(rig.start, o.arm_length_m, o.release_angle_deg * std::numbers::pi / 180,
+                                           o.pendulum_mass_kg, loss, kG);
   const PlantGeometry& g = rig.coarse.geometry;
   core::Scene scene;
   const SceneMaterials mats = add_materials(scene, materials, 1.0, o.grain_stalk_density_scale);
@@ -326,6 +330,10 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   const auto wall0 = std::chrono::steady_clock::now();
   while (sim.step_count() < total) {
     const long to_frame = frame_steps - sim.step_count() % frame_steps;
+    if (effects.has_pivot_hook()) {  // the loss opposes the swing
+      const double w = sim.hinged_angular_velocity(0);
+      sim.set_hinged_external_torque(0, w == 0 ? 0.0 : (w > 0 ? -1 : 1) * loss(w));
+    }
     sim.run_steps(std::min({sample_steps, to_frame, total - sim.step_count()}));
     peaks.sample(sim);
     if (frames > 0 && !run.vtk_prefix.empty() && (sim.step_count() % frame_steps == 0 || sim.step_count() == total))
@@ -381,7 +389,7 @@ nlohmann::json ThreshingSeeds::responses() const {
 
 ThreshingSeeds run_threshing_seeds(const ThreshingOptions& o, const PlantOptions& plant, const BondTable& bonds,
                                    const MaterialSet& materials, const RunOptions& run,
-                                   const ProgressObserver& progress) {
+                                   const ProgressObserver& progress, const ActiveEffects& effects) {
   throw_if_any(o.validate());
   throw_if_any(run.validate());
   ThreshingSeeds out;
@@ -392,7 +400,7 @@ ThreshingSeeds run_threshing_seeds(const ThreshingOptions& o, const PlantOptions
     ProgressObserver each;
     if (progress) each = [&](const Progress& p) { progress({k * p.total + p.done, o.seeds * p.total, stage.c_str()}); };
     out.seeds.push_back(r.seed);
-    out.runs.push_back(run_threshing(o, plant, bonds, materials, r, 5, each));
+    out.runs.push_back(run_threshing(o, plant, bonds, materials, r, 5, each, effects));
     for (const auto& w : out.runs.back().warnings)
       if (std::find(out.warnings.begin(), out.warnings.end(), w) == out.warnings.end()) out.warnings.push_back(w);
   }
@@ -423,10 +431,10 @@ nlohmann::json run_threshing_settings(const nlohmann::json& s, const ProgressObs
   const ThreshingOptions o =
       s.contains("threshing") ? threshing_options_from_json(s["threshing"], "/threshing") : ThreshingOptions::article();
   if (o.seeds == 1) {
-    const ThreshingResult r = run_threshing(o, c.plant, c.bonds, c.materials, c.run, 5, progress);
+    const ThreshingResult r = run_threshing(o, c.plant, c.bonds, c.materials, c.run, 5, progress, c.effects);
     return lab_result("threshing", r.responses(), c, r.warnings);
   }
-  const ThreshingSeeds r = run_threshing_seeds(o, c.plant, c.bonds, c.materials, c.run, progress);
+  const ThreshingSeeds r = run_threshing_seeds(o, c.plant, c.bonds, c.materials, c.run, progress, c.effects);
   return lab_result("threshing", r.responses(), c, r.warnings);
 }
 

@@ -20,6 +20,7 @@
 // A run is three steps: build the rig (plants, their held bases, the
 // pendulum), drive it (time stepping, sampling the grain bonds' stresses),
 // measure (threshed grains, energy given by the pendulum).
+#include "sims/effects/effect.hpp"
 #include "sims/lab/pendulum.hpp"
 #include "sims/lab/progress.hpp"
 #include "sims/lab/run_options.hpp"
@@ -107,10 +108,13 @@ struct ThreshingResult {
   nlohmann::json responses() const;
 };
 
-// One impact at run.seed.
+// One impact at run.seed. `effects` with a pivot hook (pivot_friction,
+// air_drag) load the pendulum: its free swing to the plants is integrated
+// with them (pendulum.hpp) and the DEM pendulum carries their torque, updated
+// every stress_sample_interval_s.
 ThreshingResult run_threshing(const ThreshingOptions& options, const PlantOptions& plant, const BondTable& bonds,
                               const MaterialSet& materials, const RunOptions& run, int held_rings = 5,
-                              const ProgressObserver& progress = {});
+                              const ProgressObserver& progress = {}, const ActiveEffects& effects = {});
 
 // `options.seeds` impacts at run.seed, run.seed + 1, ...
 struct ThreshingSeeds {
@@ -123,7 +127,7 @@ struct ThreshingSeeds {
 };
 ThreshingSeeds run_threshing_seeds(const ThreshingOptions& options, const PlantOptions& plant, const BondTable& bonds,
                                    const MaterialSet& materials, const RunOptions& run,
-                                   const ProgressObserver& progress = {});
+                                   const ProgressObserver& progress = {}, const ActiveEffects& effects = {});
 
 // `ricecal sim threshing`: the block's field lines, the complete default
 // settings, and a run from a settings file's JSON (seeds = 1: one impact's

@@ -122,7 +122,7 @@ PlacedTemplate composite_template(const GeometryShape& sh, const std::vector<Sha
 
 // Shared by both add_geometry overloads; `coarse` may be null.
 PlacedGeometry place(core::Scene& scene, const PlantGeometry& g, const CoarsePlant* coarse, const BondTable& bonds,
-                     const SceneMaterials& materials, const FixedBodies& fixed) {
+                     const SceneMaterials& materials, const FixedBodies& fixed, const BondHook& hook) {
   PlacedGeometry placed;
   placed.sphere.assign(g.spheres.size(), -1);
   placed.clump.assign(g.bodies.size(), -1);
@@ -173,6 +173,7 @@ PlacedGeometry place(core::Scene& scene, const PlantGeometry& g, const CoarsePla
   for (std::size_t k = 0; k < g.bonds.size(); ++k) {
     const GeometryBond& bond = g.bonds[k];
     BondParameters p = bonds[bond.bond_class];
+    if (hook) hook(static_cast<int>(k), p);
     if (coarse) {
       p.normal_stiffness_pa_per_m /= coarse->bond_stiffness_divisor[k];
       p.shear_stiffness_pa_per_m /= coarse->bond_stiffness_divisor[k];
@@ -189,13 +190,13 @@ PlacedGeometry place(core::Scene& scene, const PlantGeometry& g, const CoarsePla
 }  // namespace
 
 PlacedGeometry add_geometry(core::Scene& scene, const PlantGeometry& g, const BondTable& bonds,
-                            const SceneMaterials& materials, const FixedBodies& fixed) {
-  return place(scene, g, nullptr, bonds, materials, fixed);
+                            const SceneMaterials& materials, const FixedBodies& fixed, const BondHook& hook) {
+  return place(scene, g, nullptr, bonds, materials, fixed, hook);
 }
 
 PlacedGeometry add_geometry(core::Scene& scene, const CoarsePlant& plant, const BondTable& bonds,
-                            const SceneMaterials& materials, const FixedBodies& fixed) {
-  return place(scene, plant.geometry, &plant, bonds, materials, fixed);
+                            const SceneMaterials& materials, const FixedBodies& fixed, const BondHook& hook) {
+  return place(scene, plant.geometry, &plant, bonds, materials, fixed, hook);
 }
 
 }  // namespace ricecal::sims

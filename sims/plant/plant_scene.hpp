@@ -42,15 +42,21 @@ struct PlacedGeometry {
 // body moving at that velocity: the clamps of the tensile and shear tests.
 using FixedBodies = std::function<std::optional<Eigen::Vector3d>(int body)>;
 
+// Changes one bond's parameters before it is placed (geometry bond index;
+// the effects' per-bond hook). Empty: every bond has its class's parameters.
+using BondHook = std::function<void(int bond, BondParameters& parameters)>;
+
 PlacedGeometry add_geometry(core::Scene& scene, const PlantGeometry& geometry, const BondTable& bonds,
-                            const SceneMaterials& materials, const FixedBodies& fixed = {});
+                            const SceneMaterials& materials, const FixedBodies& fixed = {},
+                            const BondHook& bond_hook = {});
 
 // The same for a plant with a coarse stalk: coarse bodies get the summed mass
 // and inertia of their rings (parallel-axis theorem over the rings' own union
 // mass properties, so a coarse body weighs exactly what its rings weigh),
 // spheres with sphere_touches = 0 are left out of the scene (sphere = -1),
-// and each bond's S_n, S_t are divided by its bond_stiffness_divisor.
+// and each bond's S_n, S_t are divided by its bond_stiffness_divisor (after the hook).
 PlacedGeometry add_geometry(core::Scene& scene, const CoarsePlant& plant, const BondTable& bonds,
-                            const SceneMaterials& materials, const FixedBodies& fixed = {});
+                            const SceneMaterials& materials, const FixedBodies& fixed = {},
+                            const BondHook& bond_hook = {});
 
 }  // namespace ricecal::sims

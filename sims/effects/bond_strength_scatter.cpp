@@ -1,0 +1,65 @@
+// bond_strength_scatter: bond strengths scattered from bond to bond.
+//
+// Natural tissue is not uniform: the strength of a stalk or branch varies
+// along it, and a sample fails at its weakest section (weakest-link
+// statistics, Weibull 1951, J. Appl. Mech. 18:293). Model: each bond's
+// strengths are
+//   sigma_c' = lambda sigma_c w,  tau_c' = lambda tau_c w,  w = (-ln U)^(1/m),
+// U uniform in (0, 1) drawn per bond from /run/seed and the bond's index and
+// class (splitmix64, so a run is reproducible and independent of threads),
+// lambda the Weibull scale over the class's strength (per bond class: each
+// class keeps its own sigma_c, tau_c), m the Weibull modulus (m = 0: no
+// scatter, w = 1). E[w] = Gamma(1 + 1/m). Honoured by the DEM bending
+// (per-bond hook) and by bending-analytic (its first failure is the weakest
+// bond's). Absent: m = 0, lambda = 1.
+#include "sims/effects/effect.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace ricecal::sims {
+namespace {
+const std::array<EffectParameter, 2> kParameters{{
+    {"weibull_modulus", "1", closed(0, 50), 0.0, "m: Weibull modulus of the bond strengths (0 = no scatter)"},
+    {"scale_ratio", "1", above(0, 10), 1.0, "lambda: Weibull scale over each bond class's sigma_c and tau_c"},
+}};
+const std::array<const char*, 1> kCovariates{{"/run/seed"}};
+const std::array<const char*, 2> kTests{{"bending", "bending-analytic"}};
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+void bond(const EffectValues& v, const BondSite& site, std::uint64_t seed, BondParameters& p) {
+  const double m = v["weibull_modulus"];
+  double w = v["scale_ratio"];
+  if (m > 0) {
+    const std::uint64_t h =
+        splitmix64(splitmix64(splitmix64(seed) ^ site.index) ^ static_cast<std::uint64_t>(site.cls));
+    const double u = (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;  // in (0, 1)
+    w *= std::pow(-std::log(u), 1 / m);
+  }
+  p.critical_normal_stress_pa *= w;
+  p.critical_shear_stress_pa *= w;
+}
+}  // namespace
+
+const Effect& bond_strength_scatter_effect() {
+  static const Effect e{
+      "bond_strength_scatter",
+      "Bond strengths scatter from bond to bond (weakest-link statistics, Weibull 1951): each bond's sigma_c and "
+      "tau_c are its class's x scale_ratio x (-ln U)^(1/weibull_modulus), U uniform, drawn per bond from /run/seed "
+      "(reproducible, independent of threads); the sample fails at its weakest bond.",
+      EffectKind::dem,
+      kParameters,
+      kCovariates,
+      kTests,
+      nullptr,
+      bond};
+  return e;
+}
+
+}  // namespace ricecal::sims
