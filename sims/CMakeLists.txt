@@ -85,6 +85,13 @@ set_tests_properties("sims cli: ricecal sim plant reads the example settings" PR
 add_test(NAME "sims cli: a span longer than the sample exits 2 naming the field"
   COMMAND sh -c "$<TARGET_FILE:ricecal> sim bending ${CMAKE_CURRENT_SOURCE_DIR}/testdata/span_too_long.json 2>&1; test $? -eq 2")
 set_tests_properties("sims cli: a span longer than the sample exits 2 naming the field" PROPERTIES PASS_REGULAR_EXPRESSION "/bending/span_m: 0.16 m exceeds")
+add_test(NAME "sims cli: ricecal sim --effects --json prints the effects catalog" COMMAND ricecal sim --effects --json)
+set_tests_properties("sims cli: ricecal sim --effects --json prints the effects catalog" PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"loading_rate\"")
+add_test(NAME "sims cli: ricecal sim bending-analytic prints the beam formula's peak" COMMAND ricecal sim bending-analytic --json)
+set_tests_properties("sims cli: ricecal sim bending-analytic prints the beam formula's peak" PROPERTIES PASS_REGULAR_EXPRESSION "\"limited_by\": \"descent\"")
+add_test(NAME "sims cli: an unknown effect exits 2 naming its path"
+  COMMAND sh -c "$<TARGET_FILE:ricecal> sim bending-analytic ${CMAKE_CURRENT_SOURCE_DIR}/testdata/unknown_effect.json 2>&1; test $? -eq 2")
+set_tests_properties("sims cli: an unknown effect exits 2 naming its path" PROPERTIES PASS_REGULAR_EXPRESSION "sims.settings.180\\] /effects/humidity")
 add_test(NAME "sims cli: an unknown test exits 2" COMMAND sh -c "$<TARGET_FILE:ricecal> sim no-such-test; test $? -eq 2")
 
 # Long validations ([long]: CTest label "long", excluded from the default

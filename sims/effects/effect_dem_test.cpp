@@ -1,11 +1,13 @@
 // Effects on a DEM run: the cheap bending sample (25 primary rings in 5 rigid
 // bodies on an 8 mm span, 20 um descent, density x1e4, local damping; ~0.1 s).
 #include "sims/effects/effect.hpp"
+#include "sims/lab/threshing.hpp"
 #include "sims/lab/virtual_test.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 
 using namespace ricecal::sims;
 using nlohmann::json;
@@ -86,4 +88,42 @@ TEST_CASE("DEM bending: node_stiffening over the whole sample and unscattered st
   const json sc = physics(run_virtual_test("bending", scatter)), halved = with_bonds(1.0, 0.5);
   CHECK(sc["curve"] == halved["curve"]);
   CHECK(sc["responses"]["bonds_broken"] == halved["responses"]["bonds_broken"]);
+}
+
+namespace {
+// One plant with 8-ring stalks, the first 0.05 ms from the head's start 0.1 mm before the spike (~1 s CPU).
+ThreshingResult short_strike(const json& effects) {
+  PlantOptions p = PlantOptions::article();
+  for (StalkOptions* s : {&p.tertiary_stalk, &p.secondary_stalk, &p.primary_stalk}) {
+    s->rings = 8;
+    s->length_m = 8 * s->sphere_diameter_m;
+  }
+  ThreshingOptions o = ThreshingOptions::article();
+  o.plants = 1;
+  o.contact_phase_s = 5e-5;
+  return run_threshing(o, p, BondTable::article(), MaterialSet::article(), RunOptions{}, 5, {},
+                       read_effects({{"effects", effects}}, "threshing"));
+}
+}  // namespace
+
+TEST_CASE("DEM threshing: pivot losses at absent are the base run bit for bit; friction slows the swing by its work",
+          "[sims]") {
+  const ThreshingResult base = short_strike(json::object());
+  const ThreshingResult absent =
+      short_strike({{"pivot_friction", {{"friction_torque_N_m", 0.0}}}, {"air_drag", {{"head_drag_area_m2", 0.0}}}});
+  auto physics_of = [](const ThreshingResult& r) {
+    json j = r.responses();
+    j.erase("timing");
+    return j;
+  };
+  CHECK(physics_of(absent) == physics_of(base));
+  const double Tf = 0.05, L = 0.25, m = 0.3, g = 9.81, release = std::numbers::pi / 4;
+  const ThreshingResult f = short_strike({{"pivot_friction", {{"friction_torque_N_m", Tf}}}});
+  // The free swing to the same start angle: 1/2 m v^2 = m g L (cos theta_c - cos theta_0) - T_f (theta_c + theta_0).
+  const double th = base.pendulum_angle_start_deg * std::numbers::pi / 180;
+  const double v2 = 2 * (m * g * L * (std::cos(th) - std::cos(release)) - Tf * (th + release)) / m;
+  CHECK(f.pendulum_angle_start_deg == base.pendulum_angle_start_deg);
+  CHECK(f.impact_speed_m_s == Approx(std::sqrt(v2)).epsilon(1e-7));
+  CHECK(f.impact_speed_m_s < base.impact_speed_m_s);
+  CHECK(f.free_swing_s > base.free_swing_s);
 }

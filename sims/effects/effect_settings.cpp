@@ -3,6 +3,7 @@
 #include "sims/effects/effect.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace ricecal::sims {
@@ -11,7 +12,7 @@ const char* name(EffectKind k) { return k == EffectKind::parameter_transform ? "
 
 double EffectValues::operator[](const char* key) const {
   for (std::size_t i = 0; i < effect->parameters.size(); ++i)
-    if (std::string(effect->parameters[i].name) == key) return values[i];
+    if (std::strcmp(effect->parameters[i].name, key) == 0) return values[i];
   throw std::logic_error(std::string("effect ") + effect->name + " has no parameter " + key);
 }
 
