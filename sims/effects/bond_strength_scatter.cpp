@@ -8,10 +8,12 @@
 // U uniform in (0, 1) drawn per bond from /run/seed and the bond's index and
 // class (splitmix64, so a run is reproducible and independent of threads),
 // lambda the Weibull scale over the class's strength (per bond class: each
-// class keeps its own sigma_c, tau_c), m the Weibull modulus (m = 0: no
-// scatter, w = 1). E[w] = Gamma(1 + 1/m). Honoured by the DEM bending
+// class keeps its own sigma_c, tau_c), m the Weibull modulus, given as its
+// inverse s = 1/m: w = (-ln U)^s tends to 1 continuously as s -> 0 (no
+// scatter), where m itself would diverge. E[w] = Gamma(1 + s), the
+// coefficient of variation ~1.28 s for small s. Honoured by the DEM bending
 // (per-bond hook) and by bending-analytic (its first failure is the weakest
-// bond's). Absent: m = 0, lambda = 1.
+// bond's). Absent: s = 0, lambda = 1.
 #include "sims/effects/effect.hpp"
 
 #include <array>
@@ -20,10 +22,11 @@
 namespace ricecal::sims {
 namespace {
 const std::array<EffectParameter, 2> kParameters{{
-    {"weibull_modulus", "1", closed(0, 50), 0.0, "m: Weibull modulus of the bond strengths (0 = no scatter)"},
+    {"inverse_weibull_modulus", "1", closed(0, 2), 0.0,
+     "s = 1/m: inverse Weibull modulus of the bond strengths (0 = no scatter; plant tissue m ~ 2-10)"},
     {"scale_ratio", "1", above(0, 10), 1.0, "lambda: Weibull scale over each bond class's sigma_c and tau_c"},
 }};
-const std::array<const char*, 1> kCovariates{{"/run/seed"}};
+const std::array<const char*, 0> kCovariates{};  // the draws follow /run/seed
 const std::array<const char*, 2> kTests{{"bending", "bending-analytic"}};
 
 std::uint64_t splitmix64(std::uint64_t x) {
@@ -34,13 +37,13 @@ std::uint64_t splitmix64(std::uint64_t x) {
 }
 
 void bond(const EffectValues& v, const BondSite& site, std::uint64_t seed, BondParameters& p) {
-  const double m = v["weibull_modulus"];
+  const double s = v["inverse_weibull_modulus"];
   double w = v["scale_ratio"];
-  if (m > 0) {
+  if (s > 0) {
     const std::uint64_t h =
         splitmix64(splitmix64(splitmix64(seed) ^ site.index) ^ static_cast<std::uint64_t>(site.cls));
     const double u = (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;  // in (0, 1)
-    w *= std::pow(-std::log(u), 1 / m);
+    w *= std::pow(-std::log(u), s);
   }
   p.critical_normal_stress_pa *= w;
   p.critical_shear_stress_pa *= w;
@@ -51,8 +54,9 @@ const Effect& bond_strength_scatter_effect() {
   static const Effect e{
       "bond_strength_scatter",
       "Bond strengths scatter from bond to bond (weakest-link statistics, Weibull 1951): each bond's sigma_c and "
-      "tau_c are its class's x scale_ratio x (-ln U)^(1/weibull_modulus), U uniform, drawn per bond from /run/seed "
-      "(reproducible, independent of threads); the sample fails at its weakest bond.",
+      "tau_c are its class's x scale_ratio x (-ln U)^inverse_weibull_modulus (Weibull, modulus 1 / "
+      "inverse_weibull_modulus), U uniform, drawn per bond from /run/seed (reproducible, independent of threads); the "
+      "sample fails at its weakest bond.",
       EffectKind::dem,
       kParameters,
       kCovariates,

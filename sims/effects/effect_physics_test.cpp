@@ -94,7 +94,7 @@ TEST_CASE("bond_strength_scatter: Weibull draws with mean Gamma(1 + 1/m), seeded
           "[sims]") {
   const Effect* e = find_effect("bond_strength_scatter");
   REQUIRE(e);
-  const EffectValues v{e, {5.0, 1.0}};
+  const EffectValues v{e, {0.2, 1.0}};  // m = 5
   const int n = 200000;
   double sum = 0, sq = 0;
   for (int i = 0; i < n; ++i) {
@@ -108,7 +108,7 @@ TEST_CASE("bond_strength_scatter: Weibull draws with mean Gamma(1 + 1/m), seeded
   const double g1 = std::tgamma(1 + 1 / 5.0), g2 = std::tgamma(1 + 2 / 5.0);
   CHECK(mean == Approx(g1).epsilon(0.005));
   CHECK(var == Approx(g2 - g1 * g1).epsilon(0.02));
-  // No scatter (m = 0): the scale alone, exactly.
+  // No scatter (s = 0): the scale alone, exactly.
   json scaled = weak();
   scaled["effects"] = {{"bond_strength_scatter", {{"scale_ratio", 0.5}}}};
   const json base = analytic(weak()), half = analytic(scaled);
@@ -117,12 +117,16 @@ TEST_CASE("bond_strength_scatter: Weibull draws with mean Gamma(1 + 1/m), seeded
   // Mean-preserving scatter: the weakest of thousands of bonds fails first, below the uniform strength;
   // the same seed gives the same sample, another seed another.
   json s = weak();
-  s["effects"] = {{"bond_strength_scatter", {{"weibull_modulus", 5.0}, {"scale_ratio", 1 / g1}}}};
+  s["effects"] = {{"bond_strength_scatter", {{"inverse_weibull_modulus", 0.2}, {"scale_ratio", 1 / g1}}}};
   const json a = analytic(s);
   CHECK(num(a, "peak_force_N") < 0.8 * num(base, "peak_force_N"));
   CHECK(analytic(s) == a);
   s["run"] = {{"seed", 2}};
   CHECK(num(analytic(s), "peak_force_N") != num(a, "peak_force_N"));
+  // Continuous at absent: a scatter of s = 1e-6 moves the failure force by ~1e-5 at most.
+  json tiny = weak();
+  tiny["effects"] = {{"bond_strength_scatter", {{"inverse_weibull_modulus", 1e-6}}}};
+  CHECK(num(analytic(tiny), "bending_failure_force_N") == Approx(num(base, "bending_failure_force_N")).epsilon(2e-5));
 }
 
 TEST_CASE("bond_plasticity: yield at f_y F_c, then the hinge's softer layers; f_y = 1 or h = 1 is the base model",
