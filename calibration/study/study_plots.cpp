@@ -93,17 +93,25 @@ struct Writer {
 void pareto(Writer& w, const Json& r) {
   const Json* s = stage(r, "screening");
   if (!s) return;
-  std::string data = "# rank factor |t| effect\n";
+  // An exact fit (no residual) leaves t undefined: the chart then ranks |effect| itself.
+  bool standardized = true;
+  for (const auto& e : (*s)["effects"]) standardized = standardized && e["t"].is_number();
+  std::string data = standardized ? "# rank factor |t| effect\n" : "# rank factor |effect| effect\n";
   int i = 0;
-  for (const auto& e : (*s)["effects"])
-    data += std::to_string(i++) + " " + e["factor"].get<std::string>() + " " + num(std::abs(e["t"].get<double>())) +
-            " " + num(e["effect"].get<double>()) + "\n";
+  for (const auto& e : (*s)["effects"]) {
+    const double effect = e["effect"].get<double>();
+    const double bar = standardized ? std::abs(e["t"].get<double>()) : std::abs(effect);
+    data += std::to_string(i++) + " " + e["factor"].get<std::string>() + " " + num(bar) + " " + num(effect) + "\n";
+  }
   std::string body = "set title " +
-                     quote("Pareto chart of standardized effects on " + (*s)["response"].get<std::string>()) +
-                     "\nset ylabel '|t| = |effect| / its standard error'\nset style fill solid 0.6\nset boxwidth 0.6\n"
+                     quote((standardized ? "Pareto chart of standardized effects on " : "Pareto chart of effects on ") +
+                           (*s)["response"].get<std::string>() + (standardized ? "" : " (exact fit: t undefined)")) +
+                     (standardized ? "\nset ylabel '|t| = |effect| / its standard error'"
+                                   : "\nset ylabel '|effect| (low to high level)'") +
+                     "\nset style fill solid 0.6\nset boxwidth 0.6\n"
                      "set key inside top right box opaque\n"
                      "set yrange [0:*]\nset xtics rotate by -30\n";
-  if ((*s)["t_critical"].is_number())
+  if (standardized && (*s)["t_critical"].is_number())
     body += "tcrit = " + num((*s)["t_critical"].get<double>()) + "\n";
   else
     body += "tcrit = NaN\n";
