@@ -9,7 +9,7 @@ add_library(ricecal_base
   detail/strict_json_builder.cpp
   detail/temporary_name.cpp
 )
-target_include_directories(ricecal_base PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ricecal_base PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(ricecal_base PUBLIC nlohmann_json::nlohmann_json PRIVATE ricecal_options)
 
 ricecal_add_test(NAME base_tests

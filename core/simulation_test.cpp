@@ -27,7 +27,8 @@ double bouncing_energy_drift(double auto_step_fraction) {
   scene.add_wall({.name = "box",
                   .shape = Box{.centre = {0, 0, 0.01}, .half_extents_m = {0.004, 0.004, 0.01}, .inside = true},
                   .material = m});
-  Simulation sim(std::move(scene), {.auto_step_fraction = auto_step_fraction});
+  // a tiny impact speed: the Rayleigh step governs (the contact-duration limit would give both runs one step)
+  Simulation sim(std::move(scene), {.auto_step_fraction = auto_step_fraction, .impact_speed_m_s = 1e-3});
   auto total = [&] {
     const Energies e = sim.energies();
     return e.kinetic + e.elastic + e.gravitational;
@@ -42,7 +43,8 @@ double bouncing_energy_drift(double auto_step_fraction) {
     contacts = std::max(contacts, sim.contact_count());
   }
   REQUIRE(contacts > 0);
-  REQUIRE(sim.energies().dissipated == 0.0);
+  // no damping, no friction: only the round-off of the spring books (the spring never loads without friction)
+  REQUIRE(std::abs(sim.energies().dissipated) < 1e-12 * 6 * 1000 * 4.0 / 3.0 * std::numbers::pi * r * r * r);
   return worst / scale;
 }
 
@@ -100,7 +102,7 @@ TEST_CASE("A time step above the stable one is refused with the stable value in 
   try {
     Simulation sim(scene(), {.time_step_s = 2 * stable});
     FAIL("no error");
-  } catch (const CoreError& e) {
+  } catch (const Error& e) {
     CHECK(e.id() == "core.timestep.301");
     std::ostringstream s;
     s << stable;
@@ -121,6 +123,31 @@ TEST_CASE("Bonds limit the stable time step by sqrt(m/k)", "[core]") {
   const double mass = 1000 * 4.0 / 3.0 * std::numbers::pi * 1e-9, k = 1e13 * std::numbers::pi * 1e-6;
   CHECK(e.limited_by == "bonds (sqrt(m/k))");
   CHECK(e.bond_limit_s <= std::sqrt(mass / k));
+  // per body: both spheres carry the one bond; the smallest body limit is the scene's bond limit
+  const auto bodies = body_step_limits(s, TimeStepSettings{});
+  REQUIRE(bodies.size() == 2);
+  CHECK(!bodies[0].is_clump);
+  CHECK(bodies[0].bond_translation_s == Approx(std::sqrt(mass / k)));
+  CHECK(bodies[0].limit_s == e.bond_limit_s);
+  CHECK(bodies[0].governing() ==
+        (bodies[0].bond_rotation_s < bodies[0].bond_translation_s ? "bond rotation" : "bond translation"));
+}
+
+TEST_CASE("A clump's rotation limit is reported per body and names the clump", "[core]") {
+  Scene s;
+  const MaterialId m = s.add_material({"stalk", 1e6, 0.3, 1000});
+  s.set_pair(m, m, {});
+  std::vector<ClumpSphere> rod;
+  for (int k = 0; k < 10; ++k) rod.push_back({{2e-3 * k, 0, 0}, 1e-3});
+  s.add_clump(make_clump_template(rod, 1000), {0, 0, 0}, Quat::Identity(), m);
+  const TimeStepEstimate e = estimate_time_step(s, 0.4);
+  CHECK(e.limited_by == "clump rotation");
+  const auto bodies = body_step_limits(s, TimeStepSettings{});
+  REQUIRE(bodies.size() == 1);
+  CHECK(bodies[0].is_clump);
+  CHECK(bodies[0].governing() == "clump rotation");
+  CHECK(bodies[0].limit_s == e.clump_limit_s);
+  CHECK(e.clump_limit_s < 0.4 * e.rayleigh_s);
 }
 
 TEST_CASE("A kinematic wall follows its velocity schedule and reports the force it receives", "[core]") {
@@ -231,6 +258,9 @@ TEST_CASE("Results do not depend on the Verlet skin: rebuilding the lists keeps 
   INFO("rebuilds: " << rebuilds_thin << " (skin 0.02 mm) vs " << rebuilds_thick << " (0.3 mm)");
   REQUIRE(rebuilds_thin > 2 * rebuilds_thick);
   REQUIRE(thin.size() == thick.size());
+  std::size_t first = 0;
+  while (first < thin.size() && std::memcmp(&thin[first], &thick[first], sizeof(double)) == 0) ++first;
+  INFO("first difference at " << first << " of " << thin.size());
   CHECK(std::memcmp(thin.data(), thick.data(), thin.size() * sizeof(double)) == 0);
 }
 

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "calibration/analysis/detail/json_cursor.hpp"
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/error.hpp"
+#include "calibration/regression/study_check.hpp"
 
 namespace ricecal::calibration {
 
@@ -123,6 +125,7 @@ void require_result(const Json& j, const std::string& what) {
 }  // namespace
 
 std::vector<MovedValue> check_result(const Json& result, const Json& golden, const CheckOptions& options) {
+  if (is_study_result(golden) || is_study_result(result)) return check_study_result(result, golden, options);
   if (auto m = options.validate(); !m.empty()) throw Error("check.input.401", "--rtol", m.front());
   require_result(golden, "golden");
   require_result(result, "result");
@@ -141,6 +144,19 @@ std::vector<MovedValue> check_result(const Json& result, const Json& golden, con
       c.model(name + "/full_model", g["full_model"], r->contains("full_model") ? &(*r)["full_model"] : nullptr);
   }
   return c.moved;
+}
+
+namespace {
+// Read through base/json_text.hpp, in the file's key order (moved values are listed as the
+// golden lists them).
+Json load(const std::string& path) {
+  return detail::parse_json(detail::read_text(path, "check.input.401"), path, "check.input.401");
+}
+}  // namespace
+
+std::vector<MovedValue> check_result_files(const std::string& result_path, const std::string& golden_path,
+                                           const CheckOptions& options) {
+  return check_result(load(result_path), load(golden_path), options);
 }
 
 }  // namespace ricecal::calibration

@@ -1,10 +1,12 @@
 // The built-in virtual tests of sims/ behind the calibration's simulator
 // interface. This is the only file of calibration/ that includes sims/.
 #include "calibration/error.hpp"
+#include "calibration/runner/command_simulator.hpp"
 #include "calibration/runner/simulator.hpp"
+#include "calibration/study/analytic_simulator.hpp"
 
-#include <sims_error.hpp>
-#include <virtual_tests.hpp>
+#include "sims/error.hpp"
+#include "sims/lab/virtual_test.hpp"
 
 #include <chrono>
 #include <stdexcept>
@@ -24,9 +26,15 @@ class BuiltinSimulator final : public Simulator {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       nlohmann::json r = sims::run_virtual_test(test_, s);
-      out.responses = r.at("responses");
+      // The run store takes numbers; the rest of a test's responses (its mode, what limited
+      // the step, nested indicators, a response the run could not measure: null) stays in
+      // the run's detail, where the report and `ricecal compare` can read it.
+      nlohmann::json numbers = nlohmann::json::object(), other = nlohmann::json::object();
+      for (const auto& [key, v] : r.at("responses").items()) (v.is_number() ? numbers : other)[key] = v;
       r.erase("responses");
+      out.responses = std::move(numbers);
       out.detail = std::move(r);
+      if (!other.empty()) out.detail["other_responses"] = std::move(other);
       out.ok = true;
     } catch (const std::exception& e) {
       out.error = e.what();
@@ -42,6 +50,8 @@ class BuiltinSimulator final : public Simulator {
 }  // namespace
 
 std::unique_ptr<Simulator> make_simulator(const nlohmann::json& spec, const std::string& path) {
+  if (is_command_spec(spec)) return make_command_simulator(spec, path);
+  if (spec.is_object() && spec.contains("analytic")) return make_analytic_simulator(spec, path);
   if (!spec.is_object() || !spec.contains("test") || !spec["test"].is_string())
     throw Error("study.schema.103", path, "a simulator is {\"test\": NAME} (`ricecal sim --list` names them)");
   const std::string test = spec["test"].get<std::string>();

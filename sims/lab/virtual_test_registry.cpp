@@ -1,0 +1,77 @@
+// The table of virtual lab tests: one row per test, alphabetical. A row
+// names the test, says what it measures, names its settings block and points
+// at the functions of its file pair in lab/.
+#include "sims/lab/bending.hpp"
+#include "sims/lab/derive_bonds.hpp"
+#include "sims/lab/lab_settings.hpp"
+#include "sims/lab/plant_report.hpp"
+#include "sims/lab/stack.hpp"
+#include "sims/lab/tensile_shear.hpp"
+#include "sims/lab/threshing.hpp"
+#include "sims/lab/virtual_test.hpp"
+
+#include <array>
+
+namespace ricecal::sims {
+namespace {
+using nlohmann::json;
+std::vector<std::string> no_block() { return {}; }
+
+const std::array<VirtualTest, 9> kTests{{
+    {"bending",
+     "three-point bending of a stalk segment: peak_force_N, slope_N_m over the quasi-static part (from "
+     "quasi_static_from_m), the force-displacement curve",
+     "bending", true, bending_defaults, run_bending_settings, bending_fields},
+    {"derive-bonds", "bond parameters from Eqs 1-10 and Tables A1, A4-A6 beside Table A7, with a verdict per row", "",
+     true, derive_bonds_defaults, run_derive_bonds, no_block},
+    {"plant", "the whole-plant geometry: counts per part and bond class; a VTK file with run.vtk_prefix", "", true,
+     plant_report_defaults, run_plant_report, no_block},
+    {"shear", "shear of a 40 mm sample of one structure: stiffness_N_m, failure_force_N, the force-travel curve",
+     "shear", true, [] { return sample_test_defaults("shear"); },
+     [](const json& s, const ProgressObserver& p) { return run_sample_test_settings("shear", s, p); },
+     sample_test_fields},
+    {"stack-grain-grain", "grain-grain stack angle (30 mm tube lifted): repose_angle_deg", "stack", true,
+     [] { return stack_defaults("grain-grain"); },
+     [](const json& s, const ProgressObserver& p) { return run_stack_settings("grain-grain", s, p); }, stack_fields},
+    {"stack-grain-stalk",
+     "grain-stalk stack angle (80 x 30 x 60 mm box, end wall lifted; rigid stalk pieces): repose_angle_deg", "stack",
+     true, [] { return stack_defaults("grain-stalk"); },
+     [](const json& s, const ProgressObserver& p) { return run_stack_settings("grain-stalk", s, p); }, stack_fields},
+    {"stack-stalk-stalk",
+     "stalk-stalk stack angle (80 x 30 x 60 mm box, end wall lifted; rigid stalk pieces): repose_angle_deg", "stack",
+     true, [] { return stack_defaults("stalk-stalk"); },
+     [](const json& s, const ProgressObserver& p) { return run_stack_settings("stalk-stalk", s, p); }, stack_fields},
+    {"tensile",
+     "tension of a 40 mm sample of one structure: stiffness_N_m, failure_force_N (checks Eqs 5 and 9), the "
+     "force-travel curve",
+     "tensile", true, [] { return sample_test_defaults("tensile"); },
+     [](const json& s, const ProgressObserver& p) { return run_sample_test_settings("tensile", s, p); },
+     sample_test_fields},
+    {"threshing",
+     "pendulum impact on the plants: threshing_rate_pct (threshing.seeds > 1: mean, standard deviation, each seed's)",
+     "threshing", true, threshing_defaults, run_threshing_settings, threshing_fields},
+}};
+}  // namespace
+
+std::span<const VirtualTest> virtual_tests() { return kTests; }
+
+const VirtualTest* find_virtual_test(const std::string& name) {
+  for (const auto& t : kTests)
+    if (name == t.name) return &t;
+  return nullptr;
+}
+
+nlohmann::json run_virtual_test(const std::string& name, const nlohmann::json& settings,
+                                const ProgressObserver& progress) {
+  const VirtualTest* t = find_virtual_test(name);
+  if (!t) {
+    std::string names;
+    for (const auto& x : kTests) names += (names.empty() ? "" : ", ") + std::string(x.name);
+    throw Error("sims.settings.105", "test", "unknown test '" + name + "'; the tests are: " + names);
+  }
+  return t->run(settings.is_null() ? nlohmann::json::object() : settings, progress);
+}
+
+std::vector<std::string> describe_common_settings() { return describe_common_blocks(); }
+
+}  // namespace ricecal::sims
