@@ -5,6 +5,7 @@ add_library(ricecal_base
   finite.cpp
   json_number.cpp
   json_text.cpp
+  name_rules.cpp
   detail/source_text.cpp
   detail/strict_json_builder.cpp
   detail/temporary_name.cpp
@@ -18,6 +19,7 @@ ricecal_add_test(NAME base_tests
     finite_test.cpp
     json_number_test.cpp
     json_text_test.cpp
+    name_rules_test.cpp
   LIBS ricecal_base)
 
 # Speed of the strict reader against nlohmann's plain parse (a measurement): base_json_bench [FILE] [REPEATS]

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "base/atomic_file.hpp"
 #include "error.hpp"
 #include "simulation.hpp"
 
@@ -66,7 +67,7 @@ void add_shape(Mesh& mesh, const WallShape& shape, int id, double plane_size) {
   }
 }
 
-void vectors(std::ofstream& out, const char* name, int n, auto&& get) {
+void vectors(std::ostream& out, const char* name, int n, auto&& get) {
   out << "VECTORS " << name << " double\n";
   for (int i = 0; i < n; ++i) {
     const Vec3 v = get(i);
@@ -74,7 +75,7 @@ void vectors(std::ofstream& out, const char* name, int n, auto&& get) {
   }
 }
 
-void scalars(std::ofstream& out, const char* name, const char* type, int n, auto&& get) {
+void scalars(std::ostream& out, const char* name, const char* type, int n, auto&& get) {
   out << "SCALARS " << name << ' ' << type << " 1\nLOOKUP_TABLE default\n";
   for (int i = 0; i < n; ++i) out << get(i) << '\n';
 }
@@ -87,7 +88,10 @@ std::vector<std::string> write_vtk(const Simulation& sim, const std::string& pre
   Vec3 lo = Vec3::Constant(1e300), hi = -lo;
   {
     names.push_back(frame_name(prefix, "spheres", frame));
-    auto out = open(names.back());
+    // Whole or absent: a killed run leaves no truncated frame (base/atomic_file.hpp).
+    ricecal::AtomicFileWriter file(names.back(), "core.output.401");
+    std::ostream& out = file.stream();
+    out.precision(9);
     out << "# vtk DataFile Version 3.0\nricecal spheres t=" << sim.time() << "\nASCII\nDATASET POLYDATA\n";
     out << "POINTS " << n << " double\n";
     for (int i = 0; i < n; ++i) {
@@ -104,10 +108,14 @@ std::vector<std::string> write_vtk(const Simulation& sim, const std::string& pre
     vectors(out, "angular_velocity", n, [&](int i) { return sim.angular_velocity(i); });
     vectors(out, "force", n, [&](int i) { return sim.force(i); });
     if (!out) throw Error("core.output.402", names.back() + ": write failed");
+    file.commit();
   }
   {
     names.push_back(frame_name(prefix, "bonds", frame));
-    auto out = open(names.back());
+    // Whole or absent: a killed run leaves no truncated frame (base/atomic_file.hpp).
+    ricecal::AtomicFileWriter file(names.back(), "core.output.401");
+    std::ostream& out = file.stream();
+    out.precision(9);
     const int nb = sim.bond_count();
     out << "# vtk DataFile Version 3.0\nricecal bonds t=" << sim.time() << "\nASCII\nDATASET POLYDATA\n";
     out << "POINTS " << n << " double\n";
@@ -125,10 +133,14 @@ std::vector<std::string> write_vtk(const Simulation& sim, const std::string& pre
     scalars(out, "normal_stress", "double", nb, [&](int k) { return sim.bond(k).normal_stress_pa; });
     scalars(out, "shear_stress", "double", nb, [&](int k) { return sim.bond(k).shear_stress_pa; });
     if (!out) throw Error("core.output.402", names.back() + ": write failed");
+    file.commit();
   }
   {
     names.push_back(frame_name(prefix, "walls", frame));
-    auto out = open(names.back());
+    // Whole or absent: a killed run leaves no truncated frame (base/atomic_file.hpp).
+    ricecal::AtomicFileWriter file(names.back(), "core.output.401");
+    std::ostream& out = file.stream();
+    out.precision(9);
     const double size = n > 0 ? std::max(0.6 * (hi - lo).norm(), 1e-3) : 0.1;
     Mesh mesh;
     for (int w = 0; w < sim.wall_count(); ++w) add_shape(mesh, sim.wall_shape(w), w, size);
@@ -146,6 +158,7 @@ std::vector<std::string> write_vtk(const Simulation& sim, const std::string& pre
     out << "CELL_DATA " << mesh.polygons.size() << '\n';
     scalars(out, "wall_id", "int", static_cast<int>(mesh.wall_id.size()), [&](int k) { return mesh.wall_id[k]; });
     if (!out) throw Error("core.output.402", names.back() + ": write failed");
+    file.commit();
   }
   return names;
 }

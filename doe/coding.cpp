@@ -18,6 +18,11 @@ void check_order(const std::string& name, double low, double high) {
   if (!(low < high))
     throw Error("doe.coding.101", "factor " + name + "/high",
                 "high " + shortest_text(high) + " must be greater than low " + shortest_text(low));
+  // The half-range (high - low) / 2 must be finite too: -1e308..1e308 overflows it.
+  if (!std::isfinite(high - low))
+    throw Error("doe.coding.103", "factor " + name + "/high",
+                "the range " + shortest_text(low) + " .. " + shortest_text(high) +
+                    " is wider than a double holds (high - low overflows); rescale the factor (other units)");
 }
 }  // namespace
 

@@ -12,6 +12,10 @@
 
 namespace ricecal::doe {
 
+// Most centre points a design takes (a replicate count, not a cost bound:
+// designs are refused above this before anything is allocated).
+inline constexpr std::size_t kMaxCentrePoints = 10'000;
+
 struct Design {
   std::string kind;                    // "full_factorial", "fractional_factorial", "plackett_burman",
                                        // "box_behnken", "central_composite", "steepest_path", "corner_path"

@@ -46,6 +46,10 @@ Design make_design(const DesignSpec& spec) {
   std::vector<Coding> coding;
   for (const auto& f : spec.factors) coding.push_back(coding_from_range(f.name, f.unit, f.low, f.high));
   const std::size_t centre = spec.centre_points.value_or(0);
+  // Before any generator sizes a matrix or an alpha from it.
+  if (centre > kMaxCentrePoints)
+    throw Error("doe.design.119", "centre_points",
+                std::to_string(centre) + " centre points: a design takes 0.." + std::to_string(kMaxCentrePoints));
   Design d;
   if (spec.type == "pb") {
     d = plackett_burman(coding, spec.runs, centre);

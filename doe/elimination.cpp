@@ -9,8 +9,9 @@ namespace ricecal::doe {
 
 std::vector<std::string> EliminationOptions::validate() const {
   std::vector<std::string> m;
-  if (!(alpha_out > 0.0 && alpha_out < 1.0))
-    m.push_back("alpha_out = " + shortest_text(alpha_out) + " must be in (0, 1), e.g. 0.05 or 0.10");
+  // Below 1e-6 the F quantile of the threshold is not finite in double precision.
+  if (!(alpha_out >= 1e-6 && alpha_out <= 0.5))
+    m.push_back("alpha_out = " + shortest_text(alpha_out) + " must be in [1e-06, 0.5], e.g. 0.05 or 0.10");
   for (auto& s : fit.validate()) m.push_back("fit." + s);
   return m;
 }

@@ -23,8 +23,10 @@ std::string trim(std::string s) {
 
 Design full_factorial(std::vector<Coding> factors, std::size_t centre_points) {
   check_count(factors.size(), 20);
-  return detail::assemble("full_factorial", std::move(factors), detail::yates_full_factorial(factors.size()),
-                          centre_points);
+  // The matrix before the move: argument evaluation order is unspecified (clang
+  // moves `factors` first, which left a matrix of 0 columns).
+  const Eigen::MatrixXd points = detail::yates_full_factorial(factors.size());
+  return detail::assemble("full_factorial", std::move(factors), points, centre_points);
 }
 
 Design fractional_factorial(std::vector<Coding> factors, const std::vector<std::string>& generators,
@@ -84,6 +86,13 @@ Design fractional_factorial(std::vector<Coding> factors, const std::vector<std::
       col = col.cwiseProduct(m.col(static_cast<Eigen::Index>(j)));
     }
     if (word.degree() < 1) throw Error("doe.design.113", where, "'" + text + "': empty right side");
+    // D = A makes two main effects one column (resolution II): neither is estimable.
+    if (word.degree() < 2)
+      throw Error("doe.design.113", where,
+                  "'" + text + "' makes " + names[target] +
+                      " the same column as a factor before it (resolution II: "
+                      "the two main effects cannot be told apart); give a product of two or more factors, e.g. \"" +
+                      factor_letter(target) + "=AB\"");
     m.col(static_cast<Eigen::Index>(target)) = col;
     notes.push_back("generator " + text);
   }

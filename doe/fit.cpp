@@ -171,8 +171,9 @@ void fill_statistics(Fit& f, const detail::OrderedQr& qr) {
 
 std::vector<std::string> FitOptions::validate() const {
   std::vector<std::string> m;
-  if (!(confidence > 0.0 && confidence < 1.0))
-    m.push_back("confidence = " + shortest_text(confidence) + " must be in (0, 1), e.g. 0.95");
+  // Above 1 - 1e-6 the t quantile of an interval is not finite in double precision.
+  if (!(confidence > 0.0 && confidence <= 0.999999))
+    m.push_back("confidence = " + shortest_text(confidence) + " must be in (0, 0.999999], e.g. 0.95");
   if (!(replicate_tolerance >= 0.0)) m.push_back("replicate_tolerance must be >= 0");
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) m.push_back("rank_tolerance must be in (0, 1)");
   if (!(near_alias_vif > 1.0)) m.push_back("near_alias_vif must be > 1");

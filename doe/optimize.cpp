@@ -16,7 +16,7 @@ std::vector<std::string> OptimizeOptions::validate() const {
   if (!(xtol > 0.0)) m.push_back("xtol must be > 0");
   if (!(duplicate_distance >= 0.0)) m.push_back("duplicate_distance must be >= 0");
   if (max_solutions < 1) m.push_back("max_solutions must be >= 1");
-  if (!(confidence > 0.0 && confidence < 1.0)) m.push_back("confidence must be in (0, 1)");
+  if (!(confidence > 0.0 && confidence <= 0.999999)) m.push_back("confidence must be in (0, 0.999999]");
   return m;
 }
 

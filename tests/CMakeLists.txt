@@ -157,3 +157,4 @@ foreach(pair "study-step-01-analytic-bowl;studies/step-01-analytic-bowl/study.js
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/study_golden_check.cmake
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+include(${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile.cmake)

@@ -1,9 +1,11 @@
 #include "calibration/analysis/analyze_file.hpp"
 
 #include <cmath>
-#include <regex>
+#include <limits>
 #include <set>
 
+#include "base/json_number.hpp"
+#include "base/name_rules.hpp"
 #include "calibration/analysis/detail/json_cursor.hpp"
 #include "calibration/analysis/term_label.hpp"
 #include "calibration/error.hpp"
@@ -47,8 +49,6 @@ std::size_t AnalyzeFile::response_index(const std::string& name) const {
 
 namespace {
 
-const std::regex kIdentifier("[A-Za-z_][A-Za-z0-9_]*");
-
 std::string opt_text(const JsonCursor& c, const char* key) {
   auto f = c.find(key);
   return f ? f->text() : std::string();
@@ -63,8 +63,7 @@ Measured read_measured(const JsonCursor& c) {
     if (*m.sd < 0) s->fail("analyze.schema.104", "a standard deviation cannot be negative");
   }
   if (auto n = c.find("n")) {
-    m.n = static_cast<int>(n->integer());
-    if (*m.n < 1) n->fail("analyze.schema.104", "the replicate count must be at least 1");
+    m.n = static_cast<int>(n->integer(1, 1'000'000));  // replicates measured
   }
   m.source = opt_text(c, "source");
   return m;
@@ -78,11 +77,13 @@ void read_factors(const JsonCursor& c, AnalyzeFile& f) {
     fc.require_object({"name", "aliases", "label", "unit", "low", "high", "centre"});
     FactorSpec s;
     s.name = fc.at("name").text();
-    if (!std::regex_match(s.name, kIdentifier))
-      fc.at("name").fail("analyze.schema.104",
-                         "\"" + s.name + "\" is not a name (letters, digits, _; not starting with a digit)");
+    if (const std::string p = ricecal::name_problem(s.name); !p.empty()) fc.at("name").fail("analyze.schema.104", p);
     if (auto a = fc.find("aliases"))
-      for (std::size_t k = 0; k < a->size(); ++k) s.aliases.push_back(a->at(k).text());
+      for (std::size_t k = 0; k < a->size(); ++k) {
+        s.aliases.push_back(a->at(k).text());
+        if (const std::string p = ricecal::name_problem(s.aliases.back()); !p.empty())
+          a->at(k).fail("analyze.schema.104", p);
+      }
     for (const auto& n : std::vector<std::string>{s.name}) {
       if (!seen.insert(n).second) fc.at("name").fail("analyze.schema.104", "factor name \"" + n + "\" is used twice");
     }
@@ -130,8 +131,7 @@ void read_responses(const JsonCursor& c, AnalyzeFile& f) {
     rc.require_object({"name", "unit", "label", "values"});
     ResponseSpec r;
     r.name = rc.at("name").text();
-    if (!std::regex_match(r.name, kIdentifier))
-      rc.at("name").fail("analyze.schema.104", "\"" + r.name + "\" is not a name");
+    if (const std::string p = ricecal::name_problem(r.name); !p.empty()) rc.at("name").fail("analyze.schema.104", p);
     if (f.response_index(r.name) != f.responses.size())
       rc.at("name").fail("analyze.schema.104", "response name \"" + r.name + "\" is used twice");
     r.unit = opt_text(rc, "unit");
@@ -230,8 +230,7 @@ void read_goals(const JsonCursor& c, AnalyzeFile& f) {
     weight("weight_lower", g.weight_lower);
     weight("weight_upper", g.weight_upper);
     if (auto im = gc.find("importance")) {
-      g.importance = static_cast<int>(im->integer());
-      if (g.importance < 1 || g.importance > 5) im->fail("analyze.schema.104", "importance must be 1..5");
+      g.importance = static_cast<int>(im->integer(1, 5));
     }
     if (auto m = gc.find("measured")) g.measured = read_measured(*m);
     f.goals.push_back(std::move(g));
@@ -241,20 +240,52 @@ void read_goals(const JsonCursor& c, AnalyzeFile& f) {
 void read_optimizer(const JsonCursor& c, AnalyzeFile& f) {
   c.require_object({"seed", "random_starts", "max_solutions"});
   if (auto s = c.find("seed")) {
-    const long long v = s->integer();
-    if (v < 0) s->fail("analyze.schema.104", "the seed must be >= 0");
+    const long long v = s->integer(0, std::numeric_limits<long long>::max());
     f.optimizer.seed = static_cast<unsigned long long>(v);
   }
   if (auto r = c.find("random_starts")) {
-    const long long v = r->integer();
-    if (v < 0 || v > 100000) r->fail("analyze.schema.104", "random_starts must be in 0..100000");
+    const long long v = r->integer(0, 100000);
     f.optimizer.random_starts = static_cast<std::size_t>(v);
   }
   if (auto m = c.find("max_solutions")) {
-    const long long v = m->integer();
-    if (v < 1 || v > 1000) m->fail("analyze.schema.104", "max_solutions must be in 1..1000");
+    const long long v = m->integer(1, 1000);
     f.optimizer.max_solutions = static_cast<std::size_t>(v);
   }
+}
+
+// The model's terms (intercept included), counted before any is built: a
+// quadratic of k factors has 1 + 2k + k(k-1)/2.
+double term_count(const AnalyzeFile& f) {
+  const double k = static_cast<double>(f.factors.size());
+  if (f.model.kind == "linear") return 1 + k;
+  if (f.model.kind == "2fi") return 1 + k + k * (k - 1) / 2;
+  if (f.model.kind == "quadratic") return 1 + 2 * k + k * (k - 1) / 2;
+  return 1 + static_cast<double>(f.model.terms.size());
+}
+
+// Cost guards, before anything sized from the file is allocated or fitted: a
+// fit costs about runs x terms^2 operations (QR), backward elimination up to
+// one fit per term removed.
+void check_cost(const JsonCursor& root, const AnalyzeFile& f) {
+  const double p = term_count(f);
+  const double n = static_cast<double>(f.runs.size());
+  const JsonCursor where = root.has("model") ? root.at("model") : root;
+  if (p > kMaxModelTerms)
+    where.fail("analyze.cost.110", "the " + f.model.kind + " model of " + std::to_string(f.factors.size()) +
+                                       " factors has " + ricecal::shortest_text(p) + " terms; at most " +
+                                       std::to_string(kMaxModelTerms) +
+                                       " are fitted: use a smaller model (\"linear\", \"2fi\") or fewer factors");
+  if (n > kMaxAnalyzeRuns)
+    root.at("runs").fail("analyze.cost.111", std::to_string(f.runs.size()) + " runs; at most " +
+                                                 std::to_string(kMaxAnalyzeRuns) + " are analysed");
+  const double work = n * p * p * (f.options.eliminate ? p : 1);
+  if (work > kMaxFitOperations)
+    where.fail("analyze.cost.112",
+               std::to_string(f.runs.size()) + " runs x " + ricecal::shortest_text(p) + " terms" +
+                   (f.options.eliminate ? " with backward elimination" : "") + " cost about " +
+                   ricecal::shortest_text(std::round(work / 1e9)) + "e9 operations, above the bound of " +
+                   ricecal::shortest_text(kMaxFitOperations / 1e9) + "e9 (minutes of CPU): use a smaller model" +
+                   (f.options.eliminate ? ", set /options/eliminate to false" : "") + " or fewer runs");
 }
 
 }  // namespace
@@ -282,6 +313,7 @@ AnalyzeFile parse_analyze_file(const std::string& text, const std::string& name)
   if (auto g = root.find("goals")) read_goals(*g, f);
   if (auto o = root.find("optimizer")) read_optimizer(*o, f);
   if (auto p = root.find("printed")) read_printed_blocks(*p, f);
+  check_cost(root, f);
   return f;
 }
 

@@ -140,6 +140,13 @@ struct AnalyzeFile {
 };
 
 // Parse and validate. Throws calibration::Error (analyze.json.100, analyze.schema.1xx).
+// Cost bounds of an analyze-file, checked by the reader before anything is fitted
+// (analyze.cost.110..112): model terms, runs, and runs x terms^2 (x terms with
+// backward elimination) operations.
+inline constexpr std::size_t kMaxModelTerms = 500;
+inline constexpr std::size_t kMaxAnalyzeRuns = 20'000;
+inline constexpr double kMaxFitOperations = 2e10;
+
 AnalyzeFile parse_analyze_file(const std::string& text, const std::string& name);
 // Read a file and parse it (analyze.io.100 when it cannot be read).
 AnalyzeFile read_analyze_file(const std::filesystem::path& path);

@@ -78,10 +78,11 @@ TEST_CASE("Options take their defaults and ranges from doe and name the JSON pat
   CHECK(f.options.elimination.alpha_out == 0.05);
   CHECK(f.options.fit().ss_type == ricecal::doe::SumOfSquaresType::sequential_type_i);
   CHECK(f.options.elimination.fit.confidence == 0.9);
-  CHECK_THROWS_WITH(parse_analyze_file(with_options(R"({"alpha_out": 1.5})"), "t"),
-                    "[analyze.schema.104] /options/alpha_out: alpha_out = 1.5 must be in (0, 1), e.g. 0.05 or 0.10");
+  CHECK_THROWS_WITH(
+      parse_analyze_file(with_options(R"({"alpha_out": 1.5})"), "t"),
+      "[analyze.schema.104] /options/alpha_out: alpha_out = 1.5 must be in [1e-06, 0.5], e.g. 0.05 or 0.10");
   CHECK_THROWS_WITH(parse_analyze_file(with_options(R"({"confidence": 0})"), "t"),
-                    "[analyze.schema.104] /options/confidence: confidence = 0 must be in (0, 1), e.g. 0.95");
+                    "[analyze.schema.104] /options/confidence: confidence = 0 must be in (0, 0.999999], e.g. 0.95");
 }
 
 TEST_CASE("calibration and doe errors are ricecal errors with a stable id", "[calibration][analyze]") {

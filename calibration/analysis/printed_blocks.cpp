@@ -35,7 +35,7 @@ Measured measured(const JsonCursor& c) {
   Measured m;
   m.mean = c.at("mean").number();
   if (auto s = c.find("sd")) m.sd = s->number();
-  if (auto n = c.find("n")) m.n = static_cast<int>(n->integer());
+  if (auto n = c.find("n")) m.n = static_cast<int>(n->integer(1, 1'000'000));
   if (auto s = c.find("source")) m.source = s->text();
   return m;
 }
@@ -169,9 +169,7 @@ void read_printed_blocks(const JsonCursor& c, AnalyzeFile& f) {
         if (auto t = bc.find("target")) b.target = t->number();
         if (auto m = bc.find("measured")) b.measured = measured(*m);
         if (auto cs = bc.find("chosen_step")) {
-          b.chosen_step = static_cast<int>(cs->integer());
-          if (*b.chosen_step < 1 || *b.chosen_step > static_cast<int>(b.steps.size()))
-            cs->fail("analyze.schema.104", "chosen_step must be in 1.." + std::to_string(b.steps.size()));
+          b.chosen_step = static_cast<int>(cs->integer(1, static_cast<long long>(b.steps.size())));
         }
         break;
       }

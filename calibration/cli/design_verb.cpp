@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "base/name_rules.hpp"
 #include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/cli/verb.hpp"
@@ -22,14 +23,23 @@ doe::FactorRange parse_factor(const std::string& text) {
   std::stringstream ss(text);
   std::string p;
   while (std::getline(ss, p, ':')) parts.push_back(p);
+  const std::string where = "--factor " + ricecal::quoted_for_message(text);
   if (parts.size() < 3 || parts.size() > 4 || parts[0].empty())
-    throw calibration::Error("design.input.501", "--factor " + text,
+    throw calibration::Error("design.input.501", where,
                              "write NAME:LOW:HIGH or NAME:LOW:HIGH:UNIT, e.g. x1:0.3:0.8:mm");
+  // The name heads a CSV column and a JSON key: an identifier needs no quoting in either.
+  if (const std::string p = ricecal::name_problem(parts[0]); !p.empty())
+    throw calibration::Error("design.input.501", where, p);
+  if (parts.size() == 4)
+    for (const char c : parts[3])
+      if (c < 0x20 || c > 0x7e || c == ',' || c == '"')
+        throw calibration::Error("design.input.501", where,
+                                 "the unit holds a comma, a quote or a non-printable byte; use plain text, e.g. mm");
   auto number = [&](const std::string& s, const char* what) {
     auto v = calibration::parse_printed(s);
     if (!v || v->kind != calibration::PrintedValue::Kind::exact)
-      throw calibration::Error("design.input.501", "--factor " + text,
-                               std::string(what) + " \"" + s + "\" is not a finite number");
+      throw calibration::Error("design.input.501", where,
+                               std::string(what) + " " + ricecal::quoted_for_message(s) + " is not a finite number");
     return v->value;
   };
   return {parts[0], parts.size() == 4 ? parts[3] : "", number(parts[1], "low"), number(parts[2], "high")};
@@ -41,6 +51,7 @@ std::string option_of(const std::string& location, const std::vector<std::string
   for (std::size_t i = 0; i < spec.factors.size(); ++i)
     if (location.rfind("factor " + spec.factors[i].name + "/", 0) == 0) return "--factor " + factor_texts[i];
   if (location == "runs") return "--runs";
+  if (location == "centre_points") return "--centre";
   if (location == "alpha") return "--alpha";
   if (location == "generators" || location.rfind("generator", 0) == 0) return "--generator";
   return "--type " + spec.type;
@@ -53,7 +64,7 @@ void add_design_verb(CLI::App& app, int& exit_code) {
     std::string type;
     std::vector<std::string> factors;
     std::size_t runs = 12;
-    std::size_t centre = 0;
+    long long centre = 0;
     std::vector<std::string> generators;
     std::string alpha = "rotatable";
     long long seed = -1;
@@ -88,7 +99,13 @@ void add_design_verb(CLI::App& app, int& exit_code) {
     spec.type = args->type;
     for (const auto& f : args->factors) spec.factors.push_back(parse_factor(f));
     spec.runs = args->runs;
-    if (centre->count() > 0) spec.centre_points = args->centre;
+    if (centre->count() > 0) {
+      if (args->centre < 0 || static_cast<unsigned long long>(args->centre) > doe::kMaxCentrePoints)
+        throw calibration::Error(
+            "design.input.501", "--centre",
+            std::to_string(args->centre) + " centre points: give 0.." + std::to_string(doe::kMaxCentrePoints));
+      spec.centre_points = static_cast<std::size_t>(args->centre);
+    }
     spec.generators = args->generators;
     spec.alpha = args->alpha;
     if (args->seed >= 0) spec.seed = static_cast<std::uint64_t>(args->seed);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "calibration/analysis/detail/json_cursor.hpp"
 #include "calibration/analysis/printed_value.hpp"
@@ -89,7 +90,7 @@ class Checker {
     }
     if (result && result->is_array())
       for (const auto& r : *result)
-        if (r.contains("source") && !find(&golden, r["source"].get<std::string>()))
+        if (r.contains("source") && r["source"].is_string() && !find(&golden, r["source"].get<std::string>()))
           moved.push_back({path + "/" + r["source"].get<std::string>(), "(absent)", "row present", INFINITY});
   }
 
@@ -118,8 +119,13 @@ void require_result(const Json& j, const std::string& what) {
       j.is_object() && j.contains("format") && j["format"] == "ricecal-result/1", what,
       "not a ricecal result (expected \"format\": \"ricecal-result/1\"; make one with `ricecal analyze FILE --json`)");
   require(j.contains("responses") && j["responses"].is_array(), what, "no \"responses\" array");
-  for (const auto& r : j["responses"])
+  std::set<std::string> names;
+  for (const auto& r : j["responses"]) {
     require(r.is_object() && r.contains("name") && r["name"].is_string(), what, "a response without \"name\"");
+    // A second copy would hide the first from the comparison (a moved value would pass).
+    require(names.insert(r["name"].get<std::string>()).second, what,
+            "response \"" + r["name"].get<std::string>() + "\" is listed twice in \"responses\"");
+  }
 }
 
 }  // namespace

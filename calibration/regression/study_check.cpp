@@ -15,6 +15,21 @@ bool is_study_result(const Json& j) {
 
 namespace {
 
+// Safe reads of a document that may have any shape (a hand-edited or cut-off
+// result): a missing key, a non-object, an index past the end or a value of
+// another type reads as null, which compares as absent.
+const Json& at(const Json& j, const char* key) {
+  static const Json null;
+  if (!j.is_object()) return null;
+  const auto it = j.find(key);
+  return it == j.end() ? null : *it;
+}
+const Json& at(const Json& j, std::size_t i) {
+  static const Json null;
+  return j.is_array() && i < j.size() ? j[i] : null;
+}
+std::string text(const Json& j) { return j.is_string() ? j.get<std::string>() : j.dump(); }
+
 struct Compare {
   double rtol;
   std::vector<MovedValue> moved;
@@ -47,18 +62,19 @@ struct Compare {
   }
 
   void table(const std::string& path, const Json& g, const Json& r) {
-    const Json& gr = g["runs"];
+    const Json& gr = at(g, "runs");
     const Json empty = Json::array();
-    const Json& rr = r.is_object() && r.contains("runs") ? r["runs"] : empty;
+    const Json& rr = r.is_object() && r.contains("runs") ? at(r, "runs") : empty;
     if (gr.size() != rr.size()) {
       moved.push_back(
           {path + "/runs", std::to_string(gr.size()) + " runs", std::to_string(rr.size()) + " runs", INFINITY});
       return;
     }
     for (std::size_t i = 0; i < gr.size(); ++i)
-      for (auto it = gr[i]["responses"].begin(); it != gr[i]["responses"].end(); ++it)
-        number(path + "/run " + std::to_string(i + 1) + "/" + it.key(), it.value(),
-               rr[i]["responses"].value(it.key(), Json()));
+      if (const Json& responses = at(at(gr, i), "responses"); responses.is_object())
+        for (auto it = responses.begin(); it != responses.end(); ++it)
+          number(path + "/run " + std::to_string(i + 1) + "/" + it.key(), it.value(),
+                 at(at(at(rr, i), "responses"), it.key().c_str()));
   }
 };
 
@@ -72,52 +88,53 @@ std::vector<MovedValue> check_study_result(const Json& result, const Json& golde
           "check.input.401", j == &golden ? "golden" : "result",
           "not a study result (expected \"format\": \"ricecal-study-result/1\"; make one with `ricecal run STUDY`)");
   Compare c{options.rtol, {}};
-  if (golden["status"] != result["status"])
-    c.moved.push_back({"status", golden["status"].dump(), result["status"].dump(), INFINITY});
-  const Json& gs = golden["stages"];
-  const Json& rs = result["stages"];
+  if (at(golden, "status") != at(result, "status"))
+    c.moved.push_back({"status", at(golden, "status").dump(), at(result, "status").dump(), INFINITY});
+  const Json& gs = at(golden, "stages");
+  const Json& rs = at(result, "stages");
   for (std::size_t i = 0; i < gs.size(); ++i) {
-    const std::string kind = gs[i]["kind"].get<std::string>();
-    if (i >= rs.size() || rs[i]["kind"] != kind) {
+    const std::string kind = text(at(at(gs, i), "kind"));
+    if (i >= rs.size() || at(at(rs, i), "kind") != kind) {
       c.moved.push_back({kind, "stage present", "(absent)", INFINITY});
       continue;
     }
-    const Json& g = gs[i];
-    const Json& r = rs[i];
+    const Json& g = at(gs, i);
+    const Json& r = at(rs, i);
     if (kind == "screening") {
-      c.table(kind + "/table", g["table"], r["table"]);
-      c.analysis(kind, g["analysis"], r["analysis"]);
+      c.table(kind + "/table", at(g, "table"), at(r, "table"));
+      c.analysis(kind, at(g, "analysis"), at(r, "analysis"));
     } else if (kind == "path") {
-      if (g["steps"].size() != r["steps"].size())
+      if (at(g, "steps").size() != at(r, "steps").size())
         c.moved.push_back(
-            {kind + "/steps", std::to_string(g["steps"].size()), std::to_string(r["steps"].size()), INFINITY});
-      for (std::size_t k = 0; k < std::min(g["steps"].size(), r["steps"].size()); ++k)
-        c.number(kind + "/step " + g["steps"][k]["step"].dump() + "/response", g["steps"][k]["response"],
-                 r["steps"][k]["response"]);
-      c.number(kind + "/chosen_step", g["chosen_step"], r["chosen_step"]);
+            {kind + "/steps", std::to_string(at(g, "steps").size()), std::to_string(at(r, "steps").size()), INFINITY});
+      for (std::size_t k = 0; k < std::min(at(g, "steps").size(), at(r, "steps").size()); ++k)
+        c.number(kind + "/step " + at(at(at(g, "steps"), k), "step").dump() + "/response",
+                 at(at(at(g, "steps"), k), "response"), at(at(at(r, "steps"), k), "response"));
+      c.number(kind + "/chosen_step", at(g, "chosen_step"), at(r, "chosen_step"));
     } else if (kind == "surface") {
-      const Json& ga = g["attempts"];
-      const Json& ra = r["attempts"];
+      const Json& ga = at(g, "attempts");
+      const Json& ra = at(r, "attempts");
       if (ga.size() != ra.size())
         c.moved.push_back({kind + "/attempts", std::to_string(ga.size()), std::to_string(ra.size()), INFINITY});
       for (std::size_t k = 0; k < std::min(ga.size(), ra.size()); ++k) {
         const std::string p = kind + "[" + std::to_string(k) + "]";
-        c.table(p + "/table", ga[k]["table"], ra[k]["table"]);
-        c.analysis(p, ga[k]["analysis"], ra[k]["analysis"]);
+        c.table(p + "/table", at(at(ga, k), "table"), at(at(ra, k), "table"));
+        c.analysis(p, at(at(ga, k), "analysis"), at(at(ra, k), "analysis"));
       }
     } else if (kind == "least_squares") {
-      for (std::size_t k = 0; k < g["parameters"].size() && k < r["parameters"].size(); ++k) {
-        const std::string p = kind + "/" + g["parameters"][k]["factor"].get<std::string>();
-        c.number(p + "/value", g["parameters"][k]["value"], r["parameters"][k]["value"]);
-        c.number(p + "/std_error", g["parameters"][k]["std_error"], r["parameters"][k]["std_error"]);
+      for (std::size_t k = 0; k < at(g, "parameters").size() && k < at(r, "parameters").size(); ++k) {
+        const std::string p = kind + "/" + text(at(at(at(g, "parameters"), k), "factor"));
+        c.number(p + "/value", at(at(at(g, "parameters"), k), "value"), at(at(at(r, "parameters"), k), "value"));
+        c.number(p + "/std_error", at(at(at(g, "parameters"), k), "std_error"),
+                 at(at(at(r, "parameters"), k), "std_error"));
       }
-      c.number(kind + "/chi2", g["chi2"], r["chi2"]);
+      c.number(kind + "/chi2", at(g, "chi2"), at(r, "chi2"));
     } else if (kind == "verification") {
-      for (std::size_t k = 0; k < g["responses"].size() && k < r["responses"].size(); ++k) {
-        const std::string p = kind + "/" + g["responses"][k]["name"].get<std::string>();
-        c.number(p + "/mean", g["responses"][k]["mean"], r["responses"][k]["mean"]);
-        c.number(p + "/rel_error_pct", g["responses"][k].value("rel_error_pct", Json()),
-                 r["responses"][k].value("rel_error_pct", Json()));
+      for (std::size_t k = 0; k < at(g, "responses").size() && k < at(r, "responses").size(); ++k) {
+        const std::string p = kind + "/" + text(at(at(at(g, "responses"), k), "name"));
+        c.number(p + "/mean", at(at(at(g, "responses"), k), "mean"), at(at(at(r, "responses"), k), "mean"));
+        c.number(p + "/rel_error_pct", at(at(at(g, "responses"), k), "rel_error_pct"),
+                 at(at(at(r, "responses"), k), "rel_error_pct"));
       }
     }
   }

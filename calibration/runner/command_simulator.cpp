@@ -136,7 +136,8 @@ class CommandSimulator final : public Simulator {
                   logs_of(folder.dir));
     nlohmann::json doc;
     try {
-      doc = read_json_file(output.string(), "runner.command.401");
+      // Any JSON value is read; a document that is not {"responses": ...} gets the message below.
+      doc = read_json_file(output.string(), "runner.command.401", JsonReadOptions{.require_object = false});
     } catch (const std::exception& e) {
       return fail("wrote an output file that is not valid JSON: " + std::string(e.what()));
     }

@@ -122,9 +122,7 @@ TEST_CASE("each way an external program can fail is a failed run with a precise 
        "wrote an output file that is not valid JSON: [runner.command.401] "},
       {"string.sh", "#!/bin/bash\necho '{\"responses\": {\"y\": \"1.5\"}}' > \"$2\"\n",
        "wrote response \"y\" is a string, not a number"},
-      {"huge.sh", "#!/bin/bash\necho '{\"responses\": {\"y\": 1e999}}' > \"$2\"\n",
-       "wrote an output file that is not valid JSON: [json.exception.out_of_range.406] number overflow parsing "
-       "'1e999'"},
+      {"huge.sh", "#!/bin/bash\necho '{\"responses\": {\"y\": 1e999}}' > \"$2\"\n", "1e999 is too large for a double"},
       {"noresp.sh", "#!/bin/bash\necho '[1, 2]' > \"$2\"\n", "wrote an output file without a \"responses\" object"},
       {"empty.sh", "#!/bin/bash\necho '{\"responses\": {}}' > \"$2\"\n", "wrote the simulator returned no responses"},
   };

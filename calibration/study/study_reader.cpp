@@ -1,9 +1,9 @@
 // Reads and validates a study file (format documented in README.md, "Studies").
 #include <cmath>
-#include <regex>
 #include <set>
 
 #include "base/json_text.hpp"
+#include "base/name_rules.hpp"
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/error.hpp"
 #include "calibration/study/detail/schema_cursor.hpp"
@@ -37,8 +37,6 @@ std::size_t Study::test_index(const std::string& name) const {
 
 namespace {
 
-const std::regex kIdentifier("[A-Za-z_][A-Za-z0-9_]*");
-
 // "note" keys are comments: sims ignores them, and they must not change a run's store key.
 void strip_notes(nlohmann::json& j) {
   if (j.is_object()) {
@@ -66,7 +64,8 @@ StudyTest read_test(const SchemaCursor& c, const std::filesystem::path& folder, 
   }
   if (auto n = c.find("name")) {
     t.name = n->text();
-    if (!std::regex_match(t.name, kIdentifier)) n->fail("study.schema.104", "a test name is an identifier");
+    if (const std::string p = ricecal::name_problem(t.name); !p.empty())
+      n->fail("study.schema.104", "a test name is an identifier: " + p);
   } else {
     t.name = c.has("test") ? c.at("test").text() : c.has("analytic") ? "analytic" : "command";
     if (!single && !c.has("test")) c.fail("study.schema.102", "with several simulators each needs a \"name\"");
@@ -94,8 +93,7 @@ StudyFactor read_factor(const SchemaCursor& c) {
   StudyFactor f;
   f.pointer = c.pointer();
   f.name = c.at("name").text();
-  if (!std::regex_match(f.name, kIdentifier))
-    c.at("name").fail("study.schema.104", "\"" + f.name + "\" is not an identifier (letters, digits, _): e.g. \"kn\"");
+  if (const std::string p = ricecal::name_problem(f.name); !p.empty()) c.at("name").fail("study.schema.104", p);
   f.label = c.text_or("label", "");
   f.unit = c.text_or("unit", "");
   f.low = c.at("low").number();

@@ -15,6 +15,7 @@
 
 #include "../error.hpp"
 #include "../simulation.hpp"
+#include "base/atomic_file.hpp"
 
 namespace ricecal::core::bench {
 
@@ -135,7 +136,13 @@ DenseBedResult run_dense_bed(const DenseBedOptions& o) {
     std::array<double, 9> row;
     while (in >> row[0] >> row[1] >> row[2] >> row[3] >> row[4] >> row[5] >> row[6] >> row[7] >> row[8])
       bed.push_back(row);
-    r.bed_from_cache = static_cast<int>(bed.size()) == o.spheres;
+    // A cache is used only when complete: its last line "end N" counts the rows
+    // (a file cut off mid-number, or one from before the marker, is poured again).
+    in.clear();
+    std::string end;
+    long count = -1;
+    in >> end >> count;
+    r.bed_from_cache = end == "end" && count == o.spheres && static_cast<int>(bed.size()) == o.spheres;
     if (!r.bed_from_cache) bed.clear();
   }
   if (!r.bed_from_cache) {
@@ -158,12 +165,14 @@ DenseBedResult run_dense_bed(const DenseBedOptions& o) {
       bed.push_back({x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z()});
     }
     std::filesystem::create_directories(o.cache_dir);
-    std::ofstream out(r.cache_file);
+    std::ostringstream out;
     out.precision(17);
     for (const auto& row : bed) {
       for (double v : row) out << v << ' ';
       out << '\n';
     }
+    out << "end " << bed.size() << '\n';
+    ricecal::write_file_atomically(r.cache_file, out.str(), "core.bench.401");  // whole or absent
   }
   // spatial sort (cells of one diameter, z-y-x order, as LIGGGHTS sorts its
   // atoms): spheres near in space are near in memory (a Morton order measured

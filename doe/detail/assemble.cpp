@@ -1,9 +1,15 @@
 #include "doe/detail/assemble.hpp"
 
+#include "doe/error.hpp"
+
 namespace ricecal::doe::detail {
 
 Design assemble(std::string kind, std::vector<Coding> coding, const Eigen::MatrixXd& points, std::size_t centre_points,
                 std::vector<std::string> notes) {
+  if (centre_points > kMaxCentrePoints)
+    throw Error(
+        "doe.design.119", "centre_points",
+        std::to_string(centre_points) + " centre points: a design takes 0.." + std::to_string(kMaxCentrePoints));
   Design d;
   d.kind = std::move(kind);
   const Eigen::Index n = points.rows() + static_cast<Eigen::Index>(centre_points);

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace ricecal::sims {
 namespace {
@@ -88,6 +89,21 @@ std::vector<Problem> BendingOptions::validate(const PlantOptions& plant, const s
                        format_number(pitch) + " m) of the " + stalk + "; use " + format_number(n * pitch) + " m (" +
                        std::to_string(n) + " rings)"});
   if (n < 3) out.push_back({"sims.settings.213", path + "/sample_length_m", "the sample needs at least 3 rings"});
+  // Costs the field ranges cannot see: a skin this thin rebuilds the neighbour
+  // lists at every step, an interval this short records a row per step.
+  if (neighbour_skin_m > 0 && neighbour_skin_m < 1e-6)
+    out.push_back({"sims.settings.218", path + "/neighbour_skin_m",
+                   format_number(neighbour_skin_m) +
+                       " m: give 0 (core's default, 0.2 x the smallest sphere radius) or at least 1e-06 m"});
+  if (record_interval_m > 0 && descent_m / record_interval_m > 1e6)
+    out.push_back({"sims.settings.219", path + "/record_interval_m",
+                   format_number(record_interval_m) + " m records " + format_number(descent_m / record_interval_m) +
+                       " curve rows over the descent, above 1e6: give 0 (descent / 200) or at least " +
+                       format_number(descent_m / 1e6) + " m"});
+  if (article_time_step_s > 0 && article_time_step_s < 1e-9)
+    out.push_back(
+        {"sims.settings.220", path + "/article_time_step_s",
+         format_number(article_time_step_s) + " s: give 0 (no check) or the article's step, at least 1e-09 s"});
   if (n > 0 && n % rings_per_body != 0)
     out.push_back({"sims.settings.214", path + "/rings_per_body",
                    std::to_string(rings_per_body) + " does not divide the sample's " + std::to_string(n) +
@@ -277,8 +293,7 @@ void drive_explicit(Rig& rig, const BendingOptions& o, const RunOptions& run, lo
                     const ProgressObserver& progress) {
   core::Simulation& sim = rig.sim;
   const double interval = o.record_interval_m > 0 ? o.record_interval_m : o.descent_m / 200;
-  const long per_record =
-      std::max(1L, static_cast<long>(std::lround(interval / o.loading_speed_m_s / sim.time_step())));
+  const long per_record = detail::clamped_steps(interval / o.loading_speed_m_s / sim.time_step(), 1, total);
   int frame = 0;
   while (sim.step_count() < total) {
     sim.run_steps(std::min(per_record, total - sim.step_count()));
@@ -301,8 +316,8 @@ void drive_relaxed(Rig& rig, const BendingOptions& o, const RunOptions& run, lon
   };
   for (int i = 1; i <= o.increments; ++i) {
     const double target = o.probe_start_gap_m + o.descent_m * i / o.increments;
-    const long move =
-        std::max(0L, static_cast<long>(std::lround((target + sim.wall_displacement(rig.probe).z()) / step_travel)));
+    const long move = detail::clamped_steps((target + sim.wall_displacement(rig.probe).z()) / step_travel, 0,
+                                            std::numeric_limits<long>::max() / 4);
     sim.set_wall_velocity(rig.probe, core::Vec3(0, 0, -o.loading_speed_m_s));
     sim.run_steps(move);
     sim.set_wall_velocity(rig.probe, core::Vec3::Zero());
@@ -387,12 +402,15 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
 
   // Cost check before any output is written.
   const double T1 = rig.first_period_s;
-  const long per_check = std::max(1L, static_cast<long>(std::lround(T1 / 50 / sim.time_step())));
+  const std::string timing = "/bending/descent_m, /bending/loading_speed_m_s and /run/time_step_s";
+  const long total = detail::step_count(rig.t_end, sim.time_step(), timing);
+  const long per_check = detail::clamped_steps(T1 / 50 / sim.time_step(), 1, total);
   const long hold_budget =
-      std::max(per_check, static_cast<long>(std::ceil(o.relax_max_periods * T1 / sim.time_step())));
-  const long total = static_cast<long>(std::ceil(rig.t_end / sim.time_step()));
+      std::max(per_check, detail::clamped_steps(std::ceil(o.relax_max_periods * T1 / sim.time_step()), 1, 1L << 50));
   if (relaxed)
-    detail::check_budget(sim, static_cast<long>(std::ceil(rig.t_turn / sim.time_step())) + o.increments * hold_budget,
+    detail::check_budget(sim,
+                         static_cast<double>(detail::step_count(rig.t_turn, sim.time_step(), timing)) +
+                             o.increments * static_cast<double>(hold_budget),
                          run, "use fewer increments or a smaller relax_max_periods");
   else
     detail::check_budget(sim, total, run,
@@ -403,6 +421,7 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
     drive_relaxed(rig, o, run, per_check, hold_budget, sink, r, progress);
   else
     drive_explicit(rig, o, run, total, sink, progress);
+  sink.commit();
   measure(rig, o, r);
   r.bonds = sim.bond_count();
   r.bonds_broken = r.bonds - sim.intact_bond_count();

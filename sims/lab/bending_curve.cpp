@@ -62,16 +62,23 @@ ProbeProfile probe_profile(double total, double v, double ramp_m) {
 
 CurveSink::CurveSink(std::vector<CurvePoint>& curve, const std::string& csv_path) : curve_(curve) {
   if (csv_path.empty()) return;
-  csv_.open(csv_path);
-  if (!csv_) throw Error("sims.run.301", "/run/csv_path", "cannot write '" + csv_path + "'");
-  csv_ << "time_s,probe_travel_m,displacement_m,deflection_m,force_N,support_force_N,kinetic_J,elastic_J\n";
+  try {
+    csv_ = std::make_unique<AtomicFileWriter>(csv_path, "sims.run.301");
+  } catch (const ricecal::Error& e) {
+    throw Error("sims.run.301", "/run/csv_path", "cannot write '" + csv_path + "': " + e.message());
+  }
+  csv_->stream() << "time_s,probe_travel_m,displacement_m,deflection_m,force_N,support_force_N,kinetic_J,elastic_J\n";
+}
+
+void CurveSink::commit() {
+  if (csv_) csv_->commit();
 }
 
 void CurveSink::keep(const CurvePoint& p) {
   curve_.push_back(p);
   if (csv_)
-    csv_ << p.time_s << ',' << p.probe_travel_m << ',' << p.displacement_m << ',' << p.deflection_m << ',' << p.force_N
-         << ',' << p.support_force_N << ',' << p.kinetic_J << ',' << p.elastic_J << '\n';
+    csv_->stream() << p.time_s << ',' << p.probe_travel_m << ',' << p.displacement_m << ',' << p.deflection_m << ','
+                   << p.force_N << ',' << p.support_force_N << ',' << p.kinetic_J << ',' << p.elastic_J << '\n';
 }
 
 double force_imbalance(const CurvePoint& p, double weight) {

@@ -12,7 +12,9 @@
 #include "sims/plant/bond_classes.hpp"
 #include "sims/plant/plant_options.hpp"
 
-#include <fstream>
+#include "base/atomic_file.hpp"
+
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -62,12 +64,15 @@ struct CurvePoint {
 // The curve as it is recorded: kept in `curve` and, with a path, written as CSV.
 class CurveSink {
  public:
+  // The CSV goes to a temporary file that commit() renames over csv_path
+  // (base/atomic_file.hpp): a run that fails or is killed leaves no partial curve.
   CurveSink(std::vector<CurvePoint>& curve, const std::string& csv_path);  // throws sims.run.301 if not writable
   void keep(const CurvePoint& p);
+  void commit();  // once the run has finished
 
  private:
   std::vector<CurvePoint>& curve_;
-  std::ofstream csv_;
+  std::unique_ptr<AtomicFileWriter> csv_;
 };
 
 // |F_probe + W - F_supports| / F_probe: the supports carry the probe force plus the weight at equilibrium.

@@ -332,7 +332,7 @@ StackResult run_stack(const StackOptions& o, const PlantOptions& plant, const Ma
   detail::check_article_step(r.warnings, o.article_time_step_s, detail::physical_stable_step(sim, run.density_scale),
                              sim.time_step_estimate().limited_by, r.time_step_s, run.density_scale != 1,
                              "this model at physical densities");
-  const long total = static_cast<long>(std::ceil(o.duration_s / sim.time_step()));
+  const long total = detail::step_count(o.duration_s, sim.time_step(), "/stack/duration_s and /run/time_step_s");
   detail::check_budget(sim, total, run, "use fewer particles or a shorter duration");
   // Steps in chunks of a frame (VTK) or 1/200 of the run (progress); chunks do not change the result.
   const int frames = run.vtk_frames;

@@ -1,5 +1,7 @@
 #include "sims/lab/tensile_shear.hpp"
 
+#include "base/atomic_file.hpp"
+
 #include "sims/article_data.hpp"
 #include "sims/field_table.hpp"
 #include "sims/lab/detail/run_setup.hpp"
@@ -13,8 +15,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <numbers>
+#include <sstream>
 
 namespace ricecal::sims {
 namespace {
@@ -203,12 +205,13 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
 
   // Run until every load bond has broken or the clamp has travelled max_strain x length.
   const double max_travel = tensile ? o.max_strain * o.sample_length_m : 0.5 * o.sample_length_m;
-  const long total = static_cast<long>(std::ceil(max_travel / o.speed_m_s / sim.time_step()));
-  detail::check_budget(
-      sim,
-      std::min(total,
-               static_cast<long>(3 * fail_travel_estimate(o, bonds[cls], n) / o.speed_m_s / sim.time_step()) + 1),
-      run, "raise run.density_scale or the speed");
+  const long total =
+      detail::step_count(max_travel / o.speed_m_s, sim.time_step(),
+                         "/" + o.kind + "/sample_length_m, /" + o.kind + "/speed_m_s and /run/time_step_s");
+  detail::check_budget(sim,
+                       std::min(static_cast<double>(total),
+                                3 * fail_travel_estimate(o, bonds[cls], n) / o.speed_m_s / sim.time_step() + 1),
+                       run, "raise run.density_scale or the speed");
   // Resolve the expected failure travel by ~200 points: a bond fails at a
   // normal displacement sigma_c/S_n (N-1 in series) or a shear one tau_c/S_t.
   const double fail_travel = tensile ? (n - 1) * bp.critical_normal_stress_pa / bp.normal_stiffness_pa_per_m
@@ -225,8 +228,8 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
                            std::to_string(r.loading_time_over_period) +
                            " first axial periods (want >= 20); lower run.density_scale or the speed");
   }
-  const long per_record =
-      std::max(1L, std::min(total / 400, static_cast<long>(fail_travel / 200 / (o.speed_m_s * sim.time_step()))));
+  const long per_record = std::max(
+      1L, std::min(total / 400, detail::clamped_steps(fail_travel / 200 / (o.speed_m_s * sim.time_step()), 1, total)));
   while (sim.step_count() < total) {
     sim.run_steps(per_record);
     double f = 0;
@@ -247,15 +250,21 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
     if (progress) progress({static_cast<double>(sim.step_count()), static_cast<double>(total), o.kind.c_str()});
     if (intact == 0) break;
   }
+  if (r.force_N.empty())  // no step ran: nothing was measured (the step count is checked before the run)
+    throw Error("sims.run.302", "/" + o.kind, "the run recorded no force; check sample_length_m and speed_m_s");
   r.failure_force_N = *std::max_element(r.force_N.begin(), r.force_N.end());
   r.stiffness_N_m = loading_slope(r.travel_m, r.force_N);
   r.bonds_broken = sim.bond_count() - sim.intact_bond_count();
   r.steps = sim.step_count();
   if (!run.csv_path.empty()) {
-    std::ofstream csv(run.csv_path);
-    if (!csv) throw Error("sims.run.301", "/run/csv_path", "cannot write '" + run.csv_path + "'");
+    std::ostringstream csv;  // written whole or not at all (base/atomic_file.hpp)
     csv << "travel_m,force_N\n";
     for (std::size_t i = 0; i < r.travel_m.size(); ++i) csv << r.travel_m[i] << ',' << r.force_N[i] << '\n';
+    try {
+      write_file_atomically(run.csv_path, csv.str(), "sims.run.301");
+    } catch (const ricecal::Error& e) {
+      throw Error("sims.run.301", "/run/csv_path", "cannot write '" + run.csv_path + "': " + e.message());
+    }
   }
   return r;
 }
@@ -273,6 +282,10 @@ nlohmann::json run_sample_test_settings(const std::string& kind, const nlohmann:
   const LabSettings c = read_lab_settings(s, kind, kind);
   SampleTestOptions o = SampleTestOptions::article(kind);
   if (s.contains(kind)) o = sample_options_from_json(s[kind], "/" + kind, o);
+  // The block's kind names the test it belongs to; the path of every later message is built from it.
+  if (o.kind != kind)
+    throw Error("sims.settings.115", "/" + kind + "/kind",
+                "'" + o.kind + "' in the " + kind + " test's block; give \"" + kind + "\" or leave the key out");
   const SampleTestResult r = run_sample_test(o, c.plant, c.bonds, c.materials, c.run, progress);
   nlohmann::json out = lab_result(kind, r.responses(), r.warnings);
   out["curve"] = r.curve_json();

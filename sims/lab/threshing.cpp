@@ -312,7 +312,8 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
         ": an acceleration; compare threshing_rate_pct and pendulum_energy_transfer_pct with a run at another scale");
   detail::check_article_step(r.warnings, o.article_time_step_s, reference.stable_s, reference.limited_by, r.time_step_s,
                              coarse || accelerated);
-  const long total = static_cast<long>(std::ceil(r.simulated_s / sim.time_step()));
+  const long total = detail::step_count(r.simulated_s, sim.time_step(),
+                                        "/threshing/duration_s, /threshing/contact_phase_s and /run/time_step_s");
   detail::check_budget(sim, total, run,
                        "shorten threshing.duration_s (the strike itself lasts milliseconds), use 1 plant, or shorten "
                        "the stalks (plant.*_stalk.rings and length_m)");
@@ -320,7 +321,7 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   GrainBondPeaks peaks(g, placed);
   const int frames = run.vtk_frames;
   const long frame_steps = frames > 0 ? std::max(1L, total / frames) : total;
-  const long sample_steps = std::max(1L, static_cast<long>(std::lround(o.stress_sample_interval_s / sim.time_step())));
+  const long sample_steps = detail::clamped_steps(o.stress_sample_interval_s / sim.time_step(), 1, total);
   int frame = 0;
   const double cpu0 = detail::cpu_seconds(run);
   const auto wall0 = std::chrono::steady_clock::now();

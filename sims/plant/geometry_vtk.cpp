@@ -1,12 +1,13 @@
 #include "sims/plant/geometry_vtk.hpp"
 
-#include <fstream>
+#include "base/atomic_file.hpp"
+
+#include <sstream>
 
 namespace ricecal::sims {
 
 void write_geometry_vtk(const PlantGeometry& g, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw Error("sims.output.401", path, "cannot write the VTK file; check the folder exists and is writable");
+  std::ostringstream f;  // written whole or not at all (base/atomic_file.hpp)
   f.precision(9);
   f << "# vtk DataFile Version 3.0\nricecal plant geometry\nASCII\nDATASET POLYDATA\n";
   f << "POINTS " << g.spheres.size() << " double\n";
@@ -24,7 +25,7 @@ void write_geometry_vtk(const PlantGeometry& g, const std::string& path) {
   f << "CELL_DATA " << g.spheres.size() + g.bonds.size() << "\nSCALARS bond_class int 1\nLOOKUP_TABLE default\n";
   for (std::size_t i = 0; i < g.spheres.size(); ++i) f << "-1\n";
   for (const auto& b : g.bonds) f << static_cast<int>(b.bond_class) << '\n';
-  if (!f) throw Error("sims.output.401", path, "writing the VTK file failed");
+  write_file_atomically(path, f.str(), "sims.output.401");
 }
 
 }  // namespace ricecal::sims

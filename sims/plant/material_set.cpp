@@ -46,13 +46,22 @@ MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohma
                                    const std::string& path, MaterialSet m) {
   if (materials) {
     if (!materials->is_object()) throw Error("sims.settings.101", path + "/materials", "expected a JSON object");
+    const bool closed = !m.materials.empty();  // over a base set, no new names (building the article's set adds them)
     for (auto it = materials->begin(); it != materials->end(); ++it) {
       if (it.key() == "note") continue;
+      // Over a base set (the article's), a name it lacks is an unknown key: no part of a plant or rig uses it.
+      if (closed && !m.materials.count(it.key()) && !m.materials.count(fold(it.key()))) {
+        std::string names;
+        for (const auto& [n, p] : m.materials) names += (names.empty() ? "" : ", ") + n;
+        throw Error("sims.settings.172", path + "/materials/" + it.key(),
+                    "unknown material; the materials are " + names);
+      }
       read_fields<MaterialProps>(it.value(), path + "/materials/" + it.key(), kMaterialFields, m.materials[it.key()]);
     }
   }
   if (contacts) {
     if (!contacts->is_object()) throw Error("sims.settings.101", path + "/contacts", "expected a JSON object");
+    const bool closed = !m.contacts.empty();
     for (auto it = contacts->begin(); it != contacts->end(); ++it) {
       if (it.key() == "note") continue;
       const auto dash = it.key().find('-');
@@ -60,6 +69,11 @@ MaterialSet material_set_from_json(const nlohmann::json* materials, const nlohma
         throw Error("sims.settings.171", path + "/contacts/" + it.key(),
                     "a contact is named 'a-b' after two materials, e.g. 'grain-steel'");
       const std::string key = pair_key(it.key().substr(0, dash), it.key().substr(dash + 1));
+      if (closed && !m.contacts.count(key)) {
+        std::string names;
+        for (const auto& [n, c] : m.contacts) names += (names.empty() ? "" : ", ") + n;
+        throw Error("sims.settings.172", path + "/contacts/" + it.key(), "unknown contact; the contacts are " + names);
+      }
       read_fields<ContactProps>(it.value(), path + "/contacts/" + it.key(), kContactFields, m.contacts[key]);
     }
   }

@@ -1,5 +1,7 @@
 #include "calibration/analysis/detail/json_cursor.hpp"
 
+#include "base/json_number.hpp"
+
 #include <cmath>
 
 #include "base/json_text.hpp"
@@ -98,10 +100,12 @@ bool JsonCursor::boolean() const {
   return json_->get<bool>();
 }
 
-long long JsonCursor::integer() const {
-  const double v = number();
-  if (std::floor(v) != v) fail("analyze.schema.103", "expected a whole number, found " + json_->dump());
-  return static_cast<long long>(v);
+long long JsonCursor::integer(long long min, long long max) const {
+  (void)number();  // the words for NaN strings and non-numbers
+  const auto c = ricecal::check_integer(*json_, pointer_, ricecal::IntegerRange{min, max});
+  if (!c.ok())
+    fail(c.problem.find("whole") != std::string::npos ? "analyze.schema.103" : "analyze.schema.104", c.problem);
+  return c.value;
 }
 
 std::vector<double> JsonCursor::numbers() const {

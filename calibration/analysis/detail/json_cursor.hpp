@@ -36,8 +36,8 @@ class JsonCursor {
   double number() const;     // finite number; "NaN"/"Inf" strings give analyze.schema.105
   std::string text() const;  // a string
   bool boolean() const;
-  long long integer() const;            // a number with no fractional part
-  std::vector<double> numbers() const;  // array of finite numbers
+  long long integer(long long min, long long max) const;  // a whole number in [min, max], never wrapped
+  std::vector<double> numbers() const;                    // array of finite numbers
 
   [[noreturn]] void fail(const std::string& id, const std::string& message) const;
 

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "base/json_number.hpp"
 #include "calibration/error.hpp"
 
 namespace ricecal::calibration::detail {
@@ -111,11 +112,10 @@ bool SchemaCursor::boolean() const {
 }
 
 long long SchemaCursor::integer(long long min, long long max) const {
-  const double v = number();
-  if (std::floor(v) != v) fail("study.schema.103", "expected a whole number, found " + json_->dump());
-  if (v < static_cast<double>(min) || v > static_cast<double>(max))
-    fail("study.schema.104", json_->dump() + " must be between " + std::to_string(min) + " and " + std::to_string(max));
-  return static_cast<long long>(v);
+  (void)number();  // the words for NaN strings and non-numbers
+  const auto c = ricecal::check_integer(*json_, pointer_, ricecal::IntegerRange{min, max});
+  if (!c.ok()) fail(c.problem.find("whole") != std::string::npos ? "study.schema.103" : "study.schema.104", c.problem);
+  return c.value;
 }
 
 std::vector<std::string> SchemaCursor::texts() const {

@@ -50,9 +50,34 @@ inline void check_article_step(std::vector<std::string>& warnings, double articl
   warnings.emplace_back(buf);
 }
 
+// The number of steps that cover `time_s`, computed in floating point: a
+// count that is not finite, rounds to zero or exceeds 1e15 (from extreme
+// settings such as a speed of 1e-300 m/s) is refused naming `settings`, the
+// settings that led there, before any conversion to an integer could wrap.
+inline long step_count(double time_s, double step_s, const std::string& settings) {
+  const double n = std::ceil(time_s / step_s);
+  if (n >= 1 && n <= 1e15) return static_cast<long>(n);
+  char buf[300];
+  std::snprintf(buf, sizeof buf,
+                "the run would take %.3g s / %.3g s = %.3g steps; a run takes 1 to 1e15 steps: give settings whose "
+                "duration and time step are finite and in their ranges",
+                time_s, step_s, n);
+  throw Error("sims.run.311", settings, buf);
+}
+
+// A count of steps between records or checks: v rounded, held in [lo, hi]
+// (NaN gives lo), so that no ratio of settings reaches a cast that overflows.
+inline long clamped_steps(double v, long lo, long hi) {
+  const double r = std::round(v);
+  if (!(r >= static_cast<double>(lo))) return lo;
+  if (!(r <= static_cast<double>(hi))) return hi;
+  return static_cast<long>(r);
+}
+
 // Refuses a run whose cost (bonds x steps) exceeds run.max_bond_steps, with
-// the figures and the ways to make it cheaper.
-inline void check_budget(const core::Simulation& sim, long steps, const RunOptions& run, const std::string& cheaper) {
+// the figures and the ways to make it cheaper. `steps` is a double so that
+// sums of step counts cannot overflow on the way here.
+inline void check_budget(const core::Simulation& sim, double steps, const RunOptions& run, const std::string& cheaper) {
   // Cost in element-steps: bonds (bonded tests) or spheres (granular tests), whichever is more.
   const double cost =
       static_cast<double>(std::max({1, sim.bond_count(), sim.sphere_count()})) * static_cast<double>(steps);
