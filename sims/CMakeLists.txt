@@ -9,9 +9,21 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/article_defa
 
 add_library(ricecal_sims
   article_data.cpp
+  effects/air_drag.cpp
+  effects/bond_plasticity.cpp
+  effects/bond_strength_scatter.cpp
+  effects/effect_registry.cpp
+  effects/effect_settings.cpp
+  effects/loading_rate.cpp
+  effects/moisture.cpp
+  effects/node_stiffening.cpp
+  effects/pivot_friction.cpp
+  effects/stalk_site.cpp
+  effects/stalk_taper.cpp
   error.cpp
   field_table.cpp
   lab/bending.cpp
+  lab/bending_analytic.cpp
   lab/bending_curve.cpp
   lab/derive_bonds.cpp
   lab/heap_profile.cpp
@@ -43,11 +55,16 @@ target_link_libraries(ricecal_sims PUBLIC ricecal_base ricecal_core nlohmann_jso
 
 ricecal_add_test(NAME sims_tests
   SOURCES
+    effects/effect_dem_test.cpp
+    effects/effect_physics_test.cpp
+    effects/effect_test.cpp
     field_table_test.cpp
+    lab/bending_analytic_test.cpp
     lab/bending_fast_path_test.cpp
     lab/bending_test.cpp
     lab/lab_settings_test.cpp
     lab/particle_factory_test.cpp
+    lab/run_options_test.cpp
     lab/stack_test.cpp
     lab/tensile_shear_test.cpp
     lab/threshing_step_test.cpp
@@ -69,6 +86,13 @@ set_tests_properties("sims cli: ricecal sim plant reads the example settings" PR
 add_test(NAME "sims cli: a span longer than the sample exits 2 naming the field"
   COMMAND sh -c "$<TARGET_FILE:ricecal> sim bending ${CMAKE_CURRENT_SOURCE_DIR}/testdata/span_too_long.json 2>&1; test $? -eq 2")
 set_tests_properties("sims cli: a span longer than the sample exits 2 naming the field" PROPERTIES PASS_REGULAR_EXPRESSION "/bending/span_m: 0.16 m exceeds")
+add_test(NAME "sims cli: ricecal sim --effects --json prints the effects catalog" COMMAND ricecal sim --effects --json)
+set_tests_properties("sims cli: ricecal sim --effects --json prints the effects catalog" PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"loading_rate\"")
+add_test(NAME "sims cli: ricecal sim bending-analytic prints the beam formula's peak" COMMAND ricecal sim bending-analytic --json)
+set_tests_properties("sims cli: ricecal sim bending-analytic prints the beam formula's peak" PROPERTIES PASS_REGULAR_EXPRESSION "\"limited_by\": \"descent\"")
+add_test(NAME "sims cli: an unknown effect exits 2 naming its path"
+  COMMAND sh -c "$<TARGET_FILE:ricecal> sim bending-analytic ${CMAKE_CURRENT_SOURCE_DIR}/testdata/unknown_effect.json 2>&1; test $? -eq 2")
+set_tests_properties("sims cli: an unknown effect exits 2 naming its path" PROPERTIES PASS_REGULAR_EXPRESSION "sims.settings.180\\] /effects/humidity")
 add_test(NAME "sims cli: an unknown test exits 2" COMMAND sh -c "$<TARGET_FILE:ricecal> sim no-such-test; test $? -eq 2")
 
 # Long validations ([long]: CTest label "long", excluded from the default

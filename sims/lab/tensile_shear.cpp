@@ -287,7 +287,7 @@ nlohmann::json run_sample_test_settings(const std::string& kind, const nlohmann:
     throw Error("sims.settings.115", "/" + kind + "/kind",
                 "'" + o.kind + "' in the " + kind + " test's block; give \"" + kind + "\" or leave the key out");
   const SampleTestResult r = run_sample_test(o, c.plant, c.bonds, c.materials, c.run, progress);
-  nlohmann::json out = lab_result(kind, r.responses(), r.warnings);
+  nlohmann::json out = lab_result(kind, r.responses(), c, r.warnings);
   out["curve"] = r.curve_json();
   return out;
 }
