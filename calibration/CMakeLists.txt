@@ -21,9 +21,14 @@ add_library(ricecal_calibration
   audit/comparison.cpp
   audit/scale_factor.cpp
   audit/slips.cpp
+  diagnosis/compare_study.cpp
+  diagnosis/condition_runs.cpp
   diagnosis/covariate_settings.cpp
+  diagnosis/diagnosis.cpp
   diagnosis/measurements.cpp
   diagnosis/measurements_csv.cpp
+  diagnosis/model_comparison.cpp
+  diagnosis/selftest.cpp
   regression/check.cpp
   regression/study_check.cpp
   runner/command_simulator.cpp
@@ -77,11 +82,14 @@ add_executable(ricecal
   cli/analyze_verb.cpp
   cli/bench_verb.cpp
   cli/check_verb.cpp
+  cli/compare_verb.cpp
   cli/design_verb.cpp
+  cli/diagnose_verb.cpp
   cli/main.cpp
   cli/report_verb.cpp
   cli/reproduce_verb.cpp
   cli/run_verb.cpp
+  cli/selftest_verb.cpp
   cli/sim_verb.cpp
   cli/verb_registry.cpp
 )

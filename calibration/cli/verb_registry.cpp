@@ -8,20 +8,26 @@ namespace ricecal::cli {
 void add_analyze_verb(CLI::App& app, int& exit_code);
 void add_bench_verb(CLI::App& app, int& exit_code);
 void add_check_verb(CLI::App& app, int& exit_code);
+void add_compare_verb(CLI::App& app, int& exit_code);
 void add_design_verb(CLI::App& app, int& exit_code);
+void add_diagnose_verb(CLI::App& app, int& exit_code);
 void add_report_verb(CLI::App& app, int& exit_code);
 void add_reproduce_verb(CLI::App& app, int& exit_code);
 void add_run_verb(CLI::App& app, int& exit_code);
+void add_selftest_verb(CLI::App& app, int& exit_code);
 void add_sim_verb(CLI::App& app, int& exit_code);
 
 static const Verb kVerbs[] = {
     {"analyze", add_analyze_verb},
     {"bench", add_bench_verb},
     {"check", add_check_verb},
+    {"compare", add_compare_verb},
     {"design", add_design_verb},
+    {"diagnose", add_diagnose_verb},
     {"report", add_report_verb},
     {"reproduce", add_reproduce_verb},
     {"run", add_run_verb},
+    {"selftest", add_selftest_verb},
     {"sim", add_sim_verb},
     {"version",
      +[](CLI::App& app, int& exit_code) {

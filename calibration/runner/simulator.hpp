@@ -35,6 +35,11 @@ class Simulator {
   virtual nlohmann::json default_settings() const = 0;
   // Runs once. Must be safe to call from several threads at once.
   virtual RunOutput run(const nlohmann::json& settings, std::uint64_t seed) const = 0;
+  // The physical effects this simulator can switch on (`/effects/NAME/PARAMETER` in its
+  // settings), each {"name", "description", "kind", "parameters": [{"name", "unit", "low",
+  // "high", "absent", "help"}], "covariates", "tests"}: the candidates `ricecal diagnose`
+  // tries. Default: none.
+  virtual nlohmann::json effect_catalog() const { return nlohmann::json::array(); }
 };
 
 // Builds the simulator a spec describes; throws calibration::Error naming

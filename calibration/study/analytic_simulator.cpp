@@ -15,6 +15,7 @@ struct Kind {
   const char* name;
   json (*defaults)();
   json (*run)(const json& settings, std::uint64_t seed);  // {"responses": ..., "detail": ...}; throws on bad settings
+  json (*catalog)();                                      // its effects (nullptr: none)
 };
 
 double number(const json& s, const std::string& block, const std::string& key) {
@@ -72,10 +73,70 @@ json power_run(const json& s, std::uint64_t seed) {
   return {{"responses", {{"y", y}}}, {"detail", {{"curve", {{"displacement", d}, {"y", f}}}}}};
 }
 
+// planted_beam: a peak force with three effects of known form, so the diagnosis can be
+// checked against a planted answer in microseconds:
+//   peak_force_N = strength·(1 + c_r·log10(v/v_ref))·(1 + c_m·(w − w_ref))·(1 + s) · (1 + noise)
+// with v = /bending/loading_speed_m_s, w = /covariates/moisture_content_pct (reference 30 %
+// when not given), c_r = /effects/loading_rate/strength_per_decade, c_m =
+// /effects/moisture/strength_per_pct and s = /effects/uniform_scale/scale (no covariate:
+// indistinguishable from `strength`, the confounded case). Every effect is absent at 0.
+json planted_defaults() {
+  return {{"x", {{"strength", 1.0}}},
+          {"bending", {{"loading_speed_m_s", 1.667e-4}}},
+          {"covariates", json::object()},
+          {"effects",
+           {{"loading_rate", {{"strength_per_decade", 0.0}}},
+            {"moisture", {{"strength_per_pct", 0.0}}},
+            {"uniform_scale", {{"scale", 0.0}}}}},
+          {"noise_rel", 0.0}};
+}
+
+json planted_catalog() {
+  auto param = [](const char* name, const char* unit, double low, double high) {
+    return json{{"name", name}, {"unit", unit}, {"low", low}, {"high", high}, {"absent", 0.0}, {"help", ""}};
+  };
+  return json::array({{{"name", "loading_rate"},
+                       {"description", "strength scales with log10 of the loading speed relative to 1.667e-4 m/s"},
+                       {"kind", "parameter_transform"},
+                       {"parameters", {param("strength_per_decade", "1", -0.5, 0.5)}},
+                       {"covariates", {"/bending/loading_speed_m_s"}},
+                       {"tests", {"planted_beam"}}},
+                      {{"name", "moisture"},
+                       {"description", "strength scales linearly with moisture content relative to 30 %"},
+                       {"kind", "parameter_transform"},
+                       {"parameters", {param("strength_per_pct", "1/%", -0.05, 0.05)}},
+                       {"covariates", {"moisture_content_pct"}},
+                       {"tests", {"planted_beam"}}},
+                      {{"name", "uniform_scale"},
+                       {"description", "every condition scaled alike: no data can tell it from the strength"},
+                       {"kind", "parameter_transform"},
+                       {"parameters", {param("scale", "1", -0.5, 0.5)}},
+                       {"covariates", json::array()},
+                       {"tests", {"planted_beam"}}}});
+}
+
+json planted_run(const json& s, std::uint64_t seed) {
+  const double v = number(s, "bending", "loading_speed_m_s");
+  if (!(v > 0)) throw std::runtime_error("/bending/loading_speed_m_s: must be > 0");
+  const json& c = s.at("covariates");
+  const double w = c.contains("moisture_content_pct") ? c["moisture_content_pct"].get<double>() : 30.0;
+  const json& e = s.at("effects");
+  const double cr = e.at("loading_rate").at("strength_per_decade").get<double>();
+  const double cm = e.at("moisture").at("strength_per_pct").get<double>();
+  const double sc = e.at("uniform_scale").at("scale").get<double>();
+  if (std::abs(cr) > 0.5) throw std::runtime_error("/effects/loading_rate/strength_per_decade: outside [-0.5, 0.5]");
+  if (std::abs(cm) > 0.05) throw std::runtime_error("/effects/moisture/strength_per_pct: outside [-0.05, 0.05]");
+  if (std::abs(sc) > 0.5) throw std::runtime_error("/effects/uniform_scale/scale: outside [-0.5, 0.5]");
+  double y = number(s, "x", "strength") * (1 + cr * std::log10(v / 1.667e-4)) * (1 + cm * (w - 30)) * (1 + sc);
+  y *= 1 + s.at("noise_rel").get<double>() * gaussian(seed);
+  return {{"responses", {{"peak_force_N", y}}}, {"detail", json::object()}};
+}
+
 // Alphabetical.
 const Kind kKinds[] = {
-    {"bowl", bowl_defaults, bowl_run},
-    {"power_law", power_defaults, power_run},
+    {"bowl", bowl_defaults, bowl_run, nullptr},
+    {"planted_beam", planted_defaults, planted_run, planted_catalog},
+    {"power_law", power_defaults, power_run, nullptr},
 };
 
 class AnalyticSimulator final : public Simulator {
@@ -83,6 +144,7 @@ class AnalyticSimulator final : public Simulator {
   explicit AnalyticSimulator(const Kind& k) : kind_(k) {}
   std::string identity() const override { return std::string("ricecal-analytic/1:") + kind_.name; }
   json default_settings() const override { return kind_.defaults(); }
+  json effect_catalog() const override { return kind_.catalog ? kind_.catalog() : json::array(); }
   RunOutput run(const json& settings, std::uint64_t seed) const override {
     RunOutput out;
     try {

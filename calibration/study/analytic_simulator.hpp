@@ -9,6 +9,11 @@
 //              no effect. Settings: {"x": {...}, "ref": {...}, "power": {...}, "y0": 1,
 //              "noise_rel": 0}. Returns "y" and a curve {"displacement": [...], "y": [...]}
 //              (y rising linearly to its value) like a bending test's force-displacement curve.
+//   planted_beam  peak_force_N = strength·(1 + c_r·log10(v/1.667e-4))·(1 + c_m·(w − 30))·(1 + s):
+//              three effects of known form (loading_rate, moisture, uniform_scale; absent at 0)
+//              with an effect catalog, for checking the diagnosis against a planted answer.
+//              Settings: {"x": {"strength"}, "bending": {"loading_speed_m_s"}, "covariates":
+//              {"moisture_content_pct"}, "effects": {...}, "noise_rel": 0}
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>

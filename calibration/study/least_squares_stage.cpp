@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "calibration/analysis/printed_value.hpp"
+#include "calibration/diagnosis/condition_runs.hpp"
 #include "calibration/error.hpp"
 #include "calibration/study/design_runs.hpp"
 #include "calibration/study/stages.hpp"
@@ -19,6 +20,81 @@
 namespace ricecal::calibration {
 
 using Json = nlohmann::ordered_json;
+
+namespace {
+
+// "data": "measurements": the factors fitted to every condition of the study's measurements
+// files (each residual divided by its condition's standard error).
+void fit_measurements(const StageSpec& spec, StudyContext& ctx, StudyState& state,
+                      const std::vector<std::size_t>& factors, const std::vector<double>& base) {
+  const auto& o = std::get<LeastSquaresOptions>(spec.options);
+  const Study& s = ctx.study();
+  const std::vector<Observation> obs = study_observations(s);
+  ConditionFitSpec fs;
+  fs.factors = factors;
+  fs.base = base;
+  for (const auto& x : obs) fs.sigma.push_back(x.se);
+  fs.seeds = o.seed ? std::vector<std::uint64_t>{o.seed} : condition_seeds(s);
+  fs.box_half_ranges = o.box_half_ranges;
+  fs.options.relative_step = o.relative_step;
+  fs.options.max_iterations = o.max_iterations;
+  fs.options.tolerance = o.tolerance;
+  fs.options.central_differences = o.central_differences;
+  fs.stage = "least squares";
+  const auto t0 = std::chrono::steady_clock::now();
+  const double runner_before = ctx.timing().runner;
+  ConditionFit cf;
+  try {
+    cf = fit_to_conditions(ctx, obs, fs);
+  } catch (const Error& e) {
+    if (e.id() != "study.stage.302") throw;
+    throw Error("study.stage.302", spec.pointer, e.message());
+  }
+  ctx.timing().statistics += seconds_since(t0) - (ctx.timing().runner - runner_before);
+  PointOutcome p;
+  p.from = "least_squares";
+  p.point = cf.point;
+  Json params = Json::array();
+  for (std::size_t j = 0; j < factors.size(); ++j) {
+    const StudyFactor& f = s.factors[factors[j]];
+    Json j2 = {{"factor", f.name},
+               {"value", p.point[factors[j]]},
+               {"unit", f.unit},
+               {"std_error", cf.factor_se[j]},
+               {"at_bound", static_cast<bool>(cf.fit.at_bound[j])}};
+    if (f.article) j2["article"] = *f.article;
+    params.push_back(j2);
+  }
+  Json residuals = Json::array();
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    const double res = cf.fit.residuals(static_cast<Eigen::Index>(i));
+    residuals.push_back({{"condition", obs[i].label},
+                         {"response", obs[i].response},
+                         {"measured", obs[i].mean},
+                         {"se", obs[i].se},
+                         {"simulated", obs[i].mean - res * obs[i].se},
+                         {"standardized", res}});
+  }
+  Json rec;
+  rec["kind"] = "least_squares";
+  rec["pointer"] = spec.pointer;
+  rec["data"] = "measurements";
+  rec["seeds"] = fs.seeds;
+  rec["parameters"] = params;
+  rec["residuals"] = residuals;
+  rec["chi2"] = cf.fit.chi2;
+  rec["dof"] = cf.fit.dof;
+  rec["converged"] = cf.fit.converged;
+  rec["stop_reason"] = cf.fit.stop_reason;
+  rec["iterations"] = cf.fit.iterations;
+  rec["evaluations"] = cf.fit.evaluations;
+  rec["point"] = point_json(s, p.point);
+  state.stages.push_back(rec);
+  if (!cf.fit.converged) state.notes.push_back("least_squares: not converged (" + cf.fit.stop_reason + ")");
+  state.least_squares = std::move(p);
+}
+
+}  // namespace
 
 void run_least_squares(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
   const auto& o = std::get<LeastSquaresOptions>(spec.options);
@@ -40,6 +116,7 @@ void run_least_squares(const StageSpec& spec, StudyContext& ctx, StudyState& sta
   std::vector<double> base = ctx.held_point();
   if ((o.start == "optimum" || o.start.empty()) && state.optimum) base = state.optimum->point;
   for (const auto& [name, v] : o.start_point) base[s.factor_index(name)] = v;
+  if (o.data == "measurements") return fit_measurements(spec, ctx, state, factors, base);
 
   doe::LeastSquaresProblem problem;
   problem.lower.resize(static_cast<Eigen::Index>(k));

@@ -82,6 +82,8 @@ struct LeastSquaresOptions {
   bool central_differences = false;           // central instead of forward differences
   std::uint64_t seed = 0;                     // common seed of every run (0 = the study's base seed)
   double box_half_ranges = 5;  // search box: the screening centre ± this many half-ranges, within the limits
+  std::string data;            // what is fitted: "responses" (their "measured" blocks) | "measurements" (every
+                               // condition of the study's measurements files) ("" = responses when one is measured)
 };
 
 using StageOptions = std::variant<ScreeningOptions, PathOptions, SurfaceOptions, OptimumOptions, VerificationOptions,

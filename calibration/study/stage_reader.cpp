@@ -215,7 +215,7 @@ VerificationOptions read_verification(const SchemaCursor& c, const Study& s) {
 
 LeastSquaresOptions read_least_squares(const SchemaCursor& c, const Study& s) {
   c.require_object({"kind", "note", "factors", "start", "start_point", "relative_step", "max_iterations", "tolerance",
-                    "central_differences", "seed", "box_half_ranges"});
+                    "central_differences", "seed", "box_half_ranges", "data"});
   LeastSquaresOptions o;
   if (auto f = c.find("factors")) o.factors = factor_list(*f, s);
   if (auto st = c.find("start")) o.start = st->one_of({"optimum", "centre"});
@@ -226,6 +226,17 @@ LeastSquaresOptions read_least_squares(const SchemaCursor& c, const Study& s) {
   o.central_differences = c.boolean_or("central_differences", false);
   o.seed = static_cast<std::uint64_t>(c.integer_or("seed", 0, 0, 1LL << 40));
   if (auto b = c.find("box_half_ranges")) o.box_half_ranges = b->positive();
+  if (auto d = c.find("data")) o.data = d->one_of({"responses", "measurements"});
+  if (o.data.empty())
+    o.data = std::any_of(s.responses.begin(), s.responses.end(), [](const StudyResponse& r) { return r.measured; }) ||
+                     s.measurements.empty()
+                 ? "responses"
+                 : "measurements";
+  if (o.data == "measurements") {
+    if (s.measurements.empty())
+      c.at("data").fail("study.schema.102", "fitting \"measurements\" needs the study's \"measurements\" files");
+    return o;
+  }
   bool any = false;
   for (const auto& r : s.responses) {
     if (!r.measured) continue;

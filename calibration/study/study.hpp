@@ -18,6 +18,7 @@
 //   study.schema.108   a setting pointer that names no setting of any test
 //   study.schema.109   a stage that needs an earlier stage which is not there
 //   study.schema.110   a target that cannot be reached (outside the response's range or goal limits)
+//   study.schema.111   a measurements file names a test the study does not simulate
 //   study.run.201      a run failed twice (the simulator's message; finished runs are kept)
 //   study.run.202      a run returned no number under a response's name
 //   study.stage.301    the target is not reachable (the reachable range is in the message and the report)
@@ -32,6 +33,7 @@
 #include <vector>
 
 #include "calibration/analysis/analyze_file.hpp"
+#include "calibration/diagnosis/measurements.hpp"
 #include "calibration/study/stage_options.hpp"
 #include "doe/desirability.hpp"
 
@@ -88,6 +90,16 @@ struct StudySeeds {
   int replicates = 1;      // runs per design point
 };
 
+// A measurements file of the study (`"measurements": PATH | [PATHS]`): the model is compared
+// with it at every condition (`ricecal compare`, `ricecal diagnose`) and a least_squares
+// stage can fit to it.
+struct StudyMeasurements {
+  std::string file;      // as written in the study (relative to its folder)
+  std::string pointer;   // "/measurements" or "/measurements/1"
+  std::size_t test = 0;  // the study's simulator that reproduces it
+  Measurements data;
+};
+
 struct Study {
   std::string file;              // path as given (messages, the report)
   std::filesystem::path folder;  // folder of the study file (settings_file paths are relative to it)
@@ -99,6 +111,10 @@ struct Study {
   StudySeeds seeds;
   std::vector<StudyResponse> responses;
   std::vector<StageSpec> stages;
+  std::vector<StudyMeasurements> measurements;
+  // Effects switched on: {"loading_rate": {"strength_per_decade": 0.05}, ...}, applied at
+  // /effects/NAME/PARAMETER of every test that has them; a factor may drive any of them.
+  nlohmann::json effects = nlohmann::json::object();
   std::string output;     // output folder ("" = results/<study file stem>)
   nlohmann::json source;  // the study as read
 

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "calibration/analysis/printed_value.hpp"
+#include "calibration/diagnosis/measurements.hpp"
 #include "calibration/error.hpp"
 #include "calibration/study/detail/schema_cursor.hpp"
 
@@ -71,17 +72,79 @@ bool names_value(const json& settings, const std::string& pointer) {
   }
 }
 
+// The study's "effects" block, written at /effects/NAME/PARAMETER of every test that has the
+// effect; an effect or parameter no test has is a typo (named with what exists), a value
+// outside the catalog's range is refused here rather than by every run.
+void apply_effects(const Study& study, const std::vector<json>& catalogs, std::vector<json>& base) {
+  for (auto e = study.effects.begin(); e != study.effects.end(); ++e) {
+    const std::string where = "/effects/" + detail::escape_key(e.key());
+    bool found = false;
+    for (std::size_t t = 0; t < base.size(); ++t) {
+      if (!base[t].contains("effects") || !base[t]["effects"].contains(e.key())) continue;
+      found = true;
+      json& target = base[t]["effects"][e.key()];
+      for (auto p = e->begin(); p != e->end(); ++p) {
+        if (!target.contains(p.key()))
+          throw Error("study.schema.108", where + "/" + detail::escape_key(p.key()),
+                      "effect \"" + e.key() + "\" of test " + study.tests[t].name + " has no parameter \"" + p.key() +
+                          "\"; " + nearest_keys(base[t], "/effects/" + e.key() + "/" + p.key()));
+        for (const auto& c : catalogs[t])
+          if (c.value("name", "") == e.key())
+            for (const auto& q : c["parameters"])
+              if (q.value("name", "") == p.key() &&
+                  (p->get<double>() < q["low"].get<double>() || p->get<double>() > q["high"].get<double>()))
+                throw Error("study.schema.104", where + "/" + detail::escape_key(p.key()),
+                            shortest_text(p->get<double>()) + " lies outside the parameter's range [" +
+                                shortest_text(q["low"].get<double>()) + ", " + shortest_text(q["high"].get<double>()) +
+                                "] (`ricecal sim --effects`)");
+        target[p.key()] = *p;
+      }
+    }
+    if (!found) {
+      std::string names;
+      for (std::size_t t = 0; t < base.size(); ++t)
+        if (base[t].contains("effects") && base[t]["effects"].is_object())
+          for (auto it = base[t]["effects"].begin(); it != base[t]["effects"].end(); ++it)
+            names += (names.empty() ? "" : ", ") + it.key();
+      throw Error("study.schema.107", where,
+                  "no simulator of the study has the effect \"" + e.key() + "\"; " +
+                      (names.empty() ? std::string("its simulators have no effects") : "they have: " + names));
+    }
+  }
+}
+
 }  // namespace
+
+std::vector<RunResult> StudyContext::run_requests(const std::vector<RunRequest>& requests, const std::string& stage) {
+  if (!runner_) throw std::logic_error("study: run before a runner is attached");
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<RunResult> results = runner_->run(requests, stage);
+  timing_.runner += seconds_since(t0);
+  for (const RunResult& r : results) {
+    if (r.from_store || r.attempts == 0) {
+      ++timing_.from_store;
+    } else {
+      ++timing_.executed;
+      timing_.simulation += r.output.seconds;
+      if (r.attempts > 1) ++timing_.retried;
+    }
+  }
+  return results;
+}
 
 StudyContext::StudyContext(const Study& study, int jobs) : study_(study), jobs_(jobs) {
   for (const StudyTest& t : study.tests) {
     const auto sim = make_simulator(t.spec, t.pointer);
     identities_.push_back(sim->identity());
+    catalogs_.push_back(sim->effect_catalog());
     json base = sim->default_settings();
     if (!base.is_object()) base = json::object();
     base.merge_patch(t.settings);
     base_.push_back(std::move(base));
   }
+  apply_effects(study, catalogs_, base_);
+  for (const StudyMeasurements& m : study.measurements)
+    check_covariate_settings(m.data, base_[m.test], study.tests[m.test].name);
   needed_.assign(study.tests.size(), false);
   for (const auto& r : study.responses) needed_[study.test_index(r.test)] = true;
 

@@ -73,6 +73,13 @@ class StudyContext {
   // The study's centre: every factor at its held value (screening centre unless "hold").
   std::vector<double> held_point() const;
 
+  // The effects test `test` can switch on (Simulator::effect_catalog).
+  const nlohmann::json& effect_catalog(std::size_t test) const { return catalogs_[test]; }
+
+  // Runs requests as they are (built by the caller from run_settings), counting them in the
+  // timing; a failed run is returned, not thrown (the caller names what it was for).
+  std::vector<RunResult> run_requests(const std::vector<RunRequest>& requests, const std::string& stage);
+
  private:
   const Study& study_;
   Runner* runner_ = nullptr;
@@ -83,7 +90,7 @@ class StudyContext {
   std::vector<nlohmann::json> base_;                          // per test: defaults + study settings + fixed
   std::vector<std::vector<std::vector<std::string>>> where_;  // [factor][test] pointers present in that test
   std::vector<bool> needed_;                                  // per test: some response reads it
+  std::vector<nlohmann::json> catalogs_;                      // per test: its effect catalog
 };
-
 
 }  // namespace ricecal::calibration

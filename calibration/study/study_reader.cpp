@@ -237,12 +237,65 @@ StudyResponse read_response(const SchemaCursor& c, const Study& s) {
   return r;
 }
 
+// "effects": {NAME: {PARAMETER: number}}; names and ranges are checked against the
+// simulator's effect catalog when the study context is built.
+nlohmann::json read_effects(const SchemaCursor& c) {
+  if (!c.is_object())
+    c.fail("study.schema.103", "effects is an object {\"loading_rate\": {\"strength_per_decade\": 0.05}}");
+  for (auto it = c.json().begin(); it != c.json().end(); ++it) {
+    const SchemaCursor e = c.at(it.key());
+    if (!e.is_object())
+      e.fail("study.schema.103", "an effect's parameters are an object {PARAMETER: value} (`ricecal sim --effects`)");
+    for (auto p = e.json().begin(); p != e.json().end(); ++p) (void)e.at(p.key()).number();
+  }
+  return c.json();
+}
+
+// Which of the study's simulators a measurements file's "test" names: a simulator's name,
+// or the built-in test / analytic function it runs.
+std::optional<std::size_t> test_for(const Study& s, const std::string& test) {
+  for (std::size_t t = 0; t < s.tests.size(); ++t) {
+    const auto& spec = s.tests[t].spec;
+    if (s.tests[t].name == test) return t;
+    for (const char* k : {"test", "analytic"})
+      if (spec.is_object() && spec.contains(k) && spec[k].is_string() && spec[k].get<std::string>() == test) return t;
+  }
+  return std::nullopt;
+}
+
+void read_measurement_files(const SchemaCursor& c, Study& s) {
+  std::vector<SchemaCursor> items;
+  if (c.is_string()) {
+    items.push_back(c);
+  } else if (c.is_array()) {
+    if (c.size() == 0) c.fail("study.schema.104", "name at least one measurements file, or leave \"measurements\" out");
+    for (std::size_t i = 0; i < c.size(); ++i) items.push_back(c.at(i));
+  } else {
+    c.fail("study.schema.103", "measurements is a file (\"data.json\", \"data.csv\") or a list of files");
+  }
+  for (const SchemaCursor& i : items) {
+    StudyMeasurements m;
+    m.file = i.text();
+    m.pointer = i.pointer();
+    m.data = read_measurements((s.folder / m.file).string());
+    const auto t = test_for(s, m.data.test);
+    if (!t) {
+      std::string names;
+      for (const auto& x : s.tests) names += (names.empty() ? "" : ", ") + x.name;
+      i.fail("study.schema.111", m.file + " measures test \"" + m.data.test +
+                                     "\", which the study does not simulate (its simulators: " + names + ")");
+    }
+    m.test = *t;
+    s.measurements.push_back(std::move(m));
+  }
+}
+
 }  // namespace
 
 Study parse_study(const nlohmann::json& json, const std::string& file, const std::filesystem::path& folder) {
   const SchemaCursor root(json, "");
   root.require_object({"format", "title", "description", "note", "simulator", "factors", "fixed", "seeds", "responses",
-                       "stages", "output"});
+                       "stages", "measurements", "effects", "output"});
   const SchemaCursor format = root.at("format");
   if (format.text() != "ricecal-study/1")
     format.fail("study.schema.104",
@@ -293,6 +346,8 @@ Study parse_study(const nlohmann::json& json, const std::string& file, const std
       responses.at(i).at("name").fail("study.schema.106", "a second response named \"" + s.responses.back().name +
                                                               "\"; give one a \"key\" and another name");
   }
+  if (auto e = root.find("effects")) s.effects = read_effects(*e);
+  if (auto m = root.find("measurements")) read_measurement_files(*m, s);
   s.stages = read_stages(root.at("stages"), s);
   s.output = root.text_or("output", "");
   return s;

@@ -1,0 +1,69 @@
+// `ricecal diagnose STUDY [--json] [--jobs K] [--output DIR] [--no-cv] [--refits N] [--alpha A]`
+// runs the study's stages and the comparison, then tries every effect of the simulator's
+// catalog (calibration/diagnosis/diagnosis.hpp): score test, Holm p, predicted χ² drop,
+// confounding, refits of the strongest with ΔAICc, ΔBIC, cross-validation and parameter
+// intervals, and the verdict in words. Writes diagnosis.json and diagnosis.md to the output
+// folder. Exit 0 (whatever the verdict), 2 on bad input, 130 interrupted.
+#include "verb.hpp"
+
+#include <iostream>
+#include <memory>
+
+#include "calibration/analysis/atomic_write.hpp"
+#include "calibration/diagnosis/compare_study.hpp"
+#include "calibration/diagnosis/diagnosis.hpp"
+#include "calibration/runner/runner.hpp"
+
+namespace ricecal::cli {
+
+void add_diagnose_verb(CLI::App& app, int& exit_code) {
+  auto* sub =
+      app.add_subcommand("diagnose", "Name the physical effect a calibrated study lacks, from its measurements");
+  struct Args {
+    std::string study, output;
+    int jobs = 0, refits = 3;
+    double alpha = 0.05;
+    bool json = false, no_cv = false, quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  sub->add_option("STUDY", a->study, "study file with \"measurements\"")->required();
+  sub->add_option("-j,--jobs", a->jobs, "concurrent runs (default: the number of cores)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("-o,--output", a->output, "output folder (default: the study's)");
+  sub->add_option("--refits", a->refits, "candidates refitted at most (default 3)")->check(CLI::Range(0, 100));
+  sub->add_option("--alpha", a->alpha, "level of the tests (default 0.05)")->check(CLI::Range(1e-6, 0.5));
+  sub->add_flag("--no-cv", a->no_cv, "skip the leave-one-condition-out refits (they cost one fit per condition)");
+  sub->add_flag("--json", a->json, "print the diagnosis JSON (ricecal-diagnosis/1)");
+  sub->add_flag("-q,--quiet", a->quiet, "no progress lines");
+  sub->callback([a, &exit_code] {
+    const calibration::Study study = calibration::read_study(a->study);
+    calibration::CompareOptions o;
+    o.jobs = a->jobs;
+    o.output = a->output;
+    o.progress = !a->quiet;
+    try {
+      calibration::StudySession session(study, o);
+      calibration::DiagnoseOptions d;
+      d.alpha = a->alpha;
+      d.max_refits = a->refits;
+      d.cross_validation = !a->no_cv;
+      auto j = calibration::diagnose_conditions(session.context(), calibration::study_observations(study),
+                                                session.calibrated_factors(), session.calibrated_point(), d);
+      j["study_file"] = study.file;
+      const std::string text = calibration::diagnosis_text(j);
+      calibration::write_file_atomically(session.folder() / "diagnosis.json", j.dump(1) + "\n");
+      calibration::write_file_atomically(session.folder() / "diagnosis.md", text);
+      if (a->json)
+        std::cout << j.dump(1) << "\n";
+      else
+        std::cout << text;
+      exit_code = kOk;
+    } catch (const calibration::Interrupted&) {
+      std::fprintf(stderr, "interrupted: finished runs are stored; run `ricecal diagnose %s` again to resume\n",
+                   a->study.c_str());
+      exit_code = kInterrupted;
+    }
+  });
+}
+
+}  // namespace ricecal::cli

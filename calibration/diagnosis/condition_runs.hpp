@@ -1,0 +1,87 @@
+#pragma once
+// The model at every measured condition of a study: each condition's covariates are applied
+// to the simulator (a covariate with a "setting" at its pointer, the others under
+// /covariates/NAME when the simulator has a covariates block), on top of the factors and any
+// extra setting values (an effect's parameters), and every condition runs with the same seeds
+// (common random numbers: a difference between two points sees the parameters, not the
+// seed). Also the fit of factors (and effect parameters) to those conditions by
+// Levenberg-Marquardt, which the least_squares stage, `compare` and `diagnose` share.
+//
+// Errors: measurements.condition.120 (a run at a condition failed: the simulator's message,
+// the condition's file and JSON path), measurements.condition.121 (the run returned no
+// number under the condition's response), study.stage.302 (a fit cannot go on).
+#include <Eigen/Dense>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "calibration/study/study_context.hpp"
+#include "doe/levenberg_marquardt.hpp"
+
+namespace ricecal::calibration {
+
+// One measured condition of one measurements file.
+struct Observation {
+  std::size_t file = 0, condition = 0;  // Study::measurements[file].data.conditions[condition]
+  std::size_t test = 0;
+  std::string response, unit, label;  // label: the condition in words ("loading_speed_m_s = 0.001")
+  double mean = 0, se = 0;            // measured mean and its standard error sd/√n
+  std::string where;                  // "data.json:/conditions/3"
+};
+
+// Every condition of every measurements file, in file order.
+std::vector<Observation> study_observations(const Study& study);
+
+// Setting values on top of the factors: {pointer, value} (an effect's parameters).
+using SettingValues = std::vector<std::pair<std::string, double>>;
+
+// The model at every observation for one point: mean over the seeds and their scatter.
+struct ConditionValues {
+  std::vector<double> mean, seed_sd;               // [observation]
+  std::vector<std::vector<double>> values;         // [observation][seed]
+  std::vector<std::vector<std::string>> warnings;  // [observation]: the runs' warnings (the first seed's)
+};
+
+// The seeds every condition runs with: the study's base seed + 0 .. replicates − 1.
+std::vector<std::uint64_t> condition_seeds(const Study& study);
+
+// The model at every observation for each (point, extra settings), all in one batch.
+std::vector<ConditionValues> model_at_conditions(StudyContext& context, const std::vector<Observation>& observations,
+                                                 const std::vector<std::vector<double>>& points,
+                                                 const std::vector<SettingValues>& extra,
+                                                 const std::vector<std::uint64_t>& seeds, const std::string& stage);
+
+// A parameter fitted besides the factors: a setting in its physical range (an effect's).
+struct ExtraParameter {
+  std::string name, pointer, unit;
+  double low = 0, high = 1, start = 0;
+};
+
+struct ConditionFitSpec {
+  std::vector<std::size_t> factors;   // study factors fitted (coded as the least_squares stage codes them)
+  std::vector<double> base;           // every factor's value where it is not fitted (actual units)
+  SettingValues fixed;                // extra settings held at these values
+  std::vector<ExtraParameter> extra;  // fitted besides the factors
+  std::vector<double> sigma;          // per observation: the σ residuals are divided by
+  std::vector<bool> use;              // per observation: fitted (empty = all)
+  std::vector<std::uint64_t> seeds;
+  double box_half_ranges = 5;
+  doe::LeastSquaresOptions options;
+  std::string stage = "fit to the measurements";
+};
+
+struct ConditionFit {
+  doe::LeastSquaresFit fit;          // in coded units (factors as the stage codes them; extras scaled to ±1)
+  std::vector<double> point;         // every factor at the estimate (actual units)
+  std::vector<double> extra_values;  // the extra parameters at the estimate
+  std::vector<double> extra_se;      // their standard errors (physical units)
+  std::vector<double> factor_se;     // fitted factors' standard errors (actual units, delta method)
+  SettingValues settings;            // fixed + extra at the estimate: what model_at_conditions needs
+};
+
+// Fits by Levenberg-Marquardt, starting from `base` and each extra's start.
+ConditionFit fit_to_conditions(StudyContext& context, const std::vector<Observation>& observations,
+                               const ConditionFitSpec& spec);
+
+}  // namespace ricecal::calibration

@@ -1,0 +1,393 @@
+#include "calibration/diagnosis/diagnosis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "calibration/analysis/printed_value.hpp"
+#include "calibration/diagnosis/model_comparison.hpp"
+#include "calibration/error.hpp"
+#include "doe/model_selection.hpp"
+#include "doe/score_test.hpp"
+
+namespace ricecal::calibration {
+
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+std::string g3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+Json opt(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+
+struct Candidate {
+  std::string name, description;
+  std::vector<ExtraParameter> params;
+  std::vector<double> absent;
+  std::vector<std::string> reads;  // the covariates it reads (catalog: pointers or names)
+  std::vector<std::size_t> kept;   // parameters that change the responses, independent of each other
+  Eigen::MatrixXd g;               // their whitened model sensitivities (n × kept)
+  doe::ScoreTest score;
+  std::string reason;  // why not testable
+  double rho2 = 0, p_holm = 1;
+  bool testable = false;
+};
+
+// The measurement covariates an effect reads (by setting pointer or by name).
+std::vector<std::string> read_covariates(const Study& s, const Candidate& c) {
+  std::vector<std::string> out;
+  for (const auto& m : s.measurements)
+    for (const auto& cv : m.data.covariates)
+      for (const auto& r : c.reads)
+        if ((cv.setting && *cv.setting == r) || cv.name == r)
+          if (std::find(out.begin(), out.end(), cv.name) == out.end()) out.push_back(cv.name);
+  return out;
+}
+
+std::string suggestion(const Study& s, const std::vector<Observation>& obs, const Candidate& c) {
+  const auto names = read_covariates(s, c);
+  if (names.empty())
+    return c.reads.empty() ? "it acts alike at every condition, so no condition separates it from the calibrated "
+                             "factors: measure another response it changes differently"
+                           : "it reads a covariate the measurements do not vary: measure conditions that vary it";
+  std::string out;
+  for (const auto& n : names) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& o : obs) {
+      const Measurements& m = s.measurements[o.file].data;
+      if (auto k = m.covariate_index(n)) {
+        lo = std::min(lo, m.conditions[o.condition].covariates[*k]);
+        hi = std::max(hi, m.conditions[o.condition].covariates[*k]);
+      }
+    }
+    out += (out.empty() ? "" : "; or ") + std::string("add a condition with ") + n + " below " + g3(lo) + " or above " +
+           g3(hi) + " (measured: " + g3(lo) + " to " + g3(hi) + ")";
+  }
+  return out;
+}
+
+}  // namespace
+
+Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
+                         const std::vector<std::size_t>& factors, const std::vector<double>& start,
+                         const DiagnoseOptions& o) {
+  const Study& s = ctx.study();
+  const int n = static_cast<int>(obs.size()), p = static_cast<int>(factors.size());
+  if (n <= p)
+    throw Error("study.stage.302", "/measurements",
+                "a diagnosis needs more measured conditions (" + std::to_string(n) + ") than calibrated factors (" +
+                    std::to_string(p) + ")");
+  const auto seeds = condition_seeds(s);
+  const auto at_start = model_at_conditions(ctx, obs, {start}, {}, seeds, "diagnose");
+  const std::vector<double> sigma = observation_sigma(obs, at_start[0]);
+
+  // 1. The base fit to every condition.
+  ConditionFitSpec base;
+  base.factors = factors;
+  base.base = start;
+  base.sigma = sigma;
+  base.seeds = seeds;
+  base.options.max_iterations = o.max_iterations;
+  base.stage = "diagnose: base fit";
+  const ConditionFit bf = fit_to_conditions(ctx, obs, base);
+  const auto at_fit = model_at_conditions(ctx, obs, {bf.point}, {}, seeds, "diagnose");
+  const Comparison cmp = compare_conditions(s, obs, at_fit[0], p);
+  const doe::GoodnessOfFit before = doe::chi2_goodness_of_fit(bf.fit.chi2, n - p);
+
+  // 2. Candidates and their sensitivities at "absent", all in one batch.
+  std::vector<Candidate> cands;
+  std::vector<std::size_t> tests;
+  for (const auto& x : obs)
+    if (std::find(tests.begin(), tests.end(), x.test) == tests.end()) tests.push_back(x.test);
+  for (std::size_t t : tests)
+    for (const auto& e : ctx.effect_catalog(t)) {
+      const std::string name = e.value("name", "");
+      if (s.effects.contains(name)) continue;  // switched on by the study
+      if (std::any_of(cands.begin(), cands.end(), [&](const Candidate& c) { return c.name == name; })) continue;
+      bool driven = false;
+      for (const auto& f : s.factors)
+        for (const auto& ptr : f.settings) driven |= ptr.rfind("/effects/" + name + "/", 0) == 0;
+      if (driven) continue;
+      Candidate c;
+      c.name = name;
+      c.description = e.value("description", "");
+      for (const auto& q : e["parameters"]) {
+        ExtraParameter x;
+        x.name = q["name"].get<std::string>();
+        x.pointer = "/effects/" + name + "/" + x.name;
+        x.unit = q.value("unit", "");
+        x.low = q["low"].get<double>();
+        x.high = q["high"].get<double>();
+        x.start = q["absent"].get<double>();
+        c.params.push_back(x);
+        c.absent.push_back(x.start);
+      }
+      if (e.contains("covariates"))
+        for (const auto& r : e["covariates"]) c.reads.push_back(r.get<std::string>());
+      cands.push_back(std::move(c));
+    }
+  std::vector<std::vector<double>> pts{bf.point};
+  std::vector<SettingValues> extra{{}};
+  std::vector<double> steps;
+  for (const auto& c : cands)
+    for (const auto& x : c.params) {
+      double h = o.step_fraction * (x.high - x.low);
+      if (x.start + h > x.high) h = -h;
+      steps.push_back(h);
+      pts.push_back(bf.point);
+      extra.push_back({{x.pointer, x.start + h}});
+    }
+  const auto sens = model_at_conditions(ctx, obs, pts, extra, seeds, "diagnose: sensitivities");
+  const Eigen::MatrixXd& J = bf.fit.jacobian;
+  const Eigen::VectorXd& r = bf.fit.residuals;
+  std::size_t col = 1;
+  std::vector<double> ps;
+  for (auto& c : cands) {
+    std::vector<Eigen::VectorXd> cols;
+    for (std::size_t k = 0; k < c.params.size(); ++k, ++col) {
+      Eigen::VectorXd g(n);
+      double largest = 0;
+      for (int i = 0; i < n; ++i) {
+        const double d = sens[col].mean[static_cast<std::size_t>(i)] - sens[0].mean[static_cast<std::size_t>(i)];
+        g(i) = d / steps[col - 1] / sigma[static_cast<std::size_t>(i)];
+        largest = std::max(largest, std::abs(d) / sigma[static_cast<std::size_t>(i)]);
+      }
+      if (largest < 1e-9) continue;  // the parameter does not change these responses
+      // Keep it only when it adds a direction to the factors' and the kept parameters'.
+      Eigen::MatrixXd A(n, J.cols() + static_cast<Eigen::Index>(cols.size()));
+      A << J, Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(cols.size()));
+      for (std::size_t u = 0; u < cols.size(); ++u) A.col(J.cols() + static_cast<Eigen::Index>(u)) = cols[u];
+      const Eigen::VectorXd res = g - A * A.colPivHouseholderQr().solve(g);
+      if (cols.empty() || res.norm() > 1e-6 * g.norm()) {
+        cols.push_back(g);
+        c.kept.push_back(k);
+      }
+    }
+    if (cols.empty()) {
+      c.reason = "its parameters do not change the measured responses";
+      continue;
+    }
+    c.g.resize(n, static_cast<Eigen::Index>(cols.size()));
+    for (std::size_t u = 0; u < cols.size(); ++u) c.g.col(static_cast<Eigen::Index>(u)) = cols[u];
+    c.score = doe::score_test(r, J, c.g);
+    c.testable = c.score.testable;
+    for (const auto& q : c.score.confounding)
+      if (q) c.rho2 = std::max(c.rho2, *q);
+    if (!c.testable) c.reason = c.score.reason;
+    if (c.testable) ps.push_back(c.score.p_value);
+  }
+  const auto holm = doe::holm_adjust(ps);
+  std::size_t hk = 0;
+  for (auto& c : cands)
+    if (c.testable) c.p_holm = holm[hk++];
+
+  // 3. Refits of the strongest candidates.
+  const auto ic_base = doe::information_criteria(bf.fit.chi2, n, p);
+  std::optional<doe::CrossValidation> cv_base;
+  auto cross_validate = [&](const std::vector<ExtraParameter>& ex, const ConditionFit& full) {
+    return doe::leave_one_group_out(n, [&](int held) {
+      ConditionFitSpec f = base;
+      f.use.assign(static_cast<std::size_t>(n), true);
+      f.use[static_cast<std::size_t>(held)] = false;
+      f.base = full.point;
+      f.extra = ex;
+      for (std::size_t e = 0; e < ex.size(); ++e) f.extra[e].start = full.extra_values[e];
+      f.stage = "diagnose: cross-validation";
+      const ConditionFit cf = fit_to_conditions(ctx, obs, f);
+      const auto v = model_at_conditions(ctx, obs, {cf.point}, {cf.settings}, seeds, "diagnose: cross-validation");
+      const auto h = static_cast<std::size_t>(held);
+      return Eigen::VectorXd::Constant(1, (obs[h].mean - v[0].mean[h]) / sigma[h]);
+    });
+  };
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < cands.size(); ++i) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (cands[a].testable != cands[b].testable) return cands[a].testable;
+    return cands[a].score.lm > cands[b].score.lm;
+  });
+  Json list = Json::array();
+  int refits = 0;
+  std::optional<std::size_t> best;
+  double best_chi2 = INFINITY;
+  std::vector<Json> refit_json(cands.size(), Json::object());
+  for (std::size_t idx : order) {
+    Candidate& c = cands[idx];
+    if (!c.testable || c.p_holm >= o.alpha || refits >= o.max_refits) continue;
+    ++refits;
+    ConditionFitSpec f = base;
+    f.base = bf.point;
+    for (std::size_t k : c.kept) f.extra.push_back(c.params[k]);
+    f.stage = "diagnose: refit with " + c.name;
+    Json rj;
+    try {
+      const ConditionFit ef = fit_to_conditions(ctx, obs, f);
+      const int q = static_cast<int>(f.extra.size());
+      const auto ic = doe::information_criteria(ef.fit.chi2, n, p + q);
+      const auto lr = doe::likelihood_ratio_test(bf.fit.chi2, ef.fit.chi2, q);
+      const auto ev = doe::bic_evidence(ic_base.bic, ic.bic);
+      const auto after = doe::chi2_goodness_of_fit(ef.fit.chi2, n - p - q);
+      rj["chi2_after"] = ef.fit.chi2;
+      rj["dof_after"] = n - p - q;
+      rj["p_after"] = opt(after.p_value);
+      rj["actual_chi2_drop"] = bf.fit.chi2 - ef.fit.chi2;
+      rj["lr_p"] = opt(lr.p_value);
+      rj["delta_aicc"] = ic.aicc && ic_base.aicc ? Json(*ic.aicc - *ic_base.aicc) : Json(nullptr);
+      rj["delta_aic"] = ic.aic - ic_base.aic;
+      rj["delta_bic"] = ic.bic - ic_base.bic;
+      rj["evidence"] = ev.words;
+      Json params = Json::object();
+      for (std::size_t e = 0; e < f.extra.size(); ++e) {
+        const double v = ef.extra_values[e], se = ef.extra_se[e];
+        params[f.extra[e].name] = {{"value", v},
+                                   {"std_error", se},
+                                   {"ci95", {v - 1.96 * se, v + 1.96 * se}},
+                                   {"unit", f.extra[e].unit},
+                                   {"at_bound", static_cast<bool>(ef.fit.at_bound[static_cast<std::size_t>(p) + e])}};
+      }
+      rj["parameters"] = params;
+      Json fp = Json::object();
+      for (std::size_t j = 0; j < factors.size(); ++j) fp[s.factors[factors[j]].name] = ef.point[factors[j]];
+      rj["factors"] = fp;
+      if (o.cross_validation) {
+        if (!cv_base) cv_base = cross_validate({}, bf);
+        const auto cv = cross_validate(f.extra, ef);
+        rj["cv_rms"] = opt(cv.cv_rms);
+        rj["cv_rms_base"] = opt(cv_base->cv_rms);
+        rj["cv_error_ratio"] =
+            cv.cv_rms && cv_base->cv_rms && *cv_base->cv_rms > 0 ? Json(*cv.cv_rms / *cv_base->cv_rms) : Json(nullptr);
+        if (!cv.note.empty()) rj["cv_note"] = cv.note;
+      }
+      const bool significant = lr.p_value && *lr.p_value < o.alpha && ic.bic - ic_base.bic < -2;
+      rj["significant"] = significant;
+      rj["within_noise_after"] = after.p_value && *after.p_value >= o.alpha;
+      if (significant && ef.fit.chi2 < best_chi2) best = idx, best_chi2 = ef.fit.chi2;
+    } catch (const Error& e) {
+      rj["refit_error"] = e.what();
+    }
+    refit_json[idx] = rj;
+  }
+  for (std::size_t idx : order) {
+    const Candidate& c = cands[idx];
+    Json j = {{"effect", c.name}, {"description", c.description}, {"testable", c.testable}};
+    Json used = Json::array();
+    for (std::size_t k : c.kept) used.push_back(c.params[k].name);
+    j["tested_parameters"] = used;
+    if (c.testable) {
+      j["lm"] = c.score.lm;
+      j["df"] = c.score.q;
+      j["score_p"] = c.score.p_value;
+      j["score_p_holm"] = c.p_holm;
+      j["predicted_chi2_drop"] = c.score.predicted_chi2_drop;
+      j["one_step_estimate"] = std::vector<double>(c.score.effect_estimate.data(),
+                                                   c.score.effect_estimate.data() + c.score.effect_estimate.size());
+    } else {
+      j["reason"] = c.reason;
+    }
+    j["rho2"] = c.rho2;
+    j["chi2_before"] = bf.fit.chi2;
+    const bool confounded = c.rho2 > o.confounded_rho2 || (!c.testable && !c.kept.empty());
+    j["confounded"] = confounded;
+    if (confounded) j["suggested_condition"] = suggestion(s, obs, c);
+    for (auto it = refit_json[idx].begin(); it != refit_json[idx].end(); ++it) j[it.key()] = it.value();
+    list.push_back(j);
+  }
+
+  // 4. The verdict.
+  std::optional<std::string> follows;
+  double follows_p = o.alpha;
+  for (const auto& t : cmp.trends)
+    if (t.trend.testable && t.p_holm < follows_p) follows = t.name, follows_p = t.p_holm;
+  Json verdict;
+  const bool within = before.p_value && *before.p_value >= o.alpha;
+  const bool explains = best && refit_json[*best].value("within_noise_after", false);
+  const std::string fit_words =
+      "χ²/dof = " + g3(before.ratio.value_or(NAN)) + ", p = " + g3(before.p_value.value_or(NAN));
+  if (within) {
+    verdict = {{"missing_effect", nullptr}, {"explains_misfit", false}, {"follows_covariate", nullptr}};
+    verdict["words"] = "the calibrated model fits the measurements within their noise (" + fit_words +
+                       "): no missing effect is indicated";
+  } else if (explains) {
+    const Candidate& c = cands[*best];
+    const auto reads = read_covariates(s, c);
+    const Json& rj = refit_json[*best];
+    verdict = {{"missing_effect", c.name},
+               {"explains_misfit", true},
+               {"follows_covariate", !reads.empty() ? Json(reads[0])
+                                     : follows      ? Json(*follows)
+                                                    : Json(nullptr)}};
+    std::string w = "the misfit (" + fit_words + ") is explained by the missing effect " + c.name +
+                    ": adding it lowers χ² from " + g3(bf.fit.chi2) + " to " + g3(rj["chi2_after"].get<double>()) +
+                    " (" + rj["evidence"].get<std::string>() + ")";
+    for (auto it = rj["parameters"].begin(); it != rj["parameters"].end(); ++it)
+      w += "; " + it.key() + " = " + g3((*it)["value"].get<double>()) + " [" + g3((*it)["ci95"][0].get<double>()) +
+           ", " + g3((*it)["ci95"][1].get<double>()) + "]";
+    for (std::size_t idx : order)
+      if (idx != *best && refit_json[idx].value("significant", false) &&
+          refit_json[idx]["chi2_after"].get<double>() < best_chi2 + 2)
+        w += "; " + cands[idx].name + " fits almost as well and cannot be told apart with these conditions";
+    verdict["words"] = w;
+  } else {
+    verdict = {{"missing_effect", nullptr},
+               {"explains_misfit", false},
+               {"follows_covariate", follows ? Json(*follows) : Json(nullptr)}};
+    std::string w = "no effect in the library explains the misfit (" + fit_words + ")";
+    if (best)
+      w += "; the best candidate, " + cands[*best].name + ", lowers χ² from " + g3(bf.fit.chi2) + " to " +
+           g3(best_chi2) + " but not to the noise";
+    w += follows ? "; the residuals follow " + *follows : "; the residuals follow none of the measured covariates";
+    verdict["words"] = w;
+  }
+
+  Json out;
+  out["format"] = kDiagnosisFormat;
+  out["fit_before"] = {
+      {"chi2", bf.fit.chi2}, {"dof", n - p}, {"p", opt(before.p_value)}, {"converged", bf.fit.converged}};
+  Json fp = Json::object();
+  for (std::size_t j = 0; j < factors.size(); ++j)
+    fp[s.factors[factors[j]].name] = {{"value", bf.point[factors[j]]}, {"std_error", bf.factor_se[j]}};
+  out["calibrated_factors"] = fp;
+  out["verdict"] = verdict;
+  out["candidates"] = list;
+  out["comparison"] = comparison_json(cmp);
+  out["alpha"] = o.alpha;
+  return out;
+}
+
+std::string diagnosis_text(const Json& d) {
+  std::string t = "# Diagnosis\n\n**Verdict:** " + d["verdict"]["words"].get<std::string>() + ".\n\n";
+  t += "Base fit to every condition: χ² = " + g3(d["fit_before"]["chi2"].get<double>()) + " on " +
+       std::to_string(d["fit_before"]["dof"].get<int>()) + " dof";
+  if (d["fit_before"]["p"].is_number()) t += ", p = " + g3(d["fit_before"]["p"].get<double>());
+  t += ".\n\n| effect | LM | Holm p | predicted Δχ² | ρ² | χ² after | ΔAICc | ΔBIC | evidence | CV ratio | parameters "
+       "|\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  auto num = [](const Json& j, const char* k) {
+    return j.contains(k) && j[k].is_number() ? g3(j[k].get<double>()) : "–";
+  };
+  for (const auto& c : d["candidates"]) {
+    std::string params;
+    if (c.contains("parameters"))
+      for (auto it = c["parameters"].begin(); it != c["parameters"].end(); ++it)
+        params += it.key() + " = " + g3((*it)["value"].get<double>()) + " [" + g3((*it)["ci95"][0].get<double>()) +
+                  ", " + g3((*it)["ci95"][1].get<double>()) + "] ";
+    t += "| " + c["effect"].get<std::string>() + " | " + num(c, "lm") + " | " + num(c, "score_p_holm") + " | " +
+         num(c, "predicted_chi2_drop") + " | " + num(c, "rho2") + " | " + num(c, "chi2_after") + " | " +
+         num(c, "delta_aicc") + " | " + num(c, "delta_bic") + " | " + c.value("evidence", "–") + " | " +
+         num(c, "cv_error_ratio") + " | " + params + " |\n";
+  }
+  for (const auto& c : d["candidates"]) {
+    if (!c["testable"].get<bool>())
+      t += "\n- " + c["effect"].get<std::string>() + ": not testable (" + c["reason"].get<std::string>() + ")";
+    if (c["confounded"].get<bool>())
+      t += "\n- " + c["effect"].get<std::string>() +
+           " is confounded with the calibrated factors (ρ² = " + g3(c["rho2"].get<double>()) +
+           "): " + c["suggested_condition"].get<std::string>();
+  }
+  return t + "\n";
+}
+
+}  // namespace ricecal::calibration

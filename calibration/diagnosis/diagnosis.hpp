@@ -1,0 +1,49 @@
+#pragma once
+// Which physical effect the calibrated model lacks (DESIGN.md §5; formulas in
+// ../shared/reference/discrepancy_anchors.md §1.4-1.6, §4.2):
+//  1. the calibrated factors refitted to every measured condition (the base fit: χ², its p);
+//  2. for every candidate effect of the simulator's catalog that the study has not switched on,
+//     the sensitivity g of every condition to each of its parameters at "absent" (forward
+//     differences, common seeds), parameters that change nothing dropped, the score
+//     (Lagrange-multiplier) test of the base fit's residuals against g after projecting out
+//     the factors' sensitivities J (doe/score_test.hpp), Holm-adjusted over the candidates, the
+//     predicted χ² drop and the confounding ρ² with the factors, with a condition to add when
+//     ρ² is high;
+//  3. the strongest candidates (Holm p < alpha, largest LM first) refitted with their
+//     parameters free beside the factors: the actual χ² drop, its likelihood-ratio p, ΔAICc,
+//     ΔBIC in Kass-Raftery words, the leave-one-condition-out cross-validation error against
+//     the base model's, and each parameter with its 95 % interval;
+//  4. the verdict: the effect that explains the misfit (its refit is within the noise, p ≥
+//     alpha), or none — when the base fit is already within the noise (no false alarm), or
+//     when no candidate brings the fit within the noise; then the covariate the residuals
+//     follow, if any.
+// The JSON is "ricecal-diagnosis/1".
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "calibration/diagnosis/condition_runs.hpp"
+
+namespace ricecal::calibration {
+
+inline constexpr const char* kDiagnosisFormat = "ricecal-diagnosis/1";
+
+struct DiagnoseOptions {
+  double alpha = 0.05;           // level of every test (score Holm p, LR, the fits' χ² p)
+  int max_refits = 3;            // candidates refitted at most
+  bool cross_validation = true;  // leave-one-condition-out refits (expensive on DEM)
+  double step_fraction = 0.01;   // sensitivity step, as a fraction of a parameter's range
+  double confounded_rho2 = 0.9;  // above: the effect is confounded with the factors
+  int max_iterations = 30;       // Levenberg-Marquardt iterations per fit
+};
+
+// `factors`: the calibrated factors; `start`: every factor's calibrated value.
+// Throws study.stage.302 when there are not more conditions than calibrated factors.
+nlohmann::ordered_json diagnose_conditions(StudyContext& context, const std::vector<Observation>& observations,
+                                           const std::vector<std::size_t>& factors, const std::vector<double>& start,
+                                           const DiagnoseOptions& options);
+
+// The diagnosis in words (markdown).
+std::string diagnosis_text(const nlohmann::ordered_json& diagnosis);
+
+}  // namespace ricecal::calibration

@@ -1,0 +1,68 @@
+#pragma once
+// The calibrated model against the measurements, condition by condition: measured ± SE,
+// model ± seed scatter, the residual, z = (measured − model)/σ with σ² = SE² + (seed sd)²/seeds,
+// and a verdict in words ("model 6 % too stiff at the lowest loading_speed_m_s"); overall
+// χ²/dof with its p; the lack-of-fit F test where the conditions have replicates; the
+// residuals' weighted trend against each covariate (log10 when it spans a decade or more),
+// Holm-adjusted over the covariates (doe/model_selection.hpp). Pure: the model values are
+// computed by the caller (condition_runs.hpp). The JSON is "ricecal-comparison/1".
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calibration/diagnosis/condition_runs.hpp"
+#include "doe/model_selection.hpp"
+
+namespace ricecal::calibration {
+
+inline constexpr const char* kComparisonFormat = "ricecal-comparison/1";
+
+struct ComparedCondition {
+  Observation observation;
+  std::vector<std::pair<std::string, double>> covariates;  // name, value
+  double model = 0, seed_sd = 0;
+  double residual = 0;  // measured − model
+  double sigma = 0;     // √(SE² + seed_sd²/seeds)
+  double z = 0;
+  double relative_pct = 0;  // (model − measured)/|measured| · 100
+  std::string verdict;
+  std::vector<std::string> warnings;
+};
+
+struct CovariateTrend {
+  std::string name, unit;
+  bool log10 = false;  // the trend is against log10 of the covariate
+  doe::TrendTest trend;
+  double p_holm = 1;
+  std::string words;
+};
+
+struct Comparison {
+  std::vector<ComparedCondition> conditions;
+  int fitted_parameters = 0;  // parameters fitted to these conditions (they reduce the χ² dof)
+  doe::GoodnessOfFit fit;
+  doe::LackOfFitTest lack_of_fit;
+  std::vector<CovariateTrend> trends;
+  std::string words;  // the summary in one sentence
+};
+
+// σ of each observation from the model's seed scatter at `values` (seeds = number of seeds).
+std::vector<double> observation_sigma(const std::vector<Observation>& observations, const ConditionValues& values);
+
+Comparison compare_conditions(const Study& study, const std::vector<Observation>& observations,
+                              const ConditionValues& values, int fitted_parameters);
+
+nlohmann::ordered_json comparison_json(const Comparison& comparison);
+
+// The table and the tests in words (markdown); `before` adds a before/after column.
+std::string comparison_text(const Comparison& comparison, const nlohmann::ordered_json* before = nullptr);
+
+// Model and measurement against each covariate (and the residual z), with the model of
+// `before` when given: data, gnuplot script and PNG per covariate in `folder`. Returns the
+// file names of the scripts; `note` says why images are missing.
+std::vector<std::string> write_comparison_plots(const Comparison& comparison, const nlohmann::ordered_json* before,
+                                                const std::filesystem::path& folder, bool draw, std::string& note);
+
+}  // namespace ricecal::calibration
