@@ -110,8 +110,8 @@ ricecal_add_test(NAME calibration_tests
   LIBS ricecal_calibration ricecal_runner_testing SQLite::SQLite3)
 target_compile_options(calibration_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 target_compile_definitions(calibration_tests PRIVATE RICECAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The measurements reader's tests (tag [calibration]).
-target_sources(calibration_tests PRIVATE diagnosis/measurements_test.cpp)
+# The measurements reader's, compare's and diagnose's tests (tag [calibration]).
+target_sources(calibration_tests PRIVATE diagnosis/diagnosis_test.cpp diagnosis/measurements_test.cpp)
 
 # The runner's overhead per run (a benchmark command, see runner/README.md).
 add_executable(runner_bench runner/runner_bench.cpp)

@@ -263,7 +263,7 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
       }
       const bool significant = lr.p_value && *lr.p_value < o.alpha && ic.bic - ic_base.bic < -2;
       rj["significant"] = significant;
-      rj["within_noise_after"] = after.p_value && *after.p_value >= o.alpha;
+      rj["within_noise_after"] = after.p_value && *after.p_value >= o.explained_p;
       if (significant && ef.fit.chi2 < best_chi2) best = idx, best_chi2 = ef.fit.chi2;
     } catch (const Error& e) {
       rj["refit_error"] = e.what();

@@ -13,8 +13,8 @@
 //     parameters free beside the factors: the actual χ² drop, its likelihood-ratio p, ΔAICc,
 //     ΔBIC in Kass-Raftery words, the leave-one-condition-out cross-validation error against
 //     the base model's, and each parameter with its 95 % interval;
-//  4. the verdict: the effect that explains the misfit (its refit is within the noise, p ≥
-//     alpha), or none — when the base fit is already within the noise (no false alarm), or
+//  4. the verdict: the effect that explains the misfit (its refit has a significant likelihood-
+//     ratio p, ΔBIC < −2, and a χ² within the noise, p ≥ explained_p), or none — when the base fit is already within the noise (no false alarm), or
 //     when no candidate brings the fit within the noise; then the covariate the residuals
 //     follow, if any.
 // The JSON is "ricecal-diagnosis/1".
@@ -35,6 +35,10 @@ struct DiagnoseOptions {
   double step_fraction = 0.01;   // sensitivity step, as a fraction of a parameter's range
   double confounded_rho2 = 0.9;  // above: the effect is confounded with the factors
   int max_iterations = 30;       // Levenberg-Marquardt iterations per fit
+  // A refit "explains the misfit" when its χ² has p ≥ this. Below alpha on purpose: the SE of
+  // a condition comes from 5-10 specimens, so χ² of a correct model has a heavier tail than
+  // χ²_dof and an exact effect would fail a 5 % test more often than 5 % of the time.
+  double explained_p = 0.01;
 };
 
 // `factors`: the calibrated factors; `start`: every factor's calibrated value.

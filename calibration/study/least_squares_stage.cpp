@@ -61,9 +61,20 @@ void fit_measurements(const StageSpec& spec, StudyContext& ctx, StudyState& stat
                {"value", p.point[factors[j]]},
                {"unit", f.unit},
                {"std_error", cf.factor_se[j]},
+               {"coded", cf.fit.estimate(static_cast<Eigen::Index>(j))},
+               {"coded_std_error", cf.fit.standard_errors(static_cast<Eigen::Index>(j))},
                {"at_bound", static_cast<bool>(cf.fit.at_bound[j])}};
     if (f.article) j2["article"] = *f.article;
     params.push_back(j2);
+  }
+  Json corr = Json::array();
+  for (Eigen::Index a = 0; a < cf.fit.covariance.rows(); ++a) {
+    Json row = Json::array();
+    for (Eigen::Index b = 0; b < cf.fit.covariance.cols(); ++b) {
+      const double d = std::sqrt(cf.fit.covariance(a, a) * cf.fit.covariance(b, b));
+      row.push_back(d > 0 ? cf.fit.covariance(a, b) / d : 0.0);
+    }
+    corr.push_back(row);
   }
   Json residuals = Json::array();
   for (std::size_t i = 0; i < obs.size(); ++i) {
@@ -79,8 +90,10 @@ void fit_measurements(const StageSpec& spec, StudyContext& ctx, StudyState& stat
   rec["kind"] = "least_squares";
   rec["pointer"] = spec.pointer;
   rec["data"] = "measurements";
+  rec["seed"] = fs.seeds.front();
   rec["seeds"] = fs.seeds;
   rec["parameters"] = params;
+  rec["correlation"] = corr;
   rec["residuals"] = residuals;
   rec["chi2"] = cf.fit.chi2;
   rec["dof"] = cf.fit.dof;
