@@ -25,6 +25,7 @@ std::vector<Observation> study_observations(const Study& study) {
       o.unit = mc.unit;
       o.mean = mc.mean;
       o.se = mc.standard_error();
+      o.n = mc.n;
       o.where = m.origin + ":" + mc.location;
       if (!mc.label.empty()) {
         o.label = mc.label;

@@ -27,6 +27,7 @@ struct Observation {
   std::size_t test = 0;
   std::string response, unit, label;  // label: the condition in words ("loading_speed_m_s = 0.001")
   double mean = 0, se = 0;            // measured mean and its standard error sd/√n
+  int n = 1;                          // specimens (the sd is estimated from them when n > 1)
   std::string where;                  // "data.json:/conditions/3"
 };
 

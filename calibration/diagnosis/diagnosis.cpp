@@ -96,7 +96,9 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   const ConditionFit bf = fit_to_conditions(ctx, obs, base);
   const auto at_fit = model_at_conditions(ctx, obs, {bf.point}, {}, seeds, "diagnose");
   const Comparison cmp = compare_conditions(s, obs, at_fit[0], p);
-  const doe::GoodnessOfFit before = doe::chi2_goodness_of_fit(bf.fit.chi2, n - p);
+  // The tests on the fits use the specimen-adjusted χ² (model_comparison.hpp): a condition's
+  // SE estimated from 5 specimens makes the plain χ² of a correct model twice too large.
+  const doe::GoodnessOfFit before = doe::chi2_goodness_of_fit(specimen_adjusted_chi2(bf.fit.residuals, obs), n - p);
 
   // 2. Candidates and their sensitivities at "absent", all in one batch.
   std::vector<Candidate> cands;
@@ -224,15 +226,32 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
     f.stage = "diagnose: refit with " + c.name;
     Json rj;
     try {
-      const ConditionFit ef = fit_to_conditions(ctx, obs, f);
+      ConditionFit ef = fit_to_conditions(ctx, obs, f);
+      // A parameter that does nothing at "absent" (a strength while no bond breaks) may act
+      // once the others have moved: from the estimate, add each such parameter in turn and keep
+      // it when the fit succeeds and lowers χ² significantly (1 df, alpha).
+      for (std::size_t k = 0; k < c.params.size(); ++k) {
+        if (std::find(c.kept.begin(), c.kept.end(), k) != c.kept.end()) continue;
+        ConditionFitSpec g = f;
+        g.base = ef.point;
+        for (std::size_t e = 0; e < f.extra.size(); ++e) g.extra[e].start = ef.extra_values[e];
+        g.extra.push_back(c.params[k]);
+        try {
+          ConditionFit gf = fit_to_conditions(ctx, obs, g);
+          const auto lr = doe::likelihood_ratio_test(ef.fit.chi2, gf.fit.chi2, 1);
+          if (lr.p_value && *lr.p_value < o.alpha) f = g, ef = std::move(gf);
+        } catch (const Error&) {  // still no influence, or dependent on the others: left out
+        }
+      }
       const int q = static_cast<int>(f.extra.size());
       const auto ic = doe::information_criteria(ef.fit.chi2, n, p + q);
       const auto lr = doe::likelihood_ratio_test(bf.fit.chi2, ef.fit.chi2, q);
       const auto ev = doe::bic_evidence(ic_base.bic, ic.bic);
-      const auto after = doe::chi2_goodness_of_fit(ef.fit.chi2, n - p - q);
+      const auto after = doe::chi2_goodness_of_fit(specimen_adjusted_chi2(ef.fit.residuals, obs), n - p - q);
       rj["chi2_after"] = ef.fit.chi2;
       rj["dof_after"] = n - p - q;
       rj["p_after"] = opt(after.p_value);
+      rj["chi2_after_adjusted"] = after.chi2;
       rj["actual_chi2_drop"] = bf.fit.chi2 - ef.fit.chi2;
       rj["lr_p"] = opt(lr.p_value);
       rj["delta_aicc"] = ic.aicc && ic_base.aicc ? Json(*ic.aicc - *ic_base.aicc) : Json(nullptr);

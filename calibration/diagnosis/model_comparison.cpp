@@ -10,6 +10,8 @@
 #include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
 
+#include <gsl/gsl_cdf.h>
+
 namespace ricecal::calibration {
 
 using Json = nlohmann::ordered_json;
@@ -47,6 +49,25 @@ std::vector<double> observation_sigma(const std::vector<Observation>& obs, const
     s.push_back(std::sqrt(obs[i].se * obs[i].se + v.seed_sd[i] * v.seed_sd[i] / seeds));
   }
   return s;
+}
+
+double specimen_adjusted_chi2(const Eigen::VectorXd& z, const std::vector<Observation>& obs,
+                              const std::vector<bool>& use) {
+  double chi2 = 0;
+  Eigen::Index k = 0;
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    if (!use.empty() && !use[i]) continue;
+    const double x = z(k++);
+    double y = x;
+    if (obs[i].n > 1) {
+      // The upper tail for x > 0 keeps precision far out (P near 1 loses it).
+      const double nu = obs[i].n - 1;
+      y = x > 0 ? -gsl_cdf_ugaussian_Pinv(gsl_cdf_tdist_Q(x, nu)) : gsl_cdf_ugaussian_Pinv(gsl_cdf_tdist_P(x, nu));
+      if (!std::isfinite(y)) y = x;  // beyond double range in the tail: as large as it is
+    }
+    chi2 += y * y;
+  }
+  return chi2;
 }
 
 Comparison compare_conditions(const Study& study, const std::vector<Observation>& obs, const ConditionValues& v,
@@ -94,7 +115,10 @@ Comparison compare_conditions(const Study& study, const std::vector<Observation>
     r.verdict = verdict(r, where);
   }
   const int n = static_cast<int>(obs.size());
-  c.fit = doe::chi2_goodness_of_fit(chi2, std::max(0, n - fitted_parameters));
+  c.chi2_raw = chi2;
+  Eigen::VectorXd z(n);
+  for (int i = 0; i < n; ++i) z(i) = c.conditions[static_cast<std::size_t>(i)].z;
+  c.fit = doe::chi2_goodness_of_fit(specimen_adjusted_chi2(z, obs), std::max(0, n - fitted_parameters));
 
   std::vector<doe::ConditionSample> samples;
   Eigen::VectorXd predicted(n);
@@ -187,11 +211,9 @@ Json comparison_json(const Comparison& c) {
   }
   j["conditions"] = rows;
   auto opt = [](const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); };
-  j["fit"] = {{"chi2", c.fit.chi2},
-              {"dof", c.fit.dof},
-              {"chi2_per_dof", opt(c.fit.ratio)},
-              {"p", opt(c.fit.p_value)},
-              {"fitted_parameters", c.fitted_parameters}};
+  j["fit"] = {{"chi2", c.fit.chi2},      {"chi2_raw", c.chi2_raw},
+              {"dof", c.fit.dof},        {"chi2_per_dof", opt(c.fit.ratio)},
+              {"p", opt(c.fit.p_value)}, {"fitted_parameters", c.fitted_parameters}};
   const auto& l = c.lack_of_fit;
   j["lack_of_fit"] = l.testable ? Json{{"testable", true},
                                        {"f", l.f},

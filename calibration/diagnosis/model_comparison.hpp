@@ -42,7 +42,8 @@ struct CovariateTrend {
 struct Comparison {
   std::vector<ComparedCondition> conditions;
   int fitted_parameters = 0;  // parameters fitted to these conditions (they reduce the χ² dof)
-  doe::GoodnessOfFit fit;
+  doe::GoodnessOfFit fit;     // on the specimen-adjusted χ² (fit.chi2); chi2_raw = Σ z²
+  double chi2_raw = 0;
   doe::LackOfFitTest lack_of_fit;
   std::vector<CovariateTrend> trends;
   std::string words;  // the summary in one sentence
@@ -50,6 +51,14 @@ struct Comparison {
 
 // σ of each observation from the model's seed scatter at `values` (seeds = number of seeds).
 std::vector<double> observation_sigma(const std::vector<Observation>& observations, const ConditionValues& values);
+
+// χ² of standardized residuals whose SE was estimated from n_i specimens: each z_i is a
+// Student t with n_i − 1 df (heavier tailed than a normal: for n = 5 its variance is 2), so
+// it is mapped to the normal with the same tail probability, z*_i = Φ⁻¹(F_t(z_i; n_i − 1)),
+// before squaring; then Σ z*² follows χ² under the model (Fisher's probability integral
+// transform). z_i of an n_i = 1 condition (a given instrument sd) is used as it is.
+double specimen_adjusted_chi2(const Eigen::VectorXd& z, const std::vector<Observation>& observations,
+                              const std::vector<bool>& use = {});
 
 Comparison compare_conditions(const Study& study, const std::vector<Observation>& observations,
                               const ConditionValues& values, int fitted_parameters);

@@ -38,9 +38,11 @@ Setup setup_for(const std::string& test) {
     throw Error("selftest.input.601", "--test", "\"" + test + "\" is not bending-analytic, bending or planted_beam");
   s.spec = {{"test", test}};
   s.probe_spec = {{"test", "bending-analytic"}};
-  s.factor_pointer = "/bonds/primary_stalks/sigma_c_Pa";
-  s.factor_unit = "MPa";
-  s.low = 20, s.high = 100, s.to_setting = 1e6, s.log = true;
+  // The peak force of the default bending test is reached at the end of the descent (the beam
+  // does not break), so it follows the bond stiffness: the calibrated factor is kn.
+  s.factor_pointer = "/bonds/primary_stalks/kn_N_m3";
+  s.factor_unit = "N/m3";
+  s.low = 2e12, s.high = 8e12, s.log = true;
   return s;
 }
 
@@ -67,7 +69,7 @@ Json run_selftest(const SelftestOptions& o) {
   json base = sim->default_settings();
   base.merge_patch(o.settings);
   json probe_base = probe->default_settings();
-  const double v_lo = 1e-4, v_hi = 1e-2, w_lo = 12, w_hi = 40;  // loading speed (m/s), moisture (%)
+  const double v_lo = 1e-4, v_hi = 1e-2, w_lo = 12, w_hi = 40;  // NOLINT  // loading speed (m/s), moisture (%)
 
   // Which effects can be planted, and which of their parameters change the peak force.
   std::vector<Plantable> plantable;
@@ -94,7 +96,7 @@ Json run_selftest(const SelftestOptions& o) {
         const RunOutput r = probe->run(s, 1);
         return r.ok && r.responses.contains("peak_force_N") ? r.responses["peak_force_N"].get<double>() : NAN;
       };
-      const double a = q["absent"].get<double>(), h = 0.2 * (q["high"].get<double>() - q["low"].get<double>());
+      const double a = q["absent"].get<double>(), h = 0.01 * (q["high"].get<double>() - q["low"].get<double>());
       const double step = a + h <= q["high"].get<double>() ? h : -h;
       if (std::abs(at(a + step) - at(a)) > 1e-9 * std::abs(at(a))) p.parameters.push_back(q);
     }
@@ -110,7 +112,7 @@ Json run_selftest(const SelftestOptions& o) {
   const int clean = o.clean < 0 ? o.trials : o.clean;
   Json trials = Json::array();
   std::map<std::string, std::pair<int, int>> per;  // effect -> (trials, named)
-  int recovered = 0, alarms = 0;
+  int recovered = 0, alarms = 0, failed = 0;
   double ratio_sum = 0;
   int ratio_n = 0;
   for (int t = 0; t < o.trials + clean; ++t) {
@@ -120,20 +122,62 @@ Json run_selftest(const SelftestOptions& o) {
     const double strength = su.log ? std::pow(10.0, rng.uniform(std::log10(su.low) + 0.2, std::log10(su.high) - 0.2))
                                    : rng.uniform(su.low + 0.2 * (su.high - su.low), su.high - 0.2 * (su.high - su.low));
     truth[json::json_pointer(su.factor_pointer)] = strength * su.to_setting;
+    const int conditions = rng.integer(5, 8);
+    const double cv = rng.uniform(0.05, 0.10);
+    std::vector<std::pair<double, double>> covariates;  // loading speed, moisture
+    for (int c = 0; c < conditions; ++c) {
+      const double v = std::pow(10.0, rng.uniform(std::log10(v_lo), std::log10(v_hi)));
+      covariates.emplace_back(v, rng.uniform(w_lo, w_hi));
+    }
     Json planted_values = Json::object();
-    if (planted)
+    if (planted) {
+      // A random direction and strength, shrunk until the effect changes the response between
+      // the measured conditions by at most a random 20-50 % (the spread of Δ ln F over them;
+      // a common change is absorbed by the calibrated factor): a realistic hidden effect, not
+      // one that breaks every beam (nor one that moves every condition by more than 0.7 in ln F).
+      std::vector<double> full;
       for (const auto& q : planted->parameters) {
         const double a = q["absent"].get<double>(), lo = q["low"].get<double>(), hi = q["high"].get<double>();
         const bool up = hi > a && (lo >= a || rng.u() < 0.5);
-        const double v = a + rng.uniform(0.2, 0.6) * ((up ? hi : lo) - a);
-        truth["effects"][planted->name][q["name"].get<std::string>()] = v;
-        planted_values[q["name"].get<std::string>()] = v;
+        full.push_back(rng.uniform(0.2, 0.6) * ((up ? hi : lo) - a));
       }
-    const int conditions = rng.integer(5, 8);
-    const double cv = rng.uniform(0.05, 0.10);
+      const double target = rng.uniform(0.2, 0.5);
+      auto change = [&](double t) -> double {
+        double lo = INFINITY, hi = -INFINITY;
+        for (const auto& [v, w] : covariates) {
+          {
+            json s = probe_base;
+            s[json::json_pointer(su.factor_pointer)] = strength * su.to_setting;
+            s["bending"]["loading_speed_m_s"] = v;
+            s["covariates"]["moisture_content_pct"] = w;
+            const RunOutput r0 = probe->run(s, 1);
+            for (std::size_t k = 0; k < full.size(); ++k)
+              s["effects"][planted->name][planted->parameters[k]["name"].get<std::string>()] =
+                  planted->parameters[k]["absent"].get<double>() + t * full[k];
+            const RunOutput r1 = probe->run(s, 1);
+            if (!r0.ok || !r1.ok) return INFINITY;
+            const double d =
+                std::log(r1.responses["peak_force_N"].get<double>() / r0.responses["peak_force_N"].get<double>());
+            lo = std::min(lo, d);
+            hi = std::max(hi, d);
+          }
+        }
+        // Also at most 0.7 in Δ ln F at any condition: a stalk 2x stiffer everywhere breaks in
+        // every test, where its stiffness no longer shows.
+        return std::max(hi - lo, (target / 0.7) * std::max(std::abs(hi), std::abs(lo)));
+      };
+      double t = 1;
+      for (int i = 0; i < 60 && change(t) > target; ++i) t *= 0.85;
+      for (std::size_t k = 0; k < full.size(); ++k) {
+        const std::string name = planted->parameters[k]["name"].get<std::string>();
+        const double v = planted->parameters[k]["absent"].get<double>() + t * full[k];
+        truth["effects"][planted->name][name] = v;
+        planted_values[name] = v;
+      }
+    }
     json conds = json::array();
     for (int c = 0; c < conditions; ++c) {
-      const double v = std::pow(10.0, rng.uniform(std::log10(v_lo), std::log10(v_hi))), w = rng.uniform(w_lo, w_hi);
+      const auto [v, w] = covariates[static_cast<std::size_t>(c)];
       json s = truth;
       s["bending"]["loading_speed_m_s"] = v;
       s["covariates"]["moisture_content_pct"] = w;
@@ -184,16 +228,26 @@ Json run_selftest(const SelftestOptions& o) {
                                                    {"noise_cv", cv}}
                                                       .dump(1) +
                                                   "\n");
-    const Study st = read_study(dir / "study.json");
-    CompareOptions co;
-    co.jobs = o.jobs;
-    co.progress = false;
-    co.plots = false;
-    StudySession session(st, co);
-    DiagnoseOptions d;
-    d.cross_validation = o.cross_validation;
-    const Json dj = diagnose_conditions(session.context(), study_observations(st), session.calibrated_factors(),
-                                        session.calibrated_point(), d);
+    Json dj;
+    try {
+      const Study st = read_study(dir / "study.json");
+      CompareOptions co;
+      co.jobs = o.jobs;
+      co.progress = false;
+      co.plots = false;
+      StudySession session(st, co);
+      DiagnoseOptions d;
+      d.cross_validation = o.cross_validation;
+      dj = diagnose_conditions(session.context(), study_observations(st), session.calibrated_factors(),
+                               session.calibrated_point(), d);
+    } catch (const ricecal::Error& e) {
+      // A trial whose calibration or diagnosis fails counts as not recovered (or as no alarm)
+      // and keeps its message.
+      dj = {{"error", e.what()},
+            {"verdict", {{"missing_effect", nullptr}}},
+            {"fit_before", {{"chi2", nullptr}, {"p", nullptr}}}};
+      ++failed;
+    }
     write_file_atomically(dir / "diagnosis.json", dj.dump(1) + "\n");
     const Json& named = dj["verdict"]["missing_effect"];
     Json row = {{"trial", t + 1},
@@ -204,12 +258,13 @@ Json run_selftest(const SelftestOptions& o) {
                 {"named", named},
                 {"chi2_before", dj["fit_before"]["chi2"]},
                 {"p_before", dj["fit_before"]["p"]}};
+    if (dj.contains("error")) row["error"] = dj["error"];
     if (!named.is_null())
       for (const auto& c : dj["candidates"])
         if (c["effect"] == named && c.contains("chi2_after")) {
           row["chi2_after"] = c["chi2_after"];
           row["fitted_parameters"] = c["parameters"];
-          const double b = dj["fit_before"]["chi2"].get<double>();
+          const double b = dj["fit_before"]["chi2"].is_number() ? dj["fit_before"]["chi2"].get<double>() : 0;
           if (b > 0) {
             ratio_sum += c["chi2_after"].get<double>() / b;
             ++ratio_n;
@@ -240,6 +295,7 @@ Json run_selftest(const SelftestOptions& o) {
   for (const auto& [k, v] : per)
     pe[k] = {{"trials", v.first}, {"named", v.second}, {"recovery_rate", static_cast<double>(v.second) / v.first}};
   out["per_effect"] = pe;
+  out["failed_trials"] = failed;
   out["not_plantable"] = not_plantable;
   out["targets"] = {
       {"recovery_rate", ">= 0.9"}, {"false_alarm_rate", "<= 0.1"}, {"error_ratio_after_adding", "<= 0.2"}};

@@ -5,6 +5,7 @@
 #include "calibration/runner/simulator.hpp"
 #include "calibration/study/analytic_simulator.hpp"
 
+#include "sims/effects/effect.hpp"
 #include "sims/error.hpp"
 #include "sims/lab/virtual_test.hpp"
 
@@ -19,6 +20,7 @@ class BuiltinSimulator final : public Simulator {
   explicit BuiltinSimulator(std::string test) : test_(std::move(test)) {}
   std::string identity() const override { return "ricecal-sims/" RICECAL_VERSION ":" + test_; }
   nlohmann::json default_settings() const override { return sims::find_virtual_test(test_)->defaults(); }
+  nlohmann::json effect_catalog() const override { return sims::effect_catalog(test_); }
   RunOutput run(const nlohmann::json& settings, std::uint64_t seed) const override {
     RunOutput out;
     nlohmann::json s = settings;
