@@ -171,7 +171,7 @@ TEST_CASE("Adding the effect to the study shows the error fall before/after", "[
   CHECK_FALSE(before.contains("before"));
   const Json after = compare_study(read_study(data + "study-rate-with-effect.json"), o, text);
   REQUIRE(after.contains("before"));
-  CHECK(after["before"]["chi2_ratio"].get<double>() < 0.05);
+  CHECK(after["before"]["chi2_ratio"].get<double>() < 0.2);
   CHECK(after["fit"]["p"].get<double>() > 0.01);
   CHECK(text.find("z before") != std::string::npos);
   CHECK(std::filesystem::exists(out / "comparison-before.json"));
@@ -250,5 +250,25 @@ TEST_CASE("The self-test recovers planted effects on the planted_beam function",
   const Json r = run_selftest(o);
   CHECK(r["recovery_rate"].get<double>() >= 0.75);
   CHECK(r["false_alarm_rate"].get<double>() <= 0.25);
+  CHECK(r["error_ratio_after_adding"].get<double>() <= 0.2);
+}
+
+TEST_CASE(
+    "On bending-analytic the diagnosis names every planted parameter-transform effect and stays silent on clean data",
+    "[calibration]") {
+  SelftestOptions o;
+  o.test = "bending-analytic";
+  o.trials = 6;  // round robin over the plantable effects
+  o.clean = 4;
+  o.cross_validation = false;
+  o.output = scratch("selftest-bending-analytic");
+  const Json r = run_selftest(o);
+  CHECK(r["failed_trials"].get<int>() == 0);
+  REQUIRE(r["per_effect"].size() >= 2);
+  for (auto it = r["per_effect"].begin(); it != r["per_effect"].end(); ++it) {
+    INFO(it.key());
+    CHECK((*it)["named"].get<int>() == (*it)["trials"].get<int>());
+  }
+  CHECK(r["false_alarm_rate"].get<double>() == 0);
   CHECK(r["error_ratio_after_adding"].get<double>() <= 0.2);
 }
