@@ -81,7 +81,10 @@ Json run_selftest(const SelftestOptions& o) {
       const std::string r = c.get<std::string>();
       reads |= r == "/bending/loading_speed_m_s" || r == "moisture_content_pct";
     }
-    if (e.value("kind", "") != "parameter_transform" && o.test != "bending") continue;
+    if (e.value("kind", "") != "parameter_transform" && o.test != "bending") {
+      not_plantable.push_back({{"effect", name}, {"reason", "a DEM effect: planted with --test bending only"}});
+      continue;
+    }
     if (!reads) {
       not_plantable.push_back({{"effect", name}, {"reason", "reads no covariate the conditions vary"}});
       continue;
