@@ -1,0 +1,310 @@
+#include "calibration/diagnosis/selftest.hpp"
+
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "calibration/analysis/atomic_write.hpp"
+#include "calibration/diagnosis/compare_study.hpp"
+#include "calibration/diagnosis/diagnosis.hpp"
+#include "calibration/error.hpp"
+#include "calibration/runner/simulator.hpp"
+
+namespace ricecal::calibration {
+
+using nlohmann::json;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+// The calibrated factor and the varied covariates of one test.
+struct Setup {
+  json spec, probe_spec;  // the test, and its analytic twin that finds the influential parameters
+  std::string factor_pointer, factor_unit;
+  double low = 0, high = 0, to_setting = 1;
+  bool log = false;
+};
+
+Setup setup_for(const std::string& test) {
+  Setup s;
+  if (test == "planted_beam") {
+    s.spec = s.probe_spec = {{"analytic", "planted_beam"}};
+    s.factor_pointer = "/x/strength";
+    s.factor_unit = "1";
+    s.low = 0.5, s.high = 2;
+    return s;
+  }
+  if (test != "bending" && test != "bending-analytic")
+    throw Error("selftest.input.601", "--test", "\"" + test + "\" is not bending-analytic, bending or planted_beam");
+  s.spec = {{"test", test}};
+  s.probe_spec = {{"test", "bending-analytic"}};
+  // The peak force of the default bending test is reached at the end of the descent (the beam
+  // does not break), so it follows the bond stiffness: the calibrated factor is kn.
+  s.factor_pointer = "/bonds/primary_stalks/kn_N_m3";
+  s.factor_unit = "N/m3";
+  s.low = 2e12, s.high = 8e12, s.log = true;
+  return s;
+}
+
+struct Rng {
+  std::mt19937_64 g;
+  explicit Rng(std::uint64_t seed) : g(seed * 0x9E3779B97F4A7C15ULL + 7) {}
+  double u() { return (static_cast<double>(g() >> 11) + 0.5) / 9007199254740992.0; }
+  double uniform(double a, double b) { return a + (b - a) * u(); }
+  int integer(int a, int b) { return a + static_cast<int>(u() * (b - a + 1)); }
+  double gaussian() { return std::sqrt(-2 * std::log(u())) * std::cos(2 * M_PI * u()); }
+};
+
+struct Plantable {
+  std::string name;
+  std::vector<json> parameters;  // the influential ones
+};
+
+}  // namespace
+
+Json run_selftest(const SelftestOptions& o) {
+  const Setup su = setup_for(o.test);
+  const auto sim = make_simulator(su.spec);
+  const auto probe = make_simulator(su.probe_spec);
+  json base = sim->default_settings();
+  base.merge_patch(o.settings);
+  json probe_base = probe->default_settings();
+  const double v_lo = 1e-4, v_hi = 1e-2, w_lo = 12, w_hi = 40;  // NOLINT  // loading speed (m/s), moisture (%)
+
+  // Which effects can be planted, and which of their parameters change the peak force.
+  std::vector<Plantable> plantable;
+  Json not_plantable = Json::array();
+  for (const auto& e : sim->effect_catalog()) {
+    const std::string name = e["name"].get<std::string>();
+    bool reads = false;
+    for (const auto& c : e["covariates"]) {
+      const std::string r = c.get<std::string>();
+      reads |= r == "/bending/loading_speed_m_s" || r == "moisture_content_pct";
+    }
+    if (e.value("kind", "") != "parameter_transform" && o.test != "bending") {
+      not_plantable.push_back({{"effect", name}, {"reason", "a DEM effect: planted with --test bending only"}});
+      continue;
+    }
+    if (!reads) {
+      not_plantable.push_back({{"effect", name}, {"reason", "reads no covariate the conditions vary"}});
+      continue;
+    }
+    Plantable p{name, {}};
+    for (const auto& q : e["parameters"]) {
+      auto at = [&](double v) {
+        json s = probe_base;
+        s["bending"]["loading_speed_m_s"] = 1e-3;
+        s["covariates"]["moisture_content_pct"] = 20;
+        s["effects"][name][q["name"].get<std::string>()] = v;
+        const RunOutput r = probe->run(s, 1);
+        return r.ok && r.responses.contains("peak_force_N") ? r.responses["peak_force_N"].get<double>() : NAN;
+      };
+      const double a = q["absent"].get<double>(), h = 0.01 * (q["high"].get<double>() - q["low"].get<double>());
+      const double step = a + h <= q["high"].get<double>() ? h : -h;
+      if (std::abs(at(a + step) - at(a)) > 1e-9 * std::abs(at(a))) p.parameters.push_back(q);
+    }
+    if (p.parameters.empty())
+      not_plantable.push_back({{"effect", name}, {"reason", "none of its parameters changes peak_force_N"}});
+    else
+      plantable.push_back(std::move(p));
+  }
+  if (plantable.empty())
+    throw Error("selftest.input.602", "--test", "test " + o.test + " has no effect that can be planted");
+
+  Rng rng(o.seed);
+  const int clean = o.clean < 0 ? o.trials : o.clean;
+  Json trials = Json::array();
+  std::map<std::string, std::pair<int, int>> per;  // effect -> (trials, named)
+  int recovered = 0, alarms = 0, failed = 0;
+  double ratio_sum = 0;
+  int ratio_n = 0;
+  for (int t = 0; t < o.trials + clean; ++t) {
+    const bool with_effect = t < o.trials;
+    const Plantable* planted = with_effect ? &plantable[static_cast<std::size_t>(t) % plantable.size()] : nullptr;
+    json truth = base;
+    const double strength = su.log ? std::pow(10.0, rng.uniform(std::log10(su.low) + 0.2, std::log10(su.high) - 0.2))
+                                   : rng.uniform(su.low + 0.2 * (su.high - su.low), su.high - 0.2 * (su.high - su.low));
+    truth[json::json_pointer(su.factor_pointer)] = strength * su.to_setting;
+    const int conditions = rng.integer(5, 8);
+    const double cv = rng.uniform(0.05, 0.10);
+    std::vector<std::pair<double, double>> covariates;  // loading speed, moisture
+    for (int c = 0; c < conditions; ++c) {
+      const double v = std::pow(10.0, rng.uniform(std::log10(v_lo), std::log10(v_hi)));
+      covariates.emplace_back(v, rng.uniform(w_lo, w_hi));
+    }
+    Json planted_values = Json::object();
+    if (planted) {
+      // A random direction and strength, shrunk until the effect changes the response between
+      // the measured conditions by at most a random 20-50 % (the spread of Δ ln F over them;
+      // a common change is absorbed by the calibrated factor): a realistic hidden effect, not
+      // one that breaks every beam (nor one that moves every condition by more than 0.7 in ln F).
+      std::vector<double> full;
+      for (const auto& q : planted->parameters) {
+        const double a = q["absent"].get<double>(), lo = q["low"].get<double>(), hi = q["high"].get<double>();
+        const bool up = hi > a && (lo >= a || rng.u() < 0.5);
+        full.push_back(rng.uniform(0.2, 0.6) * ((up ? hi : lo) - a));
+      }
+      const double target = rng.uniform(0.2, 0.5);
+      auto change = [&](double t) -> double {
+        double lo = INFINITY, hi = -INFINITY;
+        for (const auto& [v, w] : covariates) {
+          {
+            json s = probe_base;
+            s[json::json_pointer(su.factor_pointer)] = strength * su.to_setting;
+            s["bending"]["loading_speed_m_s"] = v;
+            s["covariates"]["moisture_content_pct"] = w;
+            const RunOutput r0 = probe->run(s, 1);
+            for (std::size_t k = 0; k < full.size(); ++k)
+              s["effects"][planted->name][planted->parameters[k]["name"].get<std::string>()] =
+                  planted->parameters[k]["absent"].get<double>() + t * full[k];
+            const RunOutput r1 = probe->run(s, 1);
+            if (!r0.ok || !r1.ok) return INFINITY;
+            const double d =
+                std::log(r1.responses["peak_force_N"].get<double>() / r0.responses["peak_force_N"].get<double>());
+            lo = std::min(lo, d);
+            hi = std::max(hi, d);
+          }
+        }
+        // Also at most 0.7 in Δ ln F at any condition: a stalk 2x stiffer everywhere breaks in
+        // every test, where its stiffness no longer shows.
+        return std::max(hi - lo, (target / 0.7) * std::max(std::abs(hi), std::abs(lo)));
+      };
+      double t = 1;
+      for (int i = 0; i < 60 && change(t) > target; ++i) t *= 0.85;
+      for (std::size_t k = 0; k < full.size(); ++k) {
+        const std::string name = planted->parameters[k]["name"].get<std::string>();
+        const double v = planted->parameters[k]["absent"].get<double>() + t * full[k];
+        truth["effects"][planted->name][name] = v;
+        planted_values[name] = v;
+      }
+    }
+    json conds = json::array();
+    for (int c = 0; c < conditions; ++c) {
+      const auto [v, w] = covariates[static_cast<std::size_t>(c)];
+      json s = truth;
+      s["bending"]["loading_speed_m_s"] = v;
+      s["covariates"]["moisture_content_pct"] = w;
+      const RunOutput r = sim->run(s, o.seed * 1000 + static_cast<std::uint64_t>(t * 10 + c));
+      if (!r.ok)
+        throw Error("selftest.run.603", "trial " + std::to_string(t + 1), "the synthetic run failed: " + r.error);
+      const double y = r.responses["peak_force_N"].get<double>();
+      const int n = rng.integer(5, 10);
+      json reps = json::array();
+      for (int k = 0; k < n; ++k) reps.push_back(y * (1 + cv * rng.gaussian()));
+      conds.push_back({{"covariates", {{"loading_speed_m_s", v}, {"moisture_content_pct", w}}}, {"replicates", reps}});
+    }
+    char stem[32];
+    std::snprintf(stem, sizeof stem, "trial-%03d", t + 1);
+    const std::filesystem::path dir = o.output / stem;
+    std::filesystem::create_directories(dir);
+    const json measurements = {
+        {"format", "ricecal-measurements/1"},
+        {"title", "synthetic peak force, hidden effect"},
+        {"test", o.test},
+        {"response", "peak_force_N"},
+        {"unit", "N"},
+        {"covariates",
+         {{{"name", "loading_speed_m_s"}, {"unit", "m/s"}, {"setting", "/bending/loading_speed_m_s"}},
+          {{"name", "moisture_content_pct"}, {"unit", "%"}}}},
+        {"conditions", conds}};
+    write_file_atomically(dir / "measurements.json", measurements.dump(1) + "\n");
+    json sim_block = su.spec;
+    if (!o.settings.empty()) sim_block["settings"] = o.settings;
+    const json study = {{"format", "ricecal-study/1"},
+                        {"title", std::string("self-test ") + stem},
+                        {"simulator", sim_block},
+                        {"factors",
+                         {{{"name", "strength"},
+                           {"unit", su.factor_unit},
+                           {"low", su.low},
+                           {"high", su.high},
+                           {"scale", su.log ? "log" : "linear"},
+                           {"setting", su.factor_pointer}}}},
+                        {"responses", {{{"name", "peak_force_N"}, {"unit", "N"}}}},
+                        {"measurements", "measurements.json"},
+                        {"stages", {{{"kind", "least_squares"}, {"data", "measurements"}}}},
+                        {"output", (dir / "out").string()}};
+    write_file_atomically(dir / "study.json", study.dump(1) + "\n");
+    write_file_atomically(dir / "truth.json", Json{{"effect", planted ? Json(planted->name) : Json(nullptr)},
+                                                   {"parameters", planted_values},
+                                                   {"strength", strength},
+                                                   {"noise_cv", cv}}
+                                                      .dump(1) +
+                                                  "\n");
+    Json dj;
+    try {
+      const Study st = read_study(dir / "study.json");
+      CompareOptions co;
+      co.jobs = o.jobs;
+      co.progress = false;
+      co.plots = false;
+      StudySession session(st, co);
+      DiagnoseOptions d;
+      d.cross_validation = o.cross_validation;
+      dj = diagnose_conditions(session.context(), study_observations(st), session.calibrated_factors(),
+                               session.calibrated_point(), d);
+    } catch (const ricecal::Error& e) {
+      // A trial whose calibration or diagnosis fails counts as not recovered (or as no alarm)
+      // and keeps its message.
+      dj = {{"error", e.what()},
+            {"verdict", {{"missing_effect", nullptr}}},
+            {"fit_before", {{"chi2", nullptr}, {"p", nullptr}}}};
+      ++failed;
+    }
+    write_file_atomically(dir / "diagnosis.json", dj.dump(1) + "\n");
+    const Json& named = dj["verdict"]["missing_effect"];
+    Json row = {{"trial", t + 1},
+                {"planted", planted ? Json(planted->name) : Json(nullptr)},
+                {"planted_parameters", planted_values},
+                {"conditions", conditions},
+                {"noise_cv", cv},
+                {"named", named},
+                {"chi2_before", dj["fit_before"]["chi2"]},
+                {"p_before", dj["fit_before"]["p"]}};
+    if (dj.contains("error")) row["error"] = dj["error"];
+    if (!named.is_null())
+      for (const auto& c : dj["candidates"])
+        if (c["effect"] == named && c.contains("chi2_after")) {
+          row["chi2_after"] = c["chi2_after"];
+          row["fitted_parameters"] = c["parameters"];
+          const double b = dj["fit_before"]["chi2"].is_number() ? dj["fit_before"]["chi2"].get<double>() : 0;
+          if (b > 0) {
+            ratio_sum += c["chi2_after"].get<double>() / b;
+            ++ratio_n;
+          }
+        }
+    if (planted) {
+      auto& pe = per[planted->name];
+      ++pe.first;
+      if (named == planted->name) ++pe.second, ++recovered;
+    } else if (!named.is_null()) {
+      ++alarms;
+    }
+    trials.push_back(row);
+    if (o.progress)
+      std::fprintf(stderr, "selftest %s: planted %s, named %s\n", stem, planted ? planted->name.c_str() : "none",
+                   named.is_null() ? "none" : named.get<std::string>().c_str());
+  }
+  Json out;
+  out["format"] = "ricecal-selftest/1";
+  out["test"] = o.test;
+  out["trials_with_effect"] = o.trials;
+  out["clean_trials"] = clean;
+  out["recovery_rate"] = o.trials ? Json(static_cast<double>(recovered) / o.trials) : Json(nullptr);
+  out["false_alarm_rate"] = clean ? Json(static_cast<double>(alarms) / clean) : Json(nullptr);
+  out["error_ratio_after_adding"] = ratio_n ? Json(ratio_sum / ratio_n) : Json(nullptr);
+  out["error_ratio_definition"] = "mean over the trials whose effect was named of chi2 after adding it / chi2 before";
+  Json pe = Json::object();
+  for (const auto& [k, v] : per)
+    pe[k] = {{"trials", v.first}, {"named", v.second}, {"recovery_rate", static_cast<double>(v.second) / v.first}};
+  out["per_effect"] = pe;
+  out["failed_trials"] = failed;
+  out["not_plantable"] = not_plantable;
+  out["targets"] = {
+      {"recovery_rate", ">= 0.9"}, {"false_alarm_rate", "<= 0.1"}, {"error_ratio_after_adding", "<= 0.2"}};
+  out["trials"] = trials;
+  write_file_atomically(o.output / "selftest.json", out.dump(1) + "\n");
+  return out;
+}
+
+}  // namespace ricecal::calibration
