@@ -106,7 +106,7 @@ ThreshingResult short_strike(const json& effects) {
 }
 }  // namespace
 
-TEST_CASE("DEM threshing: pivot losses at absent are the base run bit for bit; friction slows the swing by its work",
+TEST_CASE("DEM threshing: pivot losses at absent are the base run bit for bit, friction slows the swing by its work",
           "[sims]") {
   const ThreshingResult base = short_strike(json::object());
   const ThreshingResult absent =

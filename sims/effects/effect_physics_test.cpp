@@ -26,7 +26,7 @@ const double kMidAxial = 0.5 * (0.15 - kPitch);  // the midspan ring's centre fr
 json weak() { return {{"bonds", {{"primary_stalks", {{"sigma_c_Pa", 1e7}}}}}}; }
 }  // namespace
 
-TEST_CASE("node_stiffening: a node over the whole sample scales K by f_S exactly; a 4 mm node by the beam integral",
+TEST_CASE("node_stiffening: a node over the whole sample scales K by f_S exactly, a 4 mm node by the beam integral",
           "[sims]") {
   const json base = analytic(weak());
   json all = weak();
@@ -59,7 +59,7 @@ TEST_CASE("node_stiffening: a node over the whole sample scales K by f_S exactly
         Approx(num(base, "bending_failure_force_N") * (kSpan / 2 - 0.0002) / (kSpan / 2 - 0.0022)).epsilon(1e-9));
 }
 
-TEST_CASE("stalk_taper: K is even in the gradient and falls as g^2; the thin side fails first", "[sims]") {
+TEST_CASE("stalk_taper: K is even in the gradient and falls as g^2, the thin side fails first", "[sims]") {
   const json base = analytic(weak());
   auto taper = [&](double g) {
     json s = weak();
@@ -90,7 +90,7 @@ TEST_CASE("stalk_taper: K is even in the gradient and falls as g^2; the thin sid
   CHECK(num(up, "beam_stiffness_N_m") == Approx(1 / (sum * kSpan / n / 3)).epsilon(1e-4));
 }
 
-TEST_CASE("bond_strength_scatter: Weibull draws with mean Gamma(1 + 1/m), seeded; the weakest bond ends the peak",
+TEST_CASE("bond_strength_scatter: Weibull draws with mean Gamma(1 + 1/m), seeded, the weakest bond ends the peak",
           "[sims]") {
   const Effect* e = find_effect("bond_strength_scatter");
   REQUIRE(e);
@@ -129,7 +129,7 @@ TEST_CASE("bond_strength_scatter: Weibull draws with mean Gamma(1 + 1/m), seeded
   CHECK(num(analytic(tiny), "bending_failure_force_N") == Approx(num(base, "bending_failure_force_N")).epsilon(2e-5));
 }
 
-TEST_CASE("bond_plasticity: yield at f_y F_c, then the hinge's softer layers; f_y = 1 or h = 1 is the base model",
+TEST_CASE("bond_plasticity: yield at f_y F_c, then the hinge's softer layers, f_y = 1 or h = 1 is the base model",
           "[sims]") {
   const json base = analytic(json::object());
   auto plastic = [&](double fy, double h) {

@@ -74,7 +74,7 @@ TEST_CASE("bending-analytic: loading_rate moves stiffness by exp(a_S x) and the 
         Approx(std::exp(0.2)).epsilon(1e-12));
 }
 
-TEST_CASE("bending-analytic: moisture moves stiffness and strength by exp(b (M - M_ref)); no covariate, a warning",
+TEST_CASE("bending-analytic: moisture moves stiffness and strength by exp(b (M - M_ref)), no covariate, a warning",
           "[sims]") {
   const json base = run(weak());
   json s = weak();
