@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 namespace ricecal::core {
 
@@ -18,6 +19,10 @@ std::vector<std::string> BondParameters::validate() const {
   positive(shear_stiffness_pa_per_m, "shear_stiffness_pa_per_m");
   positive(critical_normal_stress_pa, "critical_normal_stress_pa");
   positive(critical_shear_stress_pa, "critical_shear_stress_pa");
+  if (!(yield_fraction > 0.0 && yield_fraction <= 1.0))
+    m.push_back("yield_fraction = " + std::to_string(yield_fraction) + " must be in (0, 1]");
+  if (!(hardening_ratio > 0.0 && hardening_ratio <= 1.0))
+    m.push_back("hardening_ratio = " + std::to_string(hardening_ratio) + " must be in (0, 1]");
   if (radius_m > 0.0) {
     if (!std::isfinite(radius_m)) m.push_back("radius_m must be finite");
   } else {

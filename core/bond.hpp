@@ -27,6 +27,11 @@ struct BondParameters {
   double disk_scale = 1.0;                  // lambda: R_B = lambda min(R_i, R_j) (EDEM "bonded disk scale")
   double radius_m = 0.0;                    // R_B [m]; 0 = use disk_scale (a positive value overrides it)
   bool unbreakable = false;                 // true: never fails (for stiffness-only tests)
+  // Yield with linear hardening (parallel_bond.hpp): sigma rises elastically to
+  // yield_fraction x sigma_c, then with hardening_ratio x the stiffness up to
+  // sigma_c. yield_fraction = 1 or hardening_ratio = 1: elastic to failure.
+  double yield_fraction = 1.0;   // sigma_y / sigma_c, in (0, 1]
+  double hardening_ratio = 1.0;  // h: tangent stiffness after yield / elastic, in (0, 1]
   std::vector<std::string> validate() const;
 };
 

@@ -200,3 +200,38 @@ TEST_CASE("Bonds join spheres of different clumps and carry a load between them"
   CHECK(sim.clump_velocity(free_ring).norm() < 1e-6);
   CHECK(sim.clump_angular_velocity(free_ring).norm() < 1e-3);
 }
+
+TEST_CASE("A yielding bond: slope k to f_y sigma_c A, then h k to sigma_c A, unloading elastic leaves a set",
+          "[core]") {
+  BondParameters bp = strong_bond();
+  bp.yield_fraction = 0.5;
+  bp.hardening_ratio = 0.2;
+  const double area = std::numbers::pi * 1e-6, k = bp.normal_stiffness_pa_per_m * area, v = 1e-3;
+  const double Fc = bp.critical_normal_stress_pa * area, Fy = 0.5 * Fc;
+  const PullResult p = pull({v, 0, 0}, bp);
+  REQUIRE_FALSE(p.intact_at_end);
+  CHECK(p.peak_normal == Approx(Fc).epsilon(0.01));  // the strength is unchanged
+  CHECK(p.break_time == Approx((Fy / k + (Fc - Fy) / (0.2 * k)) / v).epsilon(0.01));
+  // Quasi-statically (local damping, the force raised in small steps) out to 0.75 F_c, then released:
+  // the bond unloads elastically and keeps a permanent set.
+  Scene scene;
+  const MaterialId m = scene.add_material({"stalk", 1e8, 0.3, 1000});
+  scene.set_pair(m, m, {.restitution = 0.5, .friction = 0.3});
+  scene.add_fixed_sphere({0, 0, 0}, 1e-3, m);
+  scene.add_sphere({2e-3, 0, 0}, 1e-3, m);
+  scene.add_bond(0, 1, bp);
+  Simulation sim(std::move(scene), {.gravity = Vec3::Zero(), .damping = "local", .local_damping = 0.7});
+  const double F1 = 0.75 * Fc;
+  for (int i = 1; i <= 200; ++i) {
+    sim.set_external_force(1, {F1 * i / 200, 0, 0});
+    sim.run_steps(500);
+  }
+  const double x1 = sim.position(1).x() - 2e-3;
+  CHECK(x1 == Approx(Fy / k + (F1 - Fy) / (0.2 * k)).epsilon(0.02));
+  sim.set_external_force(1, Vec3::Zero());
+  sim.run_steps(20000);
+  const double x2 = sim.position(1).x() - 2e-3;
+  CHECK(x2 == Approx(x1 - F1 / k).epsilon(0.02));  // unloaded with the elastic slope k
+  CHECK(x2 > 0.5 * x1);                            // a permanent set
+  CHECK(sim.bond(0).intact);
+}

@@ -123,9 +123,9 @@ void setup_stores(State& s) {
     const auto& pr = src.parameters;
     const double rb = pr.radius_m > 0.0 ? pr.radius_m : pr.disk_scale * std::min(sp.r[src.i], sp.r[src.j]);
     b.i.push_back(src.i), b.j.push_back(src.j);
-    b.section.push_back(models::make_parallel_bond_section(rb, pr.normal_stiffness_pa_per_m,
-                                                           pr.shear_stiffness_pa_per_m, pr.critical_normal_stress_pa,
-                                                           pr.critical_shear_stress_pa, pr.unbreakable));
+    b.section.push_back(models::make_parallel_bond_section(
+        rb, pr.normal_stiffness_pa_per_m, pr.shear_stiffness_pa_per_m, pr.critical_normal_stress_pa,
+        pr.critical_shear_stress_pa, pr.unbreakable, pr.yield_fraction, pr.hardening_ratio));
     models::ParallelBondState st;
     st.axis = (sp.x[src.j] - sp.x[src.i]).normalized();
     b.state.push_back(st);

@@ -7,7 +7,7 @@
 namespace ricecal::core::models {
 
 ParallelBondSection make_parallel_bond_section(double radius, double s_n, double s_t, double sigma_c, double tau_c,
-                                               bool unbreakable) {
+                                               bool unbreakable, double yield_fraction, double hardening_ratio) {
   ParallelBondSection b;
   const double pi = std::numbers::pi;
   b.radius = radius;
@@ -19,6 +19,8 @@ ParallelBondSection make_parallel_bond_section(double radius, double s_n, double
   b.sigma_c = sigma_c;
   b.tau_c = tau_c;
   b.unbreakable = unbreakable;
+  if (yield_fraction < 1.0 && hardening_ratio < 1.0)
+    b.sigma_y = yield_fraction * sigma_c, b.hardening = hardening_ratio;
   return b;
 }
 

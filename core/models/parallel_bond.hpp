@@ -12,6 +12,13 @@
 //   sigma = F_n/A + |M_t| R / I   >= sigma_c  -> breaks   (PC2004 eq. 12, tension positive)
 //   tau   = |F_t|/A + |M_n| R / J >= tau_c    -> breaks
 //
+// Yield (BondParameters::yield_fraction f_y < 1 and hardening_ratio h < 1):
+// the part of a step's normal and bending increments that raises sigma above
+// the highest sigma the bond has reached (at least sigma_y = f_y sigma_c)
+// counts h times (elastic-linear-hardening; unloading and reloading below
+// that stress are elastic, so the bond keeps a permanent set). Otherwise the
+// law is the elastic-brittle one above, bit for bit.
+//
 // Stored vectors are turned with the bond each step (the rotation that carries
 // the previous axis onto the current one, then the mean spin about the axis;
 // dem_anchors.md section 8.5) so the law is objective under rigid rotation.
@@ -19,6 +26,7 @@
 // (parallel_bond_energy), not per step.
 // v_rel is the velocity of j relative to i at the bond centre, so the forces
 // here act on i; j receives the opposite force and moment.
+#include <algorithm>
 #include <cmath>
 
 #include "../bond.hpp"
@@ -31,10 +39,12 @@ struct ParallelBondSection {
   double s_n = 0.0, s_t = 0.0;                                  // per unit area [N/m^3]
   double sigma_c = 0.0, tau_c = 0.0;
   bool unbreakable = false;
+  double sigma_y = 0.0, hardening = 1.0;  // hardening 1: no yield
 };
 
 ParallelBondSection make_parallel_bond_section(double radius, double s_n, double s_t, double sigma_c, double tau_c,
-                                               bool unbreakable);
+                                               bool unbreakable, double yield_fraction = 1.0,
+                                               double hardening_ratio = 1.0);
 
 // Stiffness of one bond as seen by each of its bodies, for the step limit
 // sqrt(m / sum k) and sqrt(I / sum k_r) (explicit central differences on a
@@ -55,6 +65,7 @@ struct ParallelBondState {
   Vec3 shear_force = Vec3::Zero();     // on i
   double twist_moment = 0.0;           // M_n . n, on i
   Vec3 bending_moment = Vec3::Zero();  // on i
+  double sigma_reached = 0.0;          // highest sigma so far (yielding bonds only)
 };
 
 struct ParallelBondResult {
@@ -114,10 +125,25 @@ inline void turn_with_bond(ParallelBondState& s, const Vec3& n, double phi) {
   const Vec3 v_t = v_rel - v_n * n;
   const double w_n = w_rel.dot(n);
   const Vec3 w_t = w_rel - w_n * n;
+  const double normal0 = s.normal_force;
+  const Vec3 bending0 = s.bending_moment;
   s.normal_force += b.s_n * b.area * v_n * dt;
   s.shear_force += b.s_t * b.area * dt * v_t;
   s.twist_moment += b.s_t * b.polar * w_n * dt;
   s.bending_moment += b.s_n * b.inertia * dt * w_t;
+  if (b.hardening < 1.0) {  // yield: the increment's part above the highest stress reached counts h times
+    const double before = normal0 / b.area + bending0.norm() * b.radius / b.inertia;
+    const double after = s.normal_force / b.area + s.bending_moment.norm() * b.radius / b.inertia;
+    const double limit = std::max(b.sigma_y, s.sigma_reached);
+    if (after > limit && after > before) {
+      const double plastic = std::min(1.0, (after - std::max(before, limit)) / (after - before));
+      const double keep = 1.0 - plastic * (1.0 - b.hardening);
+      s.normal_force = normal0 + keep * (s.normal_force - normal0);
+      s.bending_moment = bending0 + keep * (s.bending_moment - bending0);
+    }
+    s.sigma_reached =
+        std::max(s.sigma_reached, s.normal_force / b.area + s.bending_moment.norm() * b.radius / b.inertia);
+  }
 
   // 3. result and failure (eq. 12)
   ParallelBondResult r;

@@ -11,9 +11,12 @@
 // yields at F_y = f_y F_c and then turns h times as stiffly: the midspan
 // compliance gains (sum over yielded layers of m_k^2) (1/h - 1) / k_layer,
 // k_layer = S_n n (A R_c^2 / 2 + I) the layer's rotational stiffness, and the
-// peak is min(K d, F_y + (d - F_y / K) / (1/K + that), F_c). Honoured by
-// bending-analytic; the DEM bond law has no yield (core's parallel bond is
-// elastic-brittle). Absent: f_y = 1 (no yield before failure), h = 1.
+// peak is min(K d, F_y + (d - F_y / K) / (1/K + that), F_c) (the whole layer
+// softens at once: an upper bound of the softening, as its inner bonds yield
+// later). The DEM bending honours it bond by bond through core's parallel
+// bond (BondParameters::yield_fraction, hardening_ratio; core/models/
+// parallel_bond.hpp), set on every bond of the sample by the per-bond hook.
+// Absent: f_y = 1 (no yield before failure), h = 1.
 #include "sims/effects/effect.hpp"
 
 #include <array>
@@ -25,7 +28,12 @@ const std::array<EffectParameter, 2> kParameters{{
     {"hardening_ratio", "1", closed(0.01, 1), 1.0, "h: tangent stiffness after yield over the elastic stiffness"},
 }};
 const std::array<const char*, 0> kCovariates{};
-const std::array<const char*, 1> kTests{{"bending-analytic"}};
+const std::array<const char*, 2> kTests{{"bending", "bending-analytic"}};
+
+void bond(const EffectValues& v, const BondSite&, std::uint64_t, BondParameters& p) {
+  p.yield_fraction = v["yield_fraction"];
+  p.hardening_ratio = v["hardening_ratio"];
+}
 }  // namespace
 
 const Effect& bond_plasticity_effect() {
@@ -37,7 +45,9 @@ const Effect& bond_plasticity_effect() {
       EffectKind::dem,
       kParameters,
       kCovariates,
-      kTests};
+      kTests,
+      nullptr,
+      bond};
   return e;
 }
 

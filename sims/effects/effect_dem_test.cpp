@@ -127,3 +127,18 @@ TEST_CASE("DEM threshing: pivot losses at absent are the base run bit for bit, f
   CHECK(f.impact_speed_m_s < base.impact_speed_m_s);
   CHECK(f.free_swing_s > base.free_swing_s);
 }
+
+TEST_CASE(
+    "DEM bending: bond_plasticity makes the sample's bonds yield through core's bond law, so weak bonds fail later",
+    "[sims]") {
+  json weak = cheap_bending();
+  weak["bonds"] = {{"primary_stalks", {{"sigma_c_Pa", 1e3}}}};  // bonds fail within the 20 um descent
+  const json base = physics(run_virtual_test("bending", weak));
+  REQUIRE(base["responses"]["bonds_broken"].get<int>() > 0);
+  weak["effects"] = {{"bond_plasticity", {{"yield_fraction", 0.2}, {"hardening_ratio", 0.05}}}};
+  const json plastic = physics(run_virtual_test("bending", weak));
+  // Yielding at 0.2 sigma_c, the bonds reach sigma_c only after 1 + 0.8 / 0.05 = 17x the elastic travel:
+  // the sample carries more force at the end of the descent.
+  CHECK(plastic["curve"]["force_N"].back().get<double>() > base["curve"]["force_N"].back().get<double>());
+  CHECK(plastic["curve"] != base["curve"]);
+}

@@ -90,7 +90,10 @@ AnalyticBendingResult run_bending_analytic(const BendingOptions& o, const PlantO
   r.bending_failure_force_N = failure_moment(uniform, bond.critical_normal_stress_pa) / m_max;
   r.shear_failure_force_N = 2 * stalk.spheres_per_ring * uniform.area * bond.critical_shear_stress_pa;
   r.failure_position_m = 0.5 * L;
-  r.variable_section = effects.has_bond_hook() || effects.has_ring_hook();
+  // bond_plasticity's bond hook sets the DEM's yield law; here it acts below, not on the section.
+  r.variable_section = effects.has_ring_hook();
+  for (const auto& v : effects.active)
+    if (v.effect->bond && std::string(v.effect->name) != "bond_plasticity") r.variable_section = true;
   const int n = stalk.spheres_per_ring;
   if (r.variable_section) {
     // Layer by layer: the uniform closed form + the integral of the difference (exact for a
