@@ -152,4 +152,14 @@ nlohmann::json effect_catalog(const std::string& test = "");
 // The catalog as text for `ricecal sim --effects`.
 std::vector<std::string> describe_effects();
 
+// Scales a bond's stiffnesses (S_n, S_t) by `stiffness` and its critical
+// stresses (sigma_c, tau_c) by `strength`: the form the rate, moisture and node
+// laws share.
+inline void scale_bond(BondParameters& b, double stiffness, double strength) {
+  b.normal_stiffness_pa_per_m *= stiffness;
+  b.shear_stiffness_pa_per_m *= stiffness;
+  b.critical_normal_stress_pa *= strength;
+  b.critical_shear_stress_pa *= strength;
+}
+
 }  // namespace ricecal::sims

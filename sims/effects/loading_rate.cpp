@@ -40,12 +40,7 @@ void transform(const EffectValues& v, const EffectConditions& c, BondTable& bond
   }
   const double x = std::log10(*speed / reference);
   const double stiffness = std::exp(v["stiffness_per_decade"] * x), strength = std::exp(v["strength_per_decade"] * x);
-  for (auto& b : bonds.classes) {
-    b.normal_stiffness_pa_per_m *= stiffness;
-    b.shear_stiffness_pa_per_m *= stiffness;
-    b.critical_normal_stress_pa *= strength;
-    b.critical_shear_stress_pa *= strength;
-  }
+  for (auto& b : bonds.classes) scale_bond(b, stiffness, strength);
 }
 }  // namespace
 

@@ -42,12 +42,7 @@ void transform(const EffectValues& v, const EffectConditions& c, BondTable& bond
   const double dm = *m - v["reference_pct"];
   const double stiffness = std::exp(v["stiffness_per_pct"] * dm), strength = std::exp(v["strength_per_pct"] * dm);
   const double friction = std::exp(v["friction_per_pct"] * dm);
-  for (auto& b : bonds.classes) {
-    b.normal_stiffness_pa_per_m *= stiffness;
-    b.shear_stiffness_pa_per_m *= stiffness;
-    b.critical_normal_stress_pa *= strength;
-    b.critical_shear_stress_pa *= strength;
-  }
+  for (auto& b : bonds.classes) scale_bond(b, stiffness, strength);
   for (auto& [pair, contact] : materials.contacts) {
     contact.static_friction *= friction;
     contact.rolling_friction *= friction;

@@ -36,11 +36,7 @@ void bond(const EffectValues& v, const BondSite& site, std::uint64_t, BondParame
   if (!stalk_class(site.cls)) return;
   const double s = v["internode_length_m"], from = site.axial_m - v["first_node_m"];
   if (std::abs(from - s * std::round(from / s)) > 0.5 * v["node_length_m"]) return;
-  const double fs = v["stiffness_factor"], fc = v["strength_factor"];
-  p.normal_stiffness_pa_per_m *= fs;
-  p.shear_stiffness_pa_per_m *= fs;
-  p.critical_normal_stress_pa *= fc;
-  p.critical_shear_stress_pa *= fc;
+  scale_bond(p, v["stiffness_factor"], v["strength_factor"]);
 }
 }  // namespace
 
