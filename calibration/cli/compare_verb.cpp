@@ -5,13 +5,13 @@
 // χ²/dof and its p; lack of fit; the residuals' trends (Holm). Writes comparison.json,
 // comparison.md and plots to the output folder; a rerun after the model changed (an effect
 // switched on) shows before/after. Exit 0, 2 on bad input (the JSON path), 130 interrupted.
+#include "study_result_output.hpp"
 #include "verb.hpp"
 
-#include <iostream>
 #include <memory>
+#include <utility>
 
 #include "calibration/diagnosis/compare_study.hpp"
-#include "calibration/runner/runner.hpp"
 
 namespace ricecal::cli {
 
@@ -39,19 +39,11 @@ void add_compare_verb(CLI::App& app, int& exit_code) {
     o.before = a->before;
     o.plots = !a->no_plots;
     o.progress = !a->quiet;
-    try {
+    exit_code = print_study_result("compare", a->study, a->json, [&] {
       std::string text;
-      const auto j = calibration::compare_study(study, o, text);
-      if (a->json)
-        std::cout << j.dump(1) << "\n";
-      else
-        std::cout << text;
-      exit_code = kOk;
-    } catch (const calibration::Interrupted&) {
-      std::fprintf(stderr, "interrupted: finished runs are stored; run `ricecal compare %s` again to resume\n",
-                   a->study.c_str());
-      exit_code = kInterrupted;
-    }
+      auto j = calibration::compare_study(study, o, text);
+      return std::pair{std::move(j), std::move(text)};
+    });
   });
 }
 

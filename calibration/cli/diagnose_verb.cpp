@@ -4,15 +4,15 @@
 // confounding, refits of the strongest with ΔAICc, ΔBIC, cross-validation and parameter
 // intervals, and the verdict in words. Writes diagnosis.json and diagnosis.md to the output
 // folder. Exit 0 (whatever the verdict), 2 on bad input, 130 interrupted.
+#include "study_result_output.hpp"
 #include "verb.hpp"
 
-#include <iostream>
 #include <memory>
+#include <utility>
 
 #include "calibration/analysis/atomic_write.hpp"
 #include "calibration/diagnosis/compare_study.hpp"
 #include "calibration/diagnosis/diagnosis.hpp"
-#include "calibration/runner/runner.hpp"
 
 namespace ricecal::cli {
 
@@ -41,7 +41,7 @@ void add_diagnose_verb(CLI::App& app, int& exit_code) {
     o.jobs = a->jobs;
     o.output = a->output;
     o.progress = !a->quiet;
-    try {
+    exit_code = print_study_result("diagnose", a->study, a->json, [&] {
       calibration::StudySession session(study, o);
       calibration::DiagnoseOptions d;
       d.alpha = a->alpha;
@@ -50,19 +50,11 @@ void add_diagnose_verb(CLI::App& app, int& exit_code) {
       auto j = calibration::diagnose_conditions(session.context(), calibration::study_observations(study),
                                                 session.calibrated_factors(), session.calibrated_point(), d);
       j["study_file"] = study.file;
-      const std::string text = calibration::diagnosis_text(j);
+      std::string text = calibration::diagnosis_text(j);
       calibration::write_file_atomically(session.folder() / "diagnosis.json", j.dump(1) + "\n");
       calibration::write_file_atomically(session.folder() / "diagnosis.md", text);
-      if (a->json)
-        std::cout << j.dump(1) << "\n";
-      else
-        std::cout << text;
-      exit_code = kOk;
-    } catch (const calibration::Interrupted&) {
-      std::fprintf(stderr, "interrupted: finished runs are stored; run `ricecal diagnose %s` again to resume\n",
-                   a->study.c_str());
-      exit_code = kInterrupted;
-    }
+      return std::pair{std::move(j), std::move(text)};
+    });
   });
 }
 
