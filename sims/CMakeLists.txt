@@ -23,6 +23,7 @@ add_library(ricecal_sims
   error.cpp
   field_table.cpp
   lab/bending.cpp
+  lab/bending_result.cpp
   lab/bending_analytic.cpp
   lab/bending_curve.cpp
   lab/derive_bonds.cpp
