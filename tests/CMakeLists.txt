@@ -135,7 +135,8 @@ ricecal_expect(NAME "cli: run of a study whose target is out of reach exits 2 af
                MATCH "what finished is reported in.*study.stage.301. /responses/0/measured/mean: the surface reaches"
                ARGS run tests/data/studies/bad/unreachable_target.json -q --no-plots --output ${CMAKE_CURRENT_BINARY_DIR}/study-unreachable)
 foreach(study bending-primary bending-secondary bending-tertiary threshing-45 step-01-analytic-bowl/study
-              step-02-bending-primary-fast/study step-03-log-factors/study)
+              step-02-bending-primary-fast/study step-03-log-factors/study step-04-missing-effect/study
+              step-04-missing-effect/study-loading-rate table-a8-angles/study)
   ricecal_expect(NAME "cli: studies/${study}.json is a valid study" EXIT 0 MATCH "valid"
                  ARGS run studies/${study}.json --check)
 endforeach()
@@ -158,3 +159,47 @@ foreach(pair "study-step-01-analytic-bowl;studies/step-01-analytic-bowl/study.js
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 include(${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile.cmake)
+
+# --- compare, diagnose, add an effect (bending-analytic: microseconds per run) ------------
+set(missing studies/step-04-missing-effect)
+set(missing_out ${CMAKE_CURRENT_BINARY_DIR}/step-04-missing-effect)
+foreach(verb compare diagnose selftest)
+  ricecal_expect(NAME "cli: ricecal ${verb} --help exits 0" EXIT 0 MATCH "Usage" ARGS ${verb} --help)
+endforeach()
+add_test(NAME "cli: compare/diagnose chain starts from an empty folder"
+         COMMAND ${CMAKE_COMMAND} -E rm -rf ${missing_out})
+set_tests_properties("cli: compare/diagnose chain starts from an empty folder" PROPERTIES FIXTURES_SETUP missing_clean)
+ricecal_expect(NAME "cli: compare shows the residuals following the loading speed" EXIT 0
+               MATCH "misses the measurements beyond their noise.*follow log10\\(loading_speed_m_s\\)"
+               ARGS compare ${missing}/study.json -q --no-plots -j1 -o ${missing_out})
+ricecal_expect(NAME "cli: diagnose names the hidden loading-rate effect" EXIT 0
+               MATCH "explained by the missing effect loading_rate"
+               ARGS diagnose ${missing}/study.json -q -j1 -o ${missing_out})
+ricecal_expect(NAME "cli: run with the effect switched on fits its slope" EXIT 0 MATCH "rate +0\\.1"
+               ARGS run ${missing}/study-loading-rate.json -q --no-plots -j1 --output ${missing_out})
+ricecal_expect(NAME "cli: compare after adding the effect shows the fit before and within the noise after" EXIT 0
+               MATCH "\\| z before \\|.*the model agrees with the measurements within their noise.*Before: "
+               ARGS compare ${missing}/study-loading-rate.json -q --no-plots -j1 -o ${missing_out})
+set_tests_properties("cli: compare shows the residuals following the loading speed" PROPERTIES
+                     FIXTURES_REQUIRED missing_clean FIXTURES_SETUP missing_compared)
+set_tests_properties("cli: diagnose names the hidden loading-rate effect" PROPERTIES
+                     FIXTURES_REQUIRED missing_compared FIXTURES_SETUP missing_diagnosed)
+set_tests_properties("cli: run with the effect switched on fits its slope" PROPERTIES
+                     FIXTURES_REQUIRED missing_diagnosed FIXTURES_SETUP missing_refitted)
+set_tests_properties("cli: compare after adding the effect shows the fit before and within the noise after"
+                     PROPERTIES FIXTURES_REQUIRED missing_refitted)
+ricecal_expect(NAME "cli: compare of a study without measurements exits 2 naming the key" EXIT 2
+               MATCH "study.schema.102. /measurements: comparing needs measurements"
+               ARGS compare studies/step-01-analytic-bowl/study.json -q -o ${CMAKE_CURRENT_BINARY_DIR}/compare-none)
+ricecal_expect(NAME "cli: diagnose of a study without measurements exits 2 naming the key" EXIT 2
+               MATCH "study.schema.102. /measurements"
+               ARGS diagnose studies/step-01-analytic-bowl/study.json -q -o ${CMAKE_CURRENT_BINARY_DIR}/diagnose-none)
+ricecal_expect(NAME "cli: diagnose with a fit step out of range exits 2" EXIT 2 MATCH "--fit-step"
+               ARGS diagnose ${missing}/study.json --fit-step 0.5)
+ricecal_expect(NAME "cli: selftest of an unknown test exits 2 naming --test" EXIT 2
+               MATCH "selftest.input.601. --test: \"nope\" is not"
+               ARGS selftest --test nope -o ${CMAKE_CURRENT_BINARY_DIR}/selftest-nope)
+ricecal_expect(NAME "cli: selftest on bending-analytic names the planted effects and raises no alarm" EXIT 0
+               MATCH "recovery rate +100.0 %.*false alarms +0.000 %"
+               ARGS selftest --test bending-analytic --trials 3 --clean 2 --no-cv -q -j1
+                    -o ${CMAKE_CURRENT_BINARY_DIR}/selftest-analytic)

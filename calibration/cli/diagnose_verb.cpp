@@ -1,4 +1,5 @@
-// `ricecal diagnose STUDY [--json] [--jobs K] [--output DIR] [--no-cv] [--refits N] [--alpha A]`
+// `ricecal diagnose STUDY [--json] [--jobs K] [--output DIR] [--no-cv] [--refits N] [--alpha A]
+//                  [--fit-step F] [--sensitivity-step F]`
 // runs the study's stages and the comparison, then tries every effect of the simulator's
 // catalog (calibration/diagnosis/diagnosis.hpp): score test, Holm p, predicted χ² drop,
 // confounding, refits of the strongest with ΔAICc, ΔBIC, cross-validation and parameter
@@ -22,7 +23,7 @@ void add_diagnose_verb(CLI::App& app, int& exit_code) {
   struct Args {
     std::string study, output;
     int jobs = 0, refits = 3;
-    double alpha = 0.05;
+    double alpha = 0.05, fit_step = 1e-3, sensitivity_step = 0.01;
     bool json = false, no_cv = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
@@ -32,6 +33,14 @@ void add_diagnose_verb(CLI::App& app, int& exit_code) {
   sub->add_option("-o,--output", a->output, "output folder (default: the study's)");
   sub->add_option("--refits", a->refits, "candidates refitted at most (default 3)")->check(CLI::Range(0, 100));
   sub->add_option("--alpha", a->alpha, "level of the tests (default 0.05)")->check(CLI::Range(1e-6, 0.5));
+  sub->add_option("--fit-step", a->fit_step,
+                  "finite-difference step of the fits, a fraction of each parameter's box (default 0.001; "
+                  "0.02 on a DEM test, whose response is smooth only above a scale of its own)")
+      ->check(CLI::Range(1e-6, 0.25));
+  sub->add_option("--sensitivity-step", a->sensitivity_step,
+                  "step of the effects' sensitivities, a fraction of each parameter's range (default 0.01; 0.05 on "
+                  "a DEM test)")
+      ->check(CLI::Range(1e-6, 0.5));
   sub->add_flag("--no-cv", a->no_cv, "skip the leave-one-condition-out refits (they cost one fit per condition)");
   sub->add_flag("--json", a->json, "print the diagnosis JSON (ricecal-diagnosis/1)");
   sub->add_flag("-q,--quiet", a->quiet, "no progress lines");
@@ -47,6 +56,8 @@ void add_diagnose_verb(CLI::App& app, int& exit_code) {
       d.alpha = a->alpha;
       d.max_refits = a->refits;
       d.cross_validation = !a->no_cv;
+      d.relative_step = a->fit_step;
+      d.step_fraction = a->sensitivity_step;
       auto j = calibration::diagnose_conditions(session.context(), calibration::study_observations(study),
                                                 session.calibrated_factors(), session.calibrated_point(), d);
       j["study_file"] = study.file;

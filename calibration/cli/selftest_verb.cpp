@@ -21,6 +21,7 @@ void add_selftest_verb(CLI::App& app, int& exit_code) {
     std::string test = "bending-analytic", output = "results/selftest", settings;
     int trials = 20, clean = -1, jobs = 0;
     long long seed = 1;
+    double fit_step = -1, sensitivity_step = -1;
     bool json = false, no_cv = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
@@ -31,6 +32,12 @@ void add_selftest_verb(CLI::App& app, int& exit_code) {
   sub->add_option("--seed", a->seed, "seed of the synthetic data (default 1)")->check(CLI::Range(0LL, 1LL << 40));
   sub->add_option("-o,--output", a->output, "folder of the trials (default results/selftest)");
   sub->add_option("-j,--jobs", a->jobs, "concurrent runs")->check(CLI::NonNegativeNumber);
+  sub->add_option("--fit-step", a->fit_step,
+                  "finite-difference step of the fits (diagnose --fit-step; default 0.001, on the DEM 0.02)")
+      ->check(CLI::Range(1e-6, 0.25));
+  sub->add_option("--sensitivity-step", a->sensitivity_step,
+                  "step of the effects' sensitivities (diagnose --sensitivity-step; default 0.01, on the DEM 0.05)")
+      ->check(CLI::Range(1e-6, 0.5));
   sub->add_flag("--no-cv", a->no_cv, "skip the cross-validation refits");
   sub->add_flag("--json", a->json, "print the result JSON (ricecal-selftest/1)");
   sub->add_flag("-q,--quiet", a->quiet, "no per-trial lines");
@@ -43,6 +50,8 @@ void add_selftest_verb(CLI::App& app, int& exit_code) {
     o.output = a->output;
     o.jobs = a->jobs;
     o.cross_validation = !a->no_cv;
+    o.fit_step = a->fit_step;
+    o.sensitivity_step = a->sensitivity_step;
     o.progress = !a->quiet;
     if (!a->settings.empty()) o.settings = ricecal::read_json_file(a->settings, "selftest.input.604");
     const auto r = calibration::run_selftest(o);

@@ -92,6 +92,7 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   base.sigma = sigma;
   base.seeds = seeds;
   base.options.max_iterations = o.max_iterations;
+  base.options.relative_step = o.relative_step;
   base.stage = "diagnose: base fit";
   const ConditionFit bf = fit_to_conditions(ctx, obs, base);
   const auto at_fit = model_at_conditions(ctx, obs, {bf.point}, {}, seeds, "diagnose");
@@ -373,6 +374,8 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   out["candidates"] = list;
   out["comparison"] = comparison_json(cmp);
   out["alpha"] = o.alpha;
+  out["fit_step"] = o.relative_step;
+  out["sensitivity_step"] = o.step_fraction;
   return out;
 }
 

@@ -33,6 +33,11 @@ struct DiagnoseOptions {
   int max_refits = 3;            // candidates refitted at most
   bool cross_validation = true;  // leave-one-condition-out refits (expensive on DEM)
   double step_fraction = 0.01;   // sensitivity step, as a fraction of a parameter's range
+  // Finite-difference step of the fits (doe::LeastSquaresOptions::relative_step, a fraction of
+  // each coded box: ±5 half ranges for a factor, the physical range for an effect parameter).
+  // A DEM response is smooth only above a scale of its own (the phase of the sample's
+  // oscillation at the peak moves with every stiffness): there both steps must be larger.
+  double relative_step = 1e-3;
   double confounded_rho2 = 0.9;  // above: the effect is confounded with the factors
   int max_iterations = 30;       // Levenberg-Marquardt iterations per fit
   // A refit "explains the misfit" when its χ² has p ≥ this. Below alpha on purpose: the SE of

@@ -23,6 +23,7 @@ struct Setup {
   std::string factor_pointer, factor_unit;
   double low = 0, high = 0, to_setting = 1;
   bool log = false;
+  double fit_step = 1e-3, sensitivity_step = 0.01;  // SelftestOptions: the test's own steps
 };
 
 Setup setup_for(const std::string& test) {
@@ -43,6 +44,7 @@ Setup setup_for(const std::string& test) {
   s.factor_pointer = "/bonds/primary_stalks/kn_N_m3";
   s.factor_unit = "N/m3";
   s.low = 2e12, s.high = 8e12, s.log = true;
+  if (test == "bending") s.fit_step = 0.02, s.sensitivity_step = 0.05;
   return s;
 }
 
@@ -64,6 +66,8 @@ struct Plantable {
 
 Json run_selftest(const SelftestOptions& o) {
   const Setup su = setup_for(o.test);
+  const double fit_step = o.fit_step > 0 ? o.fit_step : su.fit_step;
+  const double sensitivity_step = o.sensitivity_step > 0 ? o.sensitivity_step : su.sensitivity_step;
   const auto sim = make_simulator(su.spec);
   const auto probe = make_simulator(su.probe_spec);
   json base = sim->default_settings();
@@ -210,20 +214,21 @@ Json run_selftest(const SelftestOptions& o) {
     write_file_atomically(dir / "measurements.json", measurements.dump(1) + "\n");
     json sim_block = su.spec;
     if (!o.settings.empty()) sim_block["settings"] = o.settings;
-    const json study = {{"format", "ricecal-study/1"},
-                        {"title", std::string("self-test ") + stem},
-                        {"simulator", sim_block},
-                        {"factors",
-                         {{{"name", "strength"},
-                           {"unit", su.factor_unit},
-                           {"low", su.low},
-                           {"high", su.high},
-                           {"scale", su.log ? "log" : "linear"},
-                           {"setting", su.factor_pointer}}}},
-                        {"responses", {{{"name", "peak_force_N"}, {"unit", "N"}}}},
-                        {"measurements", "measurements.json"},
-                        {"stages", {{{"kind", "least_squares"}, {"data", "measurements"}}}},
-                        {"output", (dir / "out").string()}};
+    const json study = {
+        {"format", "ricecal-study/1"},
+        {"title", std::string("self-test ") + stem},
+        {"simulator", sim_block},
+        {"factors",
+         {{{"name", "strength"},
+           {"unit", su.factor_unit},
+           {"low", su.low},
+           {"high", su.high},
+           {"scale", su.log ? "log" : "linear"},
+           {"setting", su.factor_pointer}}}},
+        {"responses", {{{"name", "peak_force_N"}, {"unit", "N"}}}},
+        {"measurements", "measurements.json"},
+        {"stages", {{{"kind", "least_squares"}, {"data", "measurements"}, {"relative_step", fit_step}}}},
+        {"output", (dir / "out").string()}};
     write_file_atomically(dir / "study.json", study.dump(1) + "\n");
     write_file_atomically(dir / "truth.json", Json{{"effect", planted ? Json(planted->name) : Json(nullptr)},
                                                    {"parameters", planted_values},
@@ -241,6 +246,8 @@ Json run_selftest(const SelftestOptions& o) {
       StudySession session(st, co);
       DiagnoseOptions d;
       d.cross_validation = o.cross_validation;
+      d.relative_step = fit_step;
+      d.step_fraction = sensitivity_step;
       dj = diagnose_conditions(session.context(), study_observations(st), session.calibrated_factors(),
                                session.calibrated_point(), d);
     } catch (const ricecal::Error& e) {
@@ -288,6 +295,8 @@ Json run_selftest(const SelftestOptions& o) {
   Json out;
   out["format"] = "ricecal-selftest/1";
   out["test"] = o.test;
+  out["fit_step"] = fit_step;
+  out["sensitivity_step"] = sensitivity_step;
   out["trials_with_effect"] = o.trials;
   out["clean_trials"] = clean;
   out["recovery_rate"] = o.trials ? Json(static_cast<double>(recovered) / o.trials) : Json(nullptr);

@@ -30,6 +30,12 @@ struct SelftestOptions {
   std::filesystem::path output = "results/selftest";
   nlohmann::json settings = nlohmann::json::object();  // settings of the test (e.g. a fast DEM bending file)
   bool progress = false;
+  // Finite-difference steps of the calibration and the diagnosis (DiagnoseOptions); negative =
+  // the test's own: 0.001 and 0.01 on the analytic tests, 0.02 and 0.05 on the DEM, whose peak
+  // force moves by ~0.3 % with the phase of the sample's oscillation when a stiffness changes
+  // by 0.1-1 % (a smaller step differentiates that ripple, not the trend).
+  double fit_step = -1;
+  double sensitivity_step = -1;
 };
 
 // "ricecal-selftest/1": recovery_rate, false_alarm_rate, error_ratio_after_adding (mean over
