@@ -213,6 +213,7 @@ LeastSquaresFit levenberg_marquardt(const LeastSquaresProblem& pr, const LeastSq
   double lambda = 0, nu = 2;
   int iterations = 0;
   bool converged = false;
+  bool resolution_stop = false;  // stop_below_step: the next step is below the differences' resolution
   std::string reason;
 
   while (true) {
@@ -272,6 +273,15 @@ LeastSquaresFit levenberg_marquardt(const LeastSquaresProblem& pr, const LeastSq
       }
       const VectorXd moved = trial - theta;
       const double predicted = chi2 - (r + j * moved).squaredNorm();
+      if (o.stop_below_step && moved.norm() > 0 && predicted > 0) {
+        bool below = true;
+        for (Eigen::Index k = 0; k < nf; ++k)
+          below = below && std::abs(moved(free[k])) < o.relative_step * (pr.upper(free[k]) - pr.lower(free[k]));
+        if (below) {
+          resolution_stop = true;
+          break;
+        }
+      }
       if (moved.norm() == 0 || predicted <= 0) {
         fail_step();
       } else {
@@ -310,6 +320,14 @@ LeastSquaresFit levenberg_marquardt(const LeastSquaresProblem& pr, const LeastSq
       if (!accepted && lambda > kMaxDamping) break;
     }
     if (converged) break;
+    if (resolution_stop) {
+      converged = true;
+      reason = "the next step moves every parameter by less than the finite-difference step (relative_step " +
+               num(o.relative_step) + "): converged at the resolution of the finite differences " +
+               "(stop_below_step); the Gauss–Newton step predicts a relative chi2 decrease of " +
+               num(predicted_gn / chi2);
+      break;
+    }
     if (!accepted) {
       // No damping lowers χ²: θ is a minimum to rounding if the Gauss–Newton prediction is at
       // the level of rounding errors in χ²; otherwise the residuals are not smooth here.

@@ -22,7 +22,9 @@
 //             not converged after max_iterations accepted steps, or when no damping lowers χ²
 //             (then converged only if the Gauss–Newton prediction is at rounding level, a
 //             relative decrease ≤ √ε ≈ 1.5e-8). Every Jacobian (the start's and one after each
-//             accepted step) is checked for full rank (doe.lsq.404/405).
+//             accepted step) is checked for full rank (doe.lsq.404/405). With stop_below_step,
+//             a damped step shorter than the finite-difference step in every free parameter
+//             ends the search (converged at that resolution) instead of being evaluated.
 // Covariance (JᵀJ)⁻¹ at the estimate, from the QR of the column-scaled J. It assumes σ is
 // absolute; when σ is relative, multiply by chi2/dof. A parameter on a bound has a standard
 // error computed as if it were free: it is flagged in at_bound and stop_reason says its SE is
@@ -56,6 +58,11 @@ struct LeastSquaresOptions {
   int max_iterations = 50;
   double tolerance = 1e-8;  // relative change of χ² and of θ that ends the search
   bool central_differences = false;
+  // For a simulator whose response is smooth only above a scale of its own (a DEM test, a
+  // rate counted in whole grains): a damped step that moves every free parameter by less
+  // than the finite-difference step ends the search as converged "at the resolution of the
+  // finite differences" instead of being tried. Off: a smooth model refines below that step.
+  bool stop_below_step = false;
 };
 
 struct LeastSquaresFit {

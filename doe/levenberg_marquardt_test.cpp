@@ -265,3 +265,41 @@ TEST_CASE("Least-squares input errors name the parameter or the parameter vector
   CHECK(error_id([&] { levenberg_marquardt(pr); }, &what) == "doe.lsq.406");
   CHECK_THAT(what, Catch::Contains("1 residuals cannot determine 2 parameters"));
 }
+
+TEST_CASE("On a rippled response stop_below_step ends at the resolution of the differences", "[doe]") {
+  // r_i = y_i − (θ x_i + a sin(θ/w)): a straight line (least squares slope 2 exactly, y = 2x)
+  // with a ripple of amplitude a = 1e-4 and period 2πw ≈ 6e-4 in θ, far below the forward
+  // difference step (0.01 of the box [0, 4] = 0.04), like a DEM peak force whose phase moves
+  // with the stiffness. The differences see the trend; steps below them see the ripple.
+  LeastSquaresProblem pr;
+  pr.lower = VectorXd::Constant(1, 0);
+  pr.upper = VectorXd::Constant(1, 4);
+  pr.start = VectorXd::Constant(1, 1);
+  int evaluations = 0;
+  pr.evaluate = [&](const std::vector<VectorXd>& thetas) {
+    std::vector<VectorXd> out;
+    for (const auto& t : thetas) {
+      ++evaluations;
+      VectorXd r(5);
+      for (int i = 0; i < 5; ++i) r(i) = 2.0 * (i + 1) - (t(0) * (i + 1) + 1e-4 * std::sin(t(0) / 1e-4));
+      out.push_back(r);
+    }
+    return out;
+  };
+  LeastSquaresOptions o;
+  o.relative_step = 0.01;
+  const LeastSquaresFit rippled = levenberg_marquardt(pr, o);
+  const int without = evaluations;
+  evaluations = 0;
+  o.stop_below_step = true;
+  const LeastSquaresFit fit = levenberg_marquardt(pr, o);
+  INFO(rippled.stop_reason << " | " << fit.stop_reason);
+  CHECK(fit.converged);
+  CHECK_THAT(fit.stop_reason, Catch::Contains("resolution of the finite differences"));
+  CHECK(std::abs(fit.estimate(0) - 2) < 0.04);  // within one difference step of the trend's slope
+  CHECK(evaluations < without);
+  // A smooth model is not cut short: the line is solved to rounding as before.
+  const LeastSquaresFit smooth = levenberg_marquardt(line(), o);
+  CHECK(smooth.converged);
+  CHECK(smooth.estimate(1) == Approx(1.99).epsilon(1e-10));
+}

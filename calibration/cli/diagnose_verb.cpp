@@ -33,10 +33,13 @@ void add_diagnose_verb(CLI::App& app, int& exit_code) {
   sub->add_option("-o,--output", a->output, "output folder (default: the study's)");
   sub->add_option("--refits", a->refits, "candidates refitted at most (default 3)")->check(CLI::Range(0, 100));
   sub->add_option("--alpha", a->alpha, "level of the tests (default 0.05)")->check(CLI::Range(1e-6, 0.5));
-  sub->add_option("--fit-step", a->fit_step,
-                  "finite-difference step of the fits, a fraction of each parameter's box (default 0.001; "
-                  "0.02 on a DEM test, whose response is smooth only above a scale of its own)")
-      ->check(CLI::Range(1e-6, 0.25));
+  auto* fit_step =
+      sub->add_option(
+             "--fit-step", a->fit_step,
+             "finite-difference step of the fits, a fraction of each parameter's box (default 0.001); given, a "
+             "fit also ends when its next step is shorter (0.02 on a DEM test, whose response is smooth only "
+             "above a scale of its own)")
+          ->check(CLI::Range(1e-6, 0.25));
   sub->add_option("--sensitivity-step", a->sensitivity_step,
                   "step of the effects' sensitivities, a fraction of each parameter's range (default 0.01; 0.05 on "
                   "a DEM test)")
@@ -44,7 +47,8 @@ void add_diagnose_verb(CLI::App& app, int& exit_code) {
   sub->add_flag("--no-cv", a->no_cv, "skip the leave-one-condition-out refits (they cost one fit per condition)");
   sub->add_flag("--json", a->json, "print the diagnosis JSON (ricecal-diagnosis/1)");
   sub->add_flag("-q,--quiet", a->quiet, "no progress lines");
-  sub->callback([a, &exit_code] {
+  sub->callback([a, fit_step, &exit_code] {
+    const bool fit_step_given = fit_step->count() > 0;
     const calibration::Study study = calibration::read_study(a->study);
     calibration::CompareOptions o;
     o.jobs = a->jobs;
@@ -57,6 +61,7 @@ void add_diagnose_verb(CLI::App& app, int& exit_code) {
       d.max_refits = a->refits;
       d.cross_validation = !a->no_cv;
       d.relative_step = a->fit_step;
+      d.stop_below_step = fit_step_given;
       d.step_fraction = a->sensitivity_step;
       auto j = calibration::diagnose_conditions(session.context(), calibration::study_observations(study),
                                                 session.calibrated_factors(), session.calibrated_point(), d);

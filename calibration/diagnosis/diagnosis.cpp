@@ -93,6 +93,7 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   base.seeds = seeds;
   base.options.max_iterations = o.max_iterations;
   base.options.relative_step = o.relative_step;
+  base.options.stop_below_step = o.stop_below_step;
   base.stage = "diagnose: base fit";
   const ConditionFit bf = fit_to_conditions(ctx, obs, base);
   const auto at_fit = model_at_conditions(ctx, obs, {bf.point}, {}, seeds, "diagnose");
@@ -375,6 +376,7 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   out["comparison"] = comparison_json(cmp);
   out["alpha"] = o.alpha;
   out["fit_step"] = o.relative_step;
+  out["stop_below_step"] = o.stop_below_step;
   out["sensitivity_step"] = o.step_fraction;
   return out;
 }

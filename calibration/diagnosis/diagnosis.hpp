@@ -38,6 +38,7 @@ struct DiagnoseOptions {
   // A DEM response is smooth only above a scale of its own (the phase of the sample's
   // oscillation at the peak moves with every stiffness): there both steps must be larger.
   double relative_step = 1e-3;
+  bool stop_below_step = false;  // a fit ends when its next step is shorter than relative_step
   double confounded_rho2 = 0.9;  // above: the effect is confounded with the factors
   int max_iterations = 30;       // Levenberg-Marquardt iterations per fit
   // A refit "explains the misfit" when its χ² has p ≥ this. Below alpha on purpose: the SE of

@@ -68,6 +68,8 @@ Json run_selftest(const SelftestOptions& o) {
   const Setup su = setup_for(o.test);
   const double fit_step = o.fit_step > 0 ? o.fit_step : su.fit_step;
   const double sensitivity_step = o.sensitivity_step > 0 ? o.sensitivity_step : su.sensitivity_step;
+  // On the DEM a fit ends at the resolution of its differences (doe::LeastSquaresOptions).
+  const bool stop_below_step = o.test == "bending" || o.fit_step > 0;
   const auto sim = make_simulator(su.spec);
   const auto probe = make_simulator(su.probe_spec);
   json base = sim->default_settings();
@@ -149,25 +151,34 @@ Json run_selftest(const SelftestOptions& o) {
         full.push_back(rng.uniform(0.2, 0.6) * ((up ? hi : lo) - a));
       }
       const double target = rng.uniform(0.2, 0.5);
+      // Sized on the model under test: the DEM's peak force follows a bond stiffness less than
+      // the beam formula does (30 mm sample: +10 % kn gives +3.7 % peak force, the formula
+      // +10 %), so an effect sized on the analytic twin would be weaker on the DEM than meant.
+      const bool on_dem = o.test == "bending";
+      const auto& sizer = on_dem ? sim : probe;
+      std::vector<json> at_conditions;
+      std::vector<double> without;
+      for (const auto& [v, w] : covariates) {
+        json s = on_dem ? base : probe_base;
+        s[json::json_pointer(su.factor_pointer)] = strength * su.to_setting;
+        s["bending"]["loading_speed_m_s"] = v;
+        s["covariates"]["moisture_content_pct"] = w;
+        const RunOutput r0 = sizer->run(s, 1);
+        without.push_back(r0.ok ? r0.responses["peak_force_N"].get<double>() : NAN);
+        at_conditions.push_back(std::move(s));
+      }
       auto change = [&](double t) -> double {
         double lo = INFINITY, hi = -INFINITY;
-        for (const auto& [v, w] : covariates) {
-          {
-            json s = probe_base;
-            s[json::json_pointer(su.factor_pointer)] = strength * su.to_setting;
-            s["bending"]["loading_speed_m_s"] = v;
-            s["covariates"]["moisture_content_pct"] = w;
-            const RunOutput r0 = probe->run(s, 1);
-            for (std::size_t k = 0; k < full.size(); ++k)
-              s["effects"][planted->name][planted->parameters[k]["name"].get<std::string>()] =
-                  planted->parameters[k]["absent"].get<double>() + t * full[k];
-            const RunOutput r1 = probe->run(s, 1);
-            if (!r0.ok || !r1.ok) return INFINITY;
-            const double d =
-                std::log(r1.responses["peak_force_N"].get<double>() / r0.responses["peak_force_N"].get<double>());
-            lo = std::min(lo, d);
-            hi = std::max(hi, d);
-          }
+        for (std::size_t c = 0; c < at_conditions.size(); ++c) {
+          json s = at_conditions[c];
+          for (std::size_t k = 0; k < full.size(); ++k)
+            s["effects"][planted->name][planted->parameters[k]["name"].get<std::string>()] =
+                planted->parameters[k]["absent"].get<double>() + t * full[k];
+          const RunOutput r1 = sizer->run(s, 1);
+          if (!(without[c] > 0) || !r1.ok) return INFINITY;
+          const double d = std::log(r1.responses["peak_force_N"].get<double>() / without[c]);
+          lo = std::min(lo, d);
+          hi = std::max(hi, d);
         }
         // Also at most 0.7 in Δ ln F at any condition: a stalk 2x stiffer everywhere breaks in
         // every test, where its stiffness no longer shows.
@@ -214,21 +225,24 @@ Json run_selftest(const SelftestOptions& o) {
     write_file_atomically(dir / "measurements.json", measurements.dump(1) + "\n");
     json sim_block = su.spec;
     if (!o.settings.empty()) sim_block["settings"] = o.settings;
-    const json study = {
-        {"format", "ricecal-study/1"},
-        {"title", std::string("self-test ") + stem},
-        {"simulator", sim_block},
-        {"factors",
-         {{{"name", "strength"},
-           {"unit", su.factor_unit},
-           {"low", su.low},
-           {"high", su.high},
-           {"scale", su.log ? "log" : "linear"},
-           {"setting", su.factor_pointer}}}},
-        {"responses", {{{"name", "peak_force_N"}, {"unit", "N"}}}},
-        {"measurements", "measurements.json"},
-        {"stages", {{{"kind", "least_squares"}, {"data", "measurements"}, {"relative_step", fit_step}}}},
-        {"output", (dir / "out").string()}};
+    const json study = {{"format", "ricecal-study/1"},
+                        {"title", std::string("self-test ") + stem},
+                        {"simulator", sim_block},
+                        {"factors",
+                         {{{"name", "strength"},
+                           {"unit", su.factor_unit},
+                           {"low", su.low},
+                           {"high", su.high},
+                           {"scale", su.log ? "log" : "linear"},
+                           {"setting", su.factor_pointer}}}},
+                        {"responses", {{{"name", "peak_force_N"}, {"unit", "N"}}}},
+                        {"measurements", "measurements.json"},
+                        {"stages",
+                         {{{"kind", "least_squares"},
+                           {"data", "measurements"},
+                           {"relative_step", fit_step},
+                           {"stop_below_step", stop_below_step}}}},
+                        {"output", (dir / "out").string()}};
     write_file_atomically(dir / "study.json", study.dump(1) + "\n");
     write_file_atomically(dir / "truth.json", Json{{"effect", planted ? Json(planted->name) : Json(nullptr)},
                                                    {"parameters", planted_values},
@@ -247,6 +261,7 @@ Json run_selftest(const SelftestOptions& o) {
       DiagnoseOptions d;
       d.cross_validation = o.cross_validation;
       d.relative_step = fit_step;
+      d.stop_below_step = stop_below_step;
       d.step_fraction = sensitivity_step;
       dj = diagnose_conditions(session.context(), study_observations(st), session.calibrated_factors(),
                                session.calibrated_point(), d);

@@ -40,6 +40,7 @@ void fit_measurements(const StageSpec& spec, StudyContext& ctx, StudyState& stat
   fs.options.max_iterations = o.max_iterations;
   fs.options.tolerance = o.tolerance;
   fs.options.central_differences = o.central_differences;
+  fs.options.stop_below_step = o.stop_below_step;
   fs.stage = "least squares";
   const auto t0 = std::chrono::steady_clock::now();
   const double runner_before = ctx.timing().runner;
@@ -174,6 +175,7 @@ void run_least_squares(const StageSpec& spec, StudyContext& ctx, StudyState& sta
   lo.max_iterations = o.max_iterations;
   lo.tolerance = o.tolerance;
   lo.central_differences = o.central_differences;
+  lo.stop_below_step = o.stop_below_step;
   doe::LeastSquaresFit fit;
   const auto t0 = std::chrono::steady_clock::now();
   const double runner_before = ctx.timing().runner;

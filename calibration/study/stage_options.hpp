@@ -80,6 +80,7 @@ struct LeastSquaresOptions {
   int max_iterations = 50;                    // Levenberg-Marquardt iterations at most
   double tolerance = 1e-8;                    // relative change of chi2 / step at which the fit stops
   bool central_differences = false;           // central instead of forward differences
+  bool stop_below_step = false;               // stop when a step is shorter than relative_step (noisy responses)
   std::uint64_t seed = 0;                     // common seed of every run (0 = the study's base seed)
   double box_half_ranges = 5;  // search box: the screening centre ± this many half-ranges, within the limits
   std::string data;            // what is fitted: "responses" (their "measured" blocks) | "measurements" (every

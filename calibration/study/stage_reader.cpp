@@ -215,7 +215,7 @@ VerificationOptions read_verification(const SchemaCursor& c, const Study& s) {
 
 LeastSquaresOptions read_least_squares(const SchemaCursor& c, const Study& s) {
   c.require_object({"kind", "note", "factors", "start", "start_point", "relative_step", "max_iterations", "tolerance",
-                    "central_differences", "seed", "box_half_ranges", "data"});
+                    "central_differences", "stop_below_step", "seed", "box_half_ranges", "data"});
   LeastSquaresOptions o;
   if (auto f = c.find("factors")) o.factors = factor_list(*f, s);
   if (auto st = c.find("start")) o.start = st->one_of({"optimum", "centre"});
@@ -224,6 +224,7 @@ LeastSquaresOptions read_least_squares(const SchemaCursor& c, const Study& s) {
   o.max_iterations = static_cast<int>(c.integer_or("max_iterations", 50, 1, 10000));
   if (auto t = c.find("tolerance")) o.tolerance = t->positive();
   o.central_differences = c.boolean_or("central_differences", false);
+  o.stop_below_step = c.boolean_or("stop_below_step", false);
   o.seed = static_cast<std::uint64_t>(c.integer_or("seed", 0, 0, 1LL << 40));
   if (auto b = c.find("box_half_ranges")) o.box_half_ranges = b->positive();
   if (auto d = c.find("data")) o.data = d->one_of({"responses", "measurements"});
