@@ -11,6 +11,8 @@ cmake --install "$build" --prefix "$work/prefix" >/dev/null
 cmake -S "$root/core/examples" -B "$work/examples" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
 cmake --build "$work/examples" >/dev/null
-"$work/examples/pour_on_beam" "$work/out" >/dev/null
+# Five frames: the check is that the installed tree builds and runs, not the pour (minutes
+# under the sanitizers).
+"$work/examples/pour_on_beam" "$work/out" 5 >/dev/null
 test -n "$(ls "$work/out")"
 echo "check-install: core/examples built and ran against $work/prefix"

@@ -13,12 +13,15 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 using namespace ricecal::core;
 
 int main(int argc, char** argv) {
   const std::string folder = argc > 1 ? argv[1] : "pour_on_beam_out";
+  // Optional: the last frame (default 55, the whole pour); the install check runs a few only.
+  const int last_frame = argc > 2 ? std::clamp(std::atoi(argv[2]), 0, 55) : 55;
   std::filesystem::create_directories(folder);
 
   // 1. materials and the pair table (every pair that can meet)
@@ -73,7 +76,7 @@ int main(int argc, char** argv) {
   std::printf("%s\ntime step %.3g s\n", sim.time_step_estimate().brief_report().c_str(), sim.time_step());
   TimeSeriesCsv csv(folder + "/pob_series.csv", sim);
   double peak = 0.0;  // largest probe force since the last frame
-  for (int frame = 0; frame <= 55; ++frame) {
+  for (int frame = 0; frame <= last_frame; ++frame) {
     write_vtk(sim, folder + "/pob", frame);
     csv.record(sim);
     std::printf(
