@@ -75,4 +75,15 @@ void require_finite(const nlohmann::ordered_json& doc, const std::string& what, 
   require(doc, what, error_id);
 }
 
+std::string finite_json_text(const nlohmann::json& doc, int indent, const std::string& what,
+                             const std::string& error_id) {
+  require(doc, what, error_id);
+  return doc.dump(indent) + "\n";
+}
+std::string finite_json_text(const nlohmann::ordered_json& doc, int indent, const std::string& what,
+                             const std::string& error_id) {
+  require(doc, what, error_id);
+  return doc.dump(indent) + "\n";
+}
+
 }  // namespace ricecal

@@ -14,8 +14,8 @@
 namespace ricecal {
 
 struct NonFiniteNumber {
-  std::string pointer;  // JSON pointer of the value ("/anova/3/f"; "/" for the whole document)
-  double value = 0;     // NaN, +inf or -inf
+  std::string pointer;       // JSON pointer of the value ("/anova/3/f"; "/" for the whole document)
+  double value = 0;          // NaN, +inf or -inf
   std::string text() const;  // "NaN", "Infinity" or "-Infinity"
 };
 
@@ -27,6 +27,13 @@ std::optional<NonFiniteNumber> find_non_finite(const nlohmann::ordered_json& doc
 // first non-finite number; `what` names the output ("the result", "curve.csv").
 void require_finite(const nlohmann::json& doc, const std::string& what, const std::string& error_id);
 void require_finite(const nlohmann::ordered_json& doc, const std::string& what, const std::string& error_id);
+
+// doc.dump(indent) + "\n" once require_finite(doc, what, error_id) has passed: the text of a
+// JSON document a verb prints or writes, so that no output holds a null where a number was.
+std::string finite_json_text(const nlohmann::json& doc, int indent, const std::string& what,
+                             const std::string& error_id);
+std::string finite_json_text(const nlohmann::ordered_json& doc, int indent, const std::string& what,
+                             const std::string& error_id);
 
 // v itself when finite, else null: for a value that is undefined, written with its reason.
 inline nlohmann::json finite_or_null(double v) {

@@ -55,3 +55,20 @@ TEST_CASE("finite_or_null keeps finite values and turns the rest into null", "[b
   CHECK(ricecal::finite_or_null(-std::numeric_limits<double>::infinity()).is_null());
   CHECK(ricecal::finite_or_null(std::numeric_limits<double>::max()) == std::numeric_limits<double>::max());
 }
+
+TEST_CASE("finite_json_text dumps a finite document and refuses one that holds NaN", "[base]") {
+  nlohmann::ordered_json doc;
+  doc["name"] = "y";
+  doc["r2"] = 0.5;
+  doc["undefined"] = nullptr;
+  CHECK(ricecal::finite_json_text(doc, 1, "the result", "t.output.300") == doc.dump(1) + "\n");
+  CHECK(ricecal::finite_json_text(json{{"a", 1}}, 2, "the result", "t.output.300") == "{\n  \"a\": 1\n}\n");
+  doc["fit"] = {{"press", std::nan("")}};
+  // Without the check the library would print "press": null and nothing would tell.
+  CHECK(doc.dump(1).find("\"press\": null") != std::string::npos);
+  CHECK_THROWS_WITH(ricecal::finite_json_text(doc, 1, "study-result.json", "t.output.300"),
+                    Catch::StartsWith("[t.output.300] /fit/press: study-result.json would hold NaN here"));
+  CHECK_THROWS_WITH(
+      ricecal::finite_json_text(json{{"x", -std::numeric_limits<double>::infinity()}}, 2, "the result", "t.output.300"),
+      Catch::StartsWith("[t.output.300] /x: the result would hold -Infinity here"));
+}

@@ -17,6 +17,10 @@
 //   analyze.schema.107   unknown name (factor, response or term label)
 //   analyze.fit.201      the fit is impossible (fewer runs than terms, singular design);
 //                        wraps the statistics layer's doe::Error and names the response
+//   analyze.fit.202      the equation in actual units overflows (a factor's range is far
+//                        below its unit's scale); names the factor
+//   calibration.output.300  an output would hold NaN or infinity (names the output and the
+//                        JSON pointer); nothing is written
 //   check.input.401      a result/golden file for `ricecal check` is malformed
 //   design.input.501     a bad `ricecal design` option (factor text, alpha, design rules)
 #include "base/error.hpp"

@@ -1,5 +1,6 @@
 #include "doe/anova.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "doe/detail/distributions.hpp"
@@ -107,7 +108,9 @@ AnovaTable anova(const Fit& fit, SumOfSquaresType type) {
   } else if (df_res - df_pe <= 0.0) {
     t.lack_of_fit_note = "not computable: no lack-of-fit degrees of freedom (residual is all pure error)";
   } else {
-    AnovaRow lof = make_row("Lack of Fit", ss_res - ss_pe, df_res - df_pe);
+    // SS_lof = SS_res − SS_pe >= 0; a model that fits the group means exactly leaves a
+    // difference of round-off, which may come out below 0 (then F < 0 and p would be NaN).
+    AnovaRow lof = make_row("Lack of Fit", std::max(0.0, ss_res - ss_pe), df_res - df_pe);
     const AnovaRow pe = make_row("Pure Error", ss_pe, df_pe);
     test_against(lof, pe.ms, pe.df);
     t.rows.push_back(lof);

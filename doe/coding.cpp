@@ -42,7 +42,9 @@ Coding coding_from_range(std::string name, std::string unit, double low, double 
   Coding c;
   c.name = std::move(name);
   c.unit = std::move(unit);
-  c.centre = 0.5 * (low + high);
+  // 0.5 low + 0.5 high is 0.5 (low + high) bit for bit (halving a normal double is exact),
+  // without its overflow for a range near the largest double (1e308 .. 1.7e308).
+  c.centre = 0.5 * low + 0.5 * high;
   c.half_range = 0.5 * (high - low);
   return c;
 }

@@ -1,9 +1,11 @@
 #include "doe/design_writer.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "base/finite.hpp"
 #include "doe/error.hpp"
 #include "doe/report.hpp"
 
@@ -30,7 +32,14 @@ double level(const Design& d, const DesignSpec& spec, LevelUnits units, std::siz
   // The user's own numbers at ±1; every other level follows from the coding.
   if (coded == -1.0) return spec.factors[factor].low;
   if (coded == 1.0) return spec.factors[factor].high;
-  return d.coding[factor].to_actual(coded);
+  const double actual = d.coding[factor].to_actual(coded);
+  // An axial point of a range near the largest double lies beyond it: no level to write.
+  if (!std::isfinite(actual))
+    throw Error("doe.design.120", "factor " + spec.factors[factor].name + "/high",
+                "the level at coded " + shortest_text(coded) + " is beyond the range of a double (" +
+                    shortest_text(spec.factors[factor].low) + " .. " + shortest_text(spec.factors[factor].high) +
+                    " stretched to the design's axial points); rescale the factor (other units)");
+  return actual;
 }
 }  // namespace
 
@@ -71,7 +80,7 @@ std::string design_json(const Design& d, const DesignSpec& spec, LevelUnits unit
   if (spec.seed) j["seed"] = *spec.seed;
   j["centre_points"] = d.centre_points;
   j["notes"] = d.notes;
-  return j.dump(1) + "\n";
+  return ricecal::finite_json_text(j, 1, "the design", "doe.design.120");
 }
 
 }  // namespace ricecal::doe

@@ -15,6 +15,8 @@
 //   doe.design.116   steepest path: bad options (zero coefficients, base factor out of range ...)
 //   doe.design.117   mismatched dimensions (design vs coding, corner lengths ...)
 //   doe.design.118   a design named by a type that does not exist (design_by_name.hpp)
+//   doe.design.120   a design level in actual units beyond a double (an axial point of a
+//                    range near 1e308)
 //   doe.model.121    unknown factor name in a term
 //   doe.model.122    malformed term text
 //   doe.model.123    duplicate term in a model
@@ -25,8 +27,12 @@
 //   doe.fit.205      lack of fit demanded but no replicated points
 //   doe.fit.206      bad fit options
 //   doe.fit.207      canonical analysis of a model with terms of degree > 2
+//   doe.fit.208      responses beyond ±1e150 or differing by less than 1e-150 (their squares
+//                    overflow or underflow a double: a matter of units)
 //   doe.optimize.301 bad response goal (limits, weight, importance)
 //   doe.optimize.302 bad optimiser options / mismatched fits
+//   doe.report.501   a number a text layout cannot show (an equation coefficient that is
+//                    not finite)
 #include "base/error.hpp"
 
 namespace ricecal::doe {

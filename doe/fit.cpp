@@ -41,6 +41,26 @@ void check_inputs(const Model& model, const Eigen::MatrixXd& coded, const Eigen:
         throw Error("doe.fit.203", "run " + std::to_string(i + 1) + "/" + coding[static_cast<std::size_t>(j)].name,
                     "factor setting is not finite");
   }
+  // The sums of squares square the responses: beyond 1e150 a square overflows a double
+  // (the ANOVA turns to inf and NaN), and responses that differ by less than 1e-150 have a
+  // spread whose square underflows to 0 (a false exact fit). Both are a matter of units.
+  constexpr double kLargest = 1e150, kSmallestSpread = 1e-150;
+  if (y.size() > 0) {
+    Eigen::Index far = 0;
+    const double largest = y.cwiseAbs().maxCoeff(&far);
+    if (largest > kLargest)
+      throw Error("doe.fit.208", "run " + std::to_string(far + 1),
+                  "response " + shortest_text(y(far)) +
+                      " is beyond ±1e150: the sums of squares square it, which overflows a double; give the "
+                      "response in a larger unit (e.g. kN for N)");
+    const double spread = y.maxCoeff() - y.minCoeff();
+    if (spread > 0 && spread < kSmallestSpread &&
+        spread > 8.0 * std::numeric_limits<double>::epsilon() * largest)  // not constant to within rounding
+      throw Error("doe.fit.208", "responses",
+                  "the responses differ by at most " + shortest_text(spread) +
+                      ", below 1e-150: the sums of squares square that spread, which underflows a double; give the "
+                      "response in a smaller unit (e.g. mN for N)");
+  }
   if (y.size() < static_cast<Eigen::Index>(model.size())) {
     throw Error("doe.fit.202", "model",
                 std::to_string(y.size()) + " runs cannot estimate " + std::to_string(model.size()) +

@@ -7,6 +7,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "doe/error.hpp"
+
 namespace ricecal::doe {
 
 std::string shortest_text(double v) {
@@ -49,8 +51,9 @@ std::string format_number(double v, int significant) {
 }
 
 namespace {
-// Design-Expert prints p-values with 4 decimals.
+// Design-Expert prints p-values with 4 decimals; an undefined one is N/A like every other cell.
 std::string p_text(double p) {
+  if (!std::isfinite(p)) return "N/A";
   if (p < 1e-4) return "< 0.0001";
   std::ostringstream os;
   os << std::fixed << std::setprecision(4) << p;
@@ -80,7 +83,7 @@ std::string format_anova(const Fit& fit, const std::string& title) {
        << pad(r.source == "Cor Total" ? "" : format_number(r.ms), 14) << pad(r.f ? format_number(*r.f) : "", 11)
        << pad(r.p ? p_text(*r.p) : "", 11);
     // Design-Expert words the Model and Lack of Fit rows only (5 % level).
-    if (r.p && (r.source == "Model" || r.source == "Lack of Fit"))
+    if (r.p && std::isfinite(*r.p) && (r.source == "Model" || r.source == "Lack of Fit"))
       os << (*r.p < 0.05 ? "  significant" : "  not significant");
     os << "\n";
   }
@@ -160,6 +163,11 @@ std::string format_equation(const Polynomial& eq, const std::vector<std::string>
   std::ostringstream os;
   os << response << " =";
   for (std::size_t i = 0; i < eq.terms.size(); ++i) {
+    // An equation has no "N/A": a coefficient that is not a number makes it no equation.
+    if (!std::isfinite(eq.coefficients[i]))
+      throw Error("doe.report.501", "term " + eq.terms[i].label(),
+                  "the coefficient of " + (names.empty() ? eq.terms[i].label() : eq.terms[i].label(names)) +
+                      " is not finite, so the equation is not printed");
     std::ostringstream c;
     c << std::setprecision(6) << std::abs(eq.coefficients[i]);
     os << (i == 0 ? (eq.coefficients[i] < 0 ? " -" : " ") : (eq.coefficients[i] < 0 ? " - " : " + ")) << c.str();

@@ -1,10 +1,12 @@
 #include "calibration/analysis/analysis.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "calibration/analysis/term_label.hpp"
 #include "calibration/error.hpp"
 #include "doe/error.hpp"
+#include "doe/report.hpp"
 
 namespace ricecal::calibration {
 
@@ -37,6 +39,27 @@ doe::Model file_model(const AnalyzeFile& file) {
 }
 
 namespace {
+// A coefficient in actual units is the coded one over the half-ranges of its factors raised
+// to their powers (Design-Expert's uncoding): a range far below the unit's scale overflows
+// it. Named by the factor of the term with the smallest half-range, the input to change.
+void require_finite_equation(const doe::Polynomial& actual, const std::vector<doe::Coding>& coding,
+                             const AnalyzeFile& file, std::size_t response) {
+  for (std::size_t t = 0; t < actual.terms.size(); ++t) {
+    if (std::isfinite(actual.coefficients[t])) continue;
+    const doe::Term& term = actual.terms[t];
+    std::size_t f = 0;
+    for (std::size_t i = 0; i < term.powers.size(); ++i)
+      if (term.powers[i] > 0 && (term.powers[f] == 0 || coding[i].half_range < coding[f].half_range)) f = i;
+    throw Error("analyze.fit.202", "/factors/" + std::to_string(f),
+                "the coefficient of " + term.label(file.factor_names()) + " for response " +
+                    file.responses[response].name +
+                    " in actual units is not finite: the coded coefficient divided by the half-range " +
+                    doe::shortest_text(coding[f].half_range) + " of " + file.factors[f].name +
+                    " to the power of the term overflows a double; give " + file.factors[f].name +
+                    " in a smaller unit so that its range is larger");
+  }
+}
+
 doe::ResponseGoal make_goal(const GoalSpec& g, const ResponseSpec& r) {
   doe::ResponseGoal goal;
   goal.response = r.name;
@@ -90,6 +113,8 @@ Analysis analyze(const AnalyzeFile& file) {
       ra.actual_full = doe::actual_equation(ra.full);
       ra.coded_final = doe::coded_equation(ra.final_fit());
       ra.actual_final = doe::actual_equation(ra.final_fit());
+      require_finite_equation(ra.actual_full, a.coding, file, i);
+      require_finite_equation(ra.actual_final, a.coding, file, i);
       a.responses.push_back(std::move(ra));
     } catch (const doe::Error& e) {
       throw Error("analyze.fit.201", where + " /responses/" + std::to_string(i) + " (" + r.name + ")", e.what());

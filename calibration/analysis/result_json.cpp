@@ -23,7 +23,15 @@ std::string source_name(const std::string& dx_label, const std::vector<FactorSpe
 }
 
 namespace {
-Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+// A number; null where the statistic is undefined (NaN inside doe) and the result says why
+// (`reason` non-empty: under "undefined", or the fit's notes). A NaN without a reason stays
+// NaN, so that the writer refuses the result (base/finite.hpp) instead of hiding it as null.
+Json number(double v, const std::string& reason) {
+  return std::isfinite(v) || reason.empty() ? Json(v) : Json(nullptr);
+}
+Json optional_number(const std::optional<double>& v, const std::string& reason) {
+  return v ? number(*v, reason) : Json(nullptr);
+}
 
 Json anova_json(const doe::AnovaTable& t, const std::vector<FactorSpec>& factors) {
   Json rows = Json::array();
@@ -32,19 +40,25 @@ Json anova_json(const doe::AnovaTable& t, const std::vector<FactorSpec>& factors
                     {"ss", r.ss},
                     {"df", r.df},
                     {"ms", r.ms},
-                    {"f", optional_number(r.f)},
-                    {"p", optional_number(r.p)}});
+                    {"f", optional_number(r.f, t.test_note)},
+                    {"p", optional_number(r.p, t.test_note)}});
   return rows;
 }
 
-// A number, or null when it is undefined (NaN inside doe; the reason is given beside it).
-Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
-
 Json fit_json(const doe::FitStatistics& s) {
-  return {{"std_dev", number(s.std_dev)}, {"mean", number(s.mean)},
-          {"cv_pct", number(s.cv_pct)},   {"r2", number(s.r2)},
-          {"adj_r2", number(s.adj_r2)},   {"pred_r2", number(s.pred_r2)},
-          {"press", number(s.press)},     {"adeq_precision", number(s.adeq_precision)}};
+  Json out = Json::object();
+  for (const auto& [name, v] : {std::pair<const char*, double>{"std_dev", s.std_dev},
+                                {"mean", s.mean},
+                                {"cv_pct", s.cv_pct},
+                                {"r2", s.r2},
+                                {"adj_r2", s.adj_r2},
+                                {"pred_r2", s.pred_r2},
+                                {"press", s.press},
+                                {"adeq_precision", s.adeq_precision}}) {
+    const auto why = s.undefined.find(name);
+    out[name] = number(v, why == s.undefined.end() ? "" : why->second);
+  }
+  return out;
 }
 
 // Why the nulls of this model are null: {"fit": {statistic: reason}, "anova": reason,
@@ -82,14 +96,17 @@ Json model_json(const doe::Fit& fit, const doe::Polynomial& coded, const doe::Po
   Json details = Json::array();
   for (std::size_t i = 0; i < fit.coefficients.size(); ++i) {
     const auto& c = fit.coefficients[i];
+    // Standard errors, t, p and intervals are undefined together, for the reason under
+    // undefined/coefficient_details; estimates and VIF never are.
+    const std::string& why = fit.inference_note;
     details.push_back({{"term", term_name(fit.model.terms[i], factors)},
-                       {"estimate", number(c.estimate)},
-                       {"std_error", number(c.std_error)},
-                       {"t", number(c.t)},
-                       {"p", number(c.p)},
-                       {"vif", number(c.vif)},
-                       {"ci_low", number(c.ci_low)},
-                       {"ci_high", number(c.ci_high)}});
+                       {"estimate", c.estimate},
+                       {"std_error", number(c.std_error, why)},
+                       {"t", number(c.t, why)},
+                       {"p", number(c.p, why)},
+                       {"vif", c.vif},
+                       {"ci_low", number(c.ci_low, why)},
+                       {"ci_high", number(c.ci_high, why)}});
   }
   m["coefficient_details"] = details;
   return m;
@@ -144,11 +161,16 @@ Json result_json(const AnalyzeFile& file, const Analysis& a) {
         coded[file.factors[i].name] = s.coded(static_cast<Eigen::Index>(i));
         actual[file.factors[i].name] = s.actual(static_cast<Eigen::Index>(i));
       }
-      for (std::size_t g = 0; g < s.responses.size(); ++g)
-        pred[a.optimum->goals[g].response] = {{"mean", number(s.responses[g].mean)},
-                                              {"pi_low", number(s.responses[g].pi_low)},
-                                              {"pi_high", number(s.responses[g].pi_high)},
-                                              {"d", number(s.d[g])}};
+      for (std::size_t g = 0; g < s.responses.size(); ++g) {
+        // The prediction interval is undefined where the fit's intervals are (said beside it).
+        const std::string& why = a.responses[a.optimum->response_index[g]].final_fit().inference_note;
+        Json p = {{"mean", s.responses[g].mean},
+                  {"pi_low", number(s.responses[g].pi_low, why)},
+                  {"pi_high", number(s.responses[g].pi_high, why)},
+                  {"d", s.d[g]}};
+        if (p["pi_low"].is_null() || p["pi_high"].is_null()) p["undefined"] = why;
+        pred[a.optimum->goals[g].response] = p;
+      }
       sols.push_back({{"coded", coded}, {"actual", actual}, {"predicted", pred}, {"desirability", s.desirability}});
     }
     Json goals = Json::array();

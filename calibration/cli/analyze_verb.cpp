@@ -26,8 +26,8 @@ void add_analyze_verb(CLI::App& app, int& exit_code) {
   sub->callback([args, &exit_code] {
     const auto file = calibration::read_analyze_file(args->file);
     const auto analysis = calibration::analyze(file);
-    const std::string text =
-        args->json ? calibration::result_json(file, analysis).dump(1) + "\n" : calibration::text_report(file, analysis);
+    const std::string text = args->json ? calibration::json_text(calibration::result_json(file, analysis), "the result")
+                                        : calibration::text_report(file, analysis);
     if (args->output.empty())
       std::cout << text;
     else

@@ -109,16 +109,17 @@ void add_design_verb(CLI::App& app, int& exit_code) {
     spec.generators = args->generators;
     spec.alpha = args->alpha;
     if (args->seed >= 0) spec.seed = static_cast<std::uint64_t>(args->seed);
-    doe::Design d;
+    const auto units = args->units == "coded" ? doe::LevelUnits::coded : doe::LevelUnits::actual;
+    std::string out;
     try {
-      d = doe::make_design(spec);
+      const doe::Design d = doe::make_design(spec);
+      // The writers refuse a level that is not finite (an axial point beyond the largest double).
+      out = args->format == "csv" ? doe::design_csv(d, spec, units) : doe::design_json(d, spec, units);
     } catch (const doe::Error& e) {
       // The location becomes the command-line option; doe's id stays in the message.
       throw calibration::Error("design.input.501", option_of(e.location(), args->factors, spec),
                                "[" + e.id() + "] " + e.message());
     }
-    const auto units = args->units == "coded" ? doe::LevelUnits::coded : doe::LevelUnits::actual;
-    const std::string out = args->format == "csv" ? doe::design_csv(d, spec, units) : doe::design_json(d, spec, units);
     if (args->output.empty())
       std::cout << out;
     else

@@ -50,8 +50,9 @@ void add_diagnose_verb(CLI::App& app, int& exit_code) {
       auto j = calibration::diagnose_conditions(session.context(), calibration::study_observations(study),
                                                 session.calibrated_factors(), session.calibrated_point(), d);
       j["study_file"] = study.file;
+      // The JSON is checked (no NaN or infinity) before the text is rendered from it.
+      calibration::write_json_atomically(session.folder() / "diagnosis.json", j);
       std::string text = calibration::diagnosis_text(j);
-      calibration::write_file_atomically(session.folder() / "diagnosis.json", j.dump(1) + "\n");
       calibration::write_file_atomically(session.folder() / "diagnosis.md", text);
       return std::pair{std::move(j), std::move(text)};
     });

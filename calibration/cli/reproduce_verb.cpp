@@ -93,7 +93,7 @@ void add_reproduce_verb(CLI::App& app, int& exit_code) {
                                     {"explained", disagree - unexplained},
                                     {"unexplained", unexplained},
                                     {"kinds", kinds}}}};
-      calibration::write_file_atomically(args->json, j.dump(1) + "\n");
+      calibration::write_json_atomically(args->json, j);
     }
     exit_code = args->strict && unexplained > 0 ? kDifference : kOk;
   });

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "calibration/analysis/atomic_write.hpp"
 #include "calibration/runner/runner.hpp"
 #include "calibration/study/study.hpp"
 #include "calibration/study/study_context.hpp"
@@ -44,7 +45,7 @@ void print_summary(const nlohmann::ordered_json& r, const std::filesystem::path&
   for (const auto& s : r["stages"])
     if (s["kind"] == "verification")
       for (const auto& q : s["responses"])
-        if (q.contains("rel_error_pct"))
+        if (q.contains("rel_error_pct") && q["rel_error_pct"].is_number())
           std::printf("verification: %s = %s (measured %s): relative error %.3g %%\n",
                       q["name"].get<std::string>().c_str(), g6(q["mean"].get<double>()).c_str(),
                       g6(q["measured"].get<double>()).c_str(), q["rel_error_pct"].get<double>());
@@ -92,7 +93,7 @@ void add_run_verb(CLI::App& app, int& exit_code) {
     try {
       const auto r = calibration::run_study(study, o);
       if (a->json)
-        std::cout << r.dump(1) << "\n";
+        std::cout << calibration::json_text(r, "the study result");
       else
         print_summary(r, dir);
       exit_code = kOk;

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "base/json_text.hpp"
+#include "calibration/analysis/atomic_write.hpp"
 #include "calibration/diagnosis/selftest.hpp"
 
 namespace ricecal::cli {
@@ -47,7 +48,7 @@ void add_selftest_verb(CLI::App& app, int& exit_code) {
     if (!a->settings.empty()) o.settings = ricecal::read_json_file(a->settings, "selftest.input.604");
     const auto r = calibration::run_selftest(o);
     if (a->json) {
-      std::cout << r.dump(1) << "\n";
+      std::cout << calibration::json_text(r, "the self-test result");
     } else {
       auto pct = [](const nlohmann::ordered_json& v) {
         return v.is_number() ? std::to_string(100 * v.get<double>()).substr(0, 5) + " %" : std::string("–");

@@ -7,6 +7,7 @@
 // derivation (Eqs 1-10 beside Table A7).
 #include "verb.hpp"
 
+#include "base/finite.hpp"
 #include "base/json_text.hpp"
 #include "sims/effects/effect.hpp"
 #include "sims/error.hpp"
@@ -144,8 +145,11 @@ void add_sim_verb(CLI::App& app, int& exit_code) {
     const nlohmann::json out = ricecal::sims::run_virtual_test(
         *test, read_settings(*settings), [line](const ricecal::sims::Progress& p) { line->update(p); });
     line.reset();  // ends the progress line before the result is printed
+    // Both forms show the result's numbers (the responses, the derive-bonds table made from
+    // the same values): none may be NaN or infinite (JSON would show null).
+    const std::string text = ricecal::finite_json_text(out, 2, "the result of sim " + *test, "sims.output.402");
     if (*json)
-      std::printf("%s\n", out.dump(2).c_str());
+      std::fputs(text.c_str(), stdout);
     else
       print_human(out);
     exit_code = kOk;

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "calibration/analysis/atomic_write.hpp"
 #include "calibration/runner/runner.hpp"
 #include "verb.hpp"
 
@@ -17,7 +18,7 @@ int print_study_result(const char* verb, const std::string& study, bool as_json,
   try {
     const auto [json, text] = produce();
     if (as_json)
-      std::cout << json.dump(1) << "\n";
+      std::cout << calibration::json_text(json, std::string("the result of ") + verb);
     else
       std::cout << text;
     return kOk;

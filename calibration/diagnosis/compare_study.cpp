@@ -95,7 +95,7 @@ Json compare_study(const Study& study, const CompareOptions& o, std::string& tex
   std::error_code ec;
   if (std::filesystem::exists(current)) {
     const Json old = parse_json(read_text_file(current.string(), "study.io.100"), current.string(), "study.json.100");
-    if (old.contains("model") && old["model"] != j["model"]) write_file_atomically(kept, old.dump(1) + "\n");
+    if (old.contains("model") && old["model"] != j["model"]) write_json_atomically(kept, old);
   }
   Json before;
   const auto before_file = o.before.empty() ? kept : o.before;
@@ -113,6 +113,8 @@ Json compare_study(const Study& study, const CompareOptions& o, std::string& tex
         {"fit", before["fit"]},
         {"chi2_ratio", before["fit"]["chi2"].get<double>() > 0 ? Json(c.fit.chi2 / before["fit"]["chi2"].get<double>())
                                                                : Json(nullptr)}};
+  // Every number of the plots and of comparison.md is in the JSON: checked before any is written.
+  require_finite_output(j, "comparison.json");
   std::string note;
   const auto scripts = write_comparison_plots(c, b, folder / "plots", o.plots, note);
   j["plots"] = scripts;
@@ -123,7 +125,7 @@ Json compare_study(const Study& study, const CompareOptions& o, std::string& tex
   text += "\n\n" + comparison_text(c, b) + "\nPlots: ";
   for (const auto& s : scripts) text += (folder / "plots" / s).replace_extension(".png").string() + " ";
   text += "\n";
-  write_file_atomically(current, j.dump(1) + "\n");
+  write_json_atomically(current, j);
   write_file_atomically(folder / "comparison.md", text);
   return j;
 }

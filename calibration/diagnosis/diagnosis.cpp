@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/diagnosis/model_comparison.hpp"
 #include "calibration/error.hpp"
@@ -16,13 +17,25 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
+// Three significant digits for the words and tables. Every number shown is in the JSON
+// document too, which is checked before any of it is written; a number that is not finite
+// here has no words.
 std::string g3(double v) {
+  if (!std::isfinite(v))
+    throw Error("calibration.output.300", "diagnosis",
+                std::string("a number of the diagnosis would be ") + (std::isnan(v) ? "NaN" : "infinite"));
   char b[32];
   std::snprintf(b, sizeof b, "%.3g", v);
   return b;
 }
 
 Json opt(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+
+// "[low, high]" of a 95 % interval, or "[interval undefined]" where it is null.
+std::string interval(const Json& ci) {
+  return ci.is_array() ? "[" + g3(ci[0].get<double>()) + ", " + g3(ci[1].get<double>()) + "]"
+                       : std::string("[interval undefined]");
+}
 
 struct Candidate {
   std::string name, description;
@@ -261,11 +274,17 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
       Json params = Json::object();
       for (std::size_t e = 0; e < f.extra.size(); ++e) {
         const double v = ef.extra_values[e], se = ef.extra_se[e];
-        params[f.extra[e].name] = {{"value", v},
-                                   {"std_error", se},
-                                   {"ci95", {v - 1.96 * se, v + 1.96 * se}},
-                                   {"unit", f.extra[e].unit},
-                                   {"at_bound", static_cast<bool>(ef.fit.at_bound[static_cast<std::size_t>(p) + e])}};
+        // An effect parameter the conditions do not feel has no standard error (nor interval).
+        const std::string no_se =
+            "the conditions do not change with this parameter at the refit's step, so its "
+            "standard error is undefined";
+        Json q = {{"value", v}};
+        put_statistic(q, "std_error", se, no_se);
+        q["ci95"] = std::isfinite(se) ? Json{v - 1.96 * se, v + 1.96 * se} : Json(nullptr);
+        if (!std::isfinite(se)) q["undefined"]["ci95"] = no_se;
+        q["unit"] = f.extra[e].unit;
+        q["at_bound"] = static_cast<bool>(ef.fit.at_bound[static_cast<std::size_t>(p) + e]);
+        params[f.extra[e].name] = q;
       }
       rj["parameters"] = params;
       Json fp = Json::object();
@@ -323,8 +342,10 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   Json verdict;
   const bool within = before.p_value && *before.p_value >= o.alpha;
   const bool explains = best && refit_json[*best].value("within_noise_after", false);
-  const std::string fit_words =
-      "χ²/dof = " + g3(before.ratio.value_or(NAN)) + ", p = " + g3(before.p_value.value_or(NAN));
+  // Without degrees of freedom there is no χ²/dof and no p: the words say so instead.
+  const std::string fit_words = before.ratio && before.p_value
+                                    ? "χ²/dof = " + g3(*before.ratio) + ", p = " + g3(*before.p_value)
+                                    : "χ² = " + g3(before.chi2) + "; " + before.note;
   if (within) {
     verdict = {{"missing_effect", nullptr}, {"explains_misfit", false}, {"follows_covariate", nullptr}};
     verdict["words"] = "the calibrated model fits the measurements within their noise (" + fit_words +
@@ -342,8 +363,7 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
                     ": adding it lowers χ² from " + g3(bf.fit.chi2) + " to " + g3(rj["chi2_after"].get<double>()) +
                     " (" + rj["evidence"].get<std::string>() + ")";
     for (auto it = rj["parameters"].begin(); it != rj["parameters"].end(); ++it)
-      w += "; " + it.key() + " = " + g3((*it)["value"].get<double>()) + " [" + g3((*it)["ci95"][0].get<double>()) +
-           ", " + g3((*it)["ci95"][1].get<double>()) + "]";
+      w += "; " + it.key() + " = " + g3((*it)["value"].get<double>()) + " " + interval((*it)["ci95"]);
     for (std::size_t idx : order)
       if (idx != *best && refit_json[idx].value("significant", false) &&
           refit_json[idx]["chi2_after"].get<double>() < best_chi2 + 2)
@@ -366,8 +386,13 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   out["fit_before"] = {
       {"chi2", bf.fit.chi2}, {"dof", n - p}, {"p", opt(before.p_value)}, {"converged", bf.fit.converged}};
   Json fp = Json::object();
-  for (std::size_t j = 0; j < factors.size(); ++j)
-    fp[s.factors[factors[j]].name] = {{"value", bf.point[factors[j]]}, {"std_error", bf.factor_se[j]}};
+  for (std::size_t j = 0; j < factors.size(); ++j) {
+    Json q = {{"value", bf.point[factors[j]]}};
+    put_statistic(q, "std_error", bf.factor_se[j],
+                  "the conditions do not change with this factor at the fit's step, so its standard error is "
+                  "undefined");
+    fp[s.factors[factors[j]].name] = q;
+  }
   out["calibrated_factors"] = fp;
   out["verdict"] = verdict;
   out["candidates"] = list;
@@ -391,8 +416,7 @@ std::string diagnosis_text(const Json& d) {
     std::string params;
     if (c.contains("parameters"))
       for (auto it = c["parameters"].begin(); it != c["parameters"].end(); ++it)
-        params += it.key() + " = " + g3((*it)["value"].get<double>()) + " [" + g3((*it)["ci95"][0].get<double>()) +
-                  ", " + g3((*it)["ci95"][1].get<double>()) + "] ";
+        params += it.key() + " = " + g3((*it)["value"].get<double>()) + " " + interval((*it)["ci95"]) + " ";
     t += "| " + c["effect"].get<std::string>() + " | " + num(c, "lm") + " | " + num(c, "score_p_holm") + " | " +
          num(c, "predicted_chi2_drop") + " | " + num(c, "rho2") + " | " + num(c, "chi2_after") + " | " +
          num(c, "delta_aicc") + " | " + num(c, "delta_bic") + " | " + c.value("evidence", "–") + " | " +

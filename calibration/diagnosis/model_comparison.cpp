@@ -9,6 +9,7 @@
 
 #include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
+#include "calibration/error.hpp"
 
 #include <gsl/gsl_cdf.h>
 
@@ -18,7 +19,13 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
+// Three significant digits for the words and tables. Every number shown is in the JSON
+// document too, which is checked before any of it is written; a number that is not finite
+// here has no words.
 std::string g3(double v) {
+  if (!std::isfinite(v))
+    throw Error("calibration.output.300", "comparison",
+                std::string("a number of the comparison would be ") + (std::isnan(v) ? "NaN" : "infinite"));
   char b[32];
   std::snprintf(b, sizeof b, "%.3g", v);
   return b;
@@ -298,9 +305,12 @@ std::vector<std::string> write_comparison_plots(const Comparison& c, const Json*
       for (const auto& [n, x] : r.covariates)
         if (n == name) {
           const Json* b = before_row(before, r.observation.where);
+          // A condition the comparison before did not have: '?', gnuplot's missing value (set below).
+          char before_model[32] = "?";
+          if (b) std::snprintf(before_model, sizeof before_model, "%.10g", (*b)["model"].get<double>());
           char line[256];
-          std::snprintf(line, sizeof line, "%.10g %.10g %.10g %.10g %.10g %.10g\n", x, r.observation.mean,
-                        r.observation.se, r.model, b ? (*b)["model"].get<double>() : NAN, r.z);
+          std::snprintf(line, sizeof line, "%.10g %.10g %.10g %.10g %s %.10g\n", x, r.observation.mean,
+                        r.observation.se, r.model, before_model, r.z);
           rows.emplace_back(x, line);
         }
     std::sort(rows.begin(), rows.end());
@@ -309,7 +319,8 @@ std::vector<std::string> write_comparison_plots(const Comparison& c, const Json*
     write_file_atomically(folder / (stem + ".dat"), data);
     std::string gp = "# model and measurement against " + name + "\n# redraw: gnuplot " + stem + ".gp\n";
     gp += "set terminal pngcairo size 900,420 noenhanced font 'Sans,10'\nset output '" + stem + ".png'\n";
-    gp += "set grid\nset multiplot layout 1,2\nset xlabel '" + name + "'\nset ylabel 'response (" + unit + ")'\n";
+    gp += "set datafile missing '?'\nset grid\nset multiplot layout 1,2\nset xlabel '" + name +
+          "'\nset ylabel 'response (" + unit + ")'\n";
     gp += "set key top left\nplot '" + stem +
           ".dat' using 1:2:3 with yerrorbars pt 7 title 'measured ± SE', '' using 1:4 "
           "with linespoints pt 5 title 'model'";

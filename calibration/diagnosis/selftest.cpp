@@ -207,7 +207,7 @@ Json run_selftest(const SelftestOptions& o) {
          {{{"name", "loading_speed_m_s"}, {"unit", "m/s"}, {"setting", "/bending/loading_speed_m_s"}},
           {{"name", "moisture_content_pct"}, {"unit", "%"}}}},
         {"conditions", conds}};
-    write_file_atomically(dir / "measurements.json", measurements.dump(1) + "\n");
+    write_json_atomically(dir / "measurements.json", measurements);
     json sim_block = su.spec;
     if (!o.settings.empty()) sim_block["settings"] = o.settings;
     const json study = {{"format", "ricecal-study/1"},
@@ -224,13 +224,11 @@ Json run_selftest(const SelftestOptions& o) {
                         {"measurements", "measurements.json"},
                         {"stages", {{{"kind", "least_squares"}, {"data", "measurements"}}}},
                         {"output", (dir / "out").string()}};
-    write_file_atomically(dir / "study.json", study.dump(1) + "\n");
-    write_file_atomically(dir / "truth.json", Json{{"effect", planted ? Json(planted->name) : Json(nullptr)},
+    write_json_atomically(dir / "study.json", study);
+    write_json_atomically(dir / "truth.json", Json{{"effect", planted ? Json(planted->name) : Json(nullptr)},
                                                    {"parameters", planted_values},
                                                    {"strength", strength},
-                                                   {"noise_cv", cv}}
-                                                      .dump(1) +
-                                                  "\n");
+                                                   {"noise_cv", cv}});
     Json dj;
     try {
       const Study st = read_study(dir / "study.json");
@@ -251,7 +249,7 @@ Json run_selftest(const SelftestOptions& o) {
             {"fit_before", {{"chi2", nullptr}, {"p", nullptr}}}};
       ++failed;
     }
-    write_file_atomically(dir / "diagnosis.json", dj.dump(1) + "\n");
+    write_json_atomically(dir / "diagnosis.json", dj);
     const Json& named = dj["verdict"]["missing_effect"];
     Json row = {{"trial", t + 1},
                 {"planted", planted ? Json(planted->name) : Json(nullptr)},
@@ -303,7 +301,7 @@ Json run_selftest(const SelftestOptions& o) {
   out["targets"] = {
       {"recovery_rate", ">= 0.9"}, {"false_alarm_rate", "<= 0.1"}, {"error_ratio_after_adding", "<= 0.2"}};
   out["trials"] = trials;
-  write_file_atomically(o.output / "selftest.json", out.dump(1) + "\n");
+  write_json_atomically(o.output / "selftest.json", out);
   return out;
 }
 

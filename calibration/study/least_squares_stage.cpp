@@ -9,6 +9,7 @@
 // the screening centre, cut at the physical limits.
 #include <cmath>
 
+#include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/diagnosis/condition_runs.hpp"
 #include "calibration/error.hpp"
@@ -22,6 +23,31 @@ namespace ricecal::calibration {
 using Json = nlohmann::ordered_json;
 
 namespace {
+
+// A factor the responses do not follow at the fit's finite-difference step has a zero column
+// in the Jacobian: (JᵀJ)⁻¹ has no finite entry for it.
+constexpr const char* kNoStandardError =
+    "the responses do not change with this factor at the fit's finite-difference step (its column of the "
+    "Jacobian is 0), so its standard error is undefined";
+
+// rec["correlation"]: the estimates' correlation matrix, null (with the reason) where a
+// standard error is undefined.
+void put_correlations(Json& rec, const Eigen::MatrixXd& cov) {
+  Json corr = Json::array();
+  bool undefined = false;
+  for (Eigen::Index a = 0; a < cov.rows(); ++a) {
+    Json row = Json::array();
+    for (Eigen::Index b = 0; b < cov.cols(); ++b) {
+      const double d = std::sqrt(cov(a, a) * cov(b, b));
+      const double c = d > 0 ? cov(a, b) / d : 0.0;
+      undefined = undefined || !std::isfinite(c);
+      row.push_back(std::isfinite(c) ? Json(c) : Json(nullptr));
+    }
+    corr.push_back(row);
+  }
+  rec["correlation"] = corr;
+  if (undefined) rec["undefined"]["correlation"] = kNoStandardError;
+}
 
 // "data": "measurements": the factors fitted to every condition of the study's measurements
 // files (each residual divided by its condition's standard error).
@@ -57,24 +83,13 @@ void fit_measurements(const StageSpec& spec, StudyContext& ctx, StudyState& stat
   Json params = Json::array();
   for (std::size_t j = 0; j < factors.size(); ++j) {
     const StudyFactor& f = s.factors[factors[j]];
-    Json j2 = {{"factor", f.name},
-               {"value", p.point[factors[j]]},
-               {"unit", f.unit},
-               {"std_error", cf.factor_se[j]},
-               {"coded", cf.fit.estimate(static_cast<Eigen::Index>(j))},
-               {"coded_std_error", cf.fit.standard_errors(static_cast<Eigen::Index>(j))},
-               {"at_bound", static_cast<bool>(cf.fit.at_bound[j])}};
+    Json j2 = {{"factor", f.name}, {"value", p.point[factors[j]]}, {"unit", f.unit}};
+    put_statistic(j2, "std_error", cf.factor_se[j], kNoStandardError);
+    j2["coded"] = cf.fit.estimate(static_cast<Eigen::Index>(j));
+    put_statistic(j2, "coded_std_error", cf.fit.standard_errors(static_cast<Eigen::Index>(j)), kNoStandardError);
+    j2["at_bound"] = static_cast<bool>(cf.fit.at_bound[j]);
     if (f.article) j2["article"] = *f.article;
     params.push_back(j2);
-  }
-  Json corr = Json::array();
-  for (Eigen::Index a = 0; a < cf.fit.covariance.rows(); ++a) {
-    Json row = Json::array();
-    for (Eigen::Index b = 0; b < cf.fit.covariance.cols(); ++b) {
-      const double d = std::sqrt(cf.fit.covariance(a, a) * cf.fit.covariance(b, b));
-      row.push_back(d > 0 ? cf.fit.covariance(a, b) / d : 0.0);
-    }
-    corr.push_back(row);
   }
   Json residuals = Json::array();
   for (std::size_t i = 0; i < obs.size(); ++i) {
@@ -93,7 +108,7 @@ void fit_measurements(const StageSpec& spec, StudyContext& ctx, StudyState& stat
   rec["seed"] = fs.seeds.front();
   rec["seeds"] = fs.seeds;
   rec["parameters"] = params;
-  rec["correlation"] = corr;
+  put_correlations(rec, cf.fit.covariance);
   rec["residuals"] = residuals;
   rec["chi2"] = cf.fit.chi2;
   rec["dof"] = cf.fit.dof;
@@ -196,26 +211,14 @@ void run_least_squares(const StageSpec& spec, StudyContext& ctx, StudyState& sta
     // Delta method: d actual / d coded = half-range (linear) or ln(10)·half-range·value (log10).
     const double se_actual =
         f.log ? std::log(10.0) * coding[j].half_range * v * se_coded : coding[j].half_range * se_coded;
-    Json j2 = {{"factor", f.name},
-               {"value", v},
-               {"unit", f.unit},
-               {"std_error", se_actual},
-               {"coded", fit.estimate(J)},
-               {"coded_std_error", se_coded},
-               {"at_bound", static_cast<bool>(fit.at_bound[j])}};
-    if (f.log) j2["factor_of_one_se"] = std::pow(10.0, coding[j].half_range * se_coded);
+    Json j2 = {{"factor", f.name}, {"value", v}, {"unit", f.unit}};
+    put_statistic(j2, "std_error", se_actual, kNoStandardError);
+    j2["coded"] = fit.estimate(J);
+    put_statistic(j2, "coded_std_error", se_coded, kNoStandardError);
+    j2["at_bound"] = static_cast<bool>(fit.at_bound[j]);
+    if (f.log) put_statistic(j2, "factor_of_one_se", std::pow(10.0, coding[j].half_range * se_coded), kNoStandardError);
     if (f.article) j2["article"] = *f.article;
     params.push_back(j2);
-  }
-  Json corr = Json::array();
-  for (std::size_t a = 0; a < k; ++a) {
-    Json row = Json::array();
-    for (std::size_t b = 0; b < k; ++b) {
-      const auto A = static_cast<Eigen::Index>(a), B = static_cast<Eigen::Index>(b);
-      const double d = std::sqrt(fit.covariance(A, A) * fit.covariance(B, B));
-      row.push_back(d > 0 ? fit.covariance(A, B) / d : 0.0);
-    }
-    corr.push_back(row);
   }
   Json residuals = Json::array();
   for (std::size_t m = 0; m < measured.size(); ++m) {
@@ -234,7 +237,7 @@ void run_least_squares(const StageSpec& spec, StudyContext& ctx, StudyState& sta
   rec["pointer"] = spec.pointer;
   rec["seed"] = seed;
   rec["parameters"] = params;
-  rec["correlation"] = corr;
+  put_correlations(rec, fit.covariance);
   rec["residuals"] = residuals;
   rec["chi2"] = fit.chi2;
   rec["dof"] = fit.dof;

@@ -71,13 +71,11 @@ void run_optimum(const StageSpec& spec, StudyContext& ctx, StudyState& state) {
   PointOutcome p;
   p.from = "optimum";
   p.point = point_from_coded(s, surf.base, surf.factors, surf.coding, best.coded);
-  for (std::size_t g = 0; g < best.responses.size(); ++g)
-    p.predicted[a.optimum->goals[g].response] = {{"mean", best.responses[g].mean},
-                                                 {"pi_low", best.responses[g].pi_low},
-                                                 {"pi_high", best.responses[g].pi_high},
-                                                 {"d", best.d[g]}};
-  const bool boundary = best.coded.cwiseAbs().maxCoeff() > 0.999;
   const Json full = result_json(file, a);
+  // The best solution's predictions as the result gives them: mean, prediction interval
+  // (null beside its reason where the surface leaves it undefined) and desirability.
+  p.predicted = full["optimum"]["predicted"];
+  const bool boundary = best.coded.cwiseAbs().maxCoeff() > 0.999;
   Json rec;
   rec["kind"] = "optimum";
   rec["pointer"] = spec.pointer;

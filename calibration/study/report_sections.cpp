@@ -273,7 +273,10 @@ std::string verification(const Json& r, const Json& s, const PlotSet& plots) {
     for (const auto& v : q["values"]) runs += (runs.empty() ? "" : ", ") + num(v);
     md += "| " + q["name"].get<std::string>() + " | " + runs + " | " + num(q["mean"]) + " | " + num(q["sd"], 3) +
           " | " + num(q.value("measured", Json())) + " | " +
-          (q.contains("rel_error_pct") ? num(q["rel_error_pct"], 3) + " %" : "") + " | " +
+          (!q.contains("rel_error_pct")     ? std::string()
+           : q["rel_error_pct"].is_number() ? num(q["rel_error_pct"], 3) + " %"
+                                            : std::string("n/a (the measured mean is 0)")) +
+          " | " +
           (q.contains("predicted")
                ? num(q["predicted"]["mean"]) +
                      (q.contains("inside_prediction_interval")

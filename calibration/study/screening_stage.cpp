@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/analysis/result_json.hpp"
 #include "calibration/error.hpp"
@@ -150,20 +151,21 @@ void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) 
   // t critical: the CI half-width over the standard error (the fit's CI level is 1 − alpha).
   const auto& c1 = fit.coefficients[1];
   const double t_crit = c1.std_error > 0 ? (c1.ci_high - c1.estimate) / c1.std_error : NAN;
+  // Why t, p and the critical t are undefined when they are (the fit says it in words).
+  const std::string no_t =
+      !fit.inference_note.empty() ? fit.inference_note : "the standard errors of the screening fit are 0";
   std::vector<std::string> no_effect;
   std::vector<bool> has_effect(s.factors.size(), false);
   for (std::size_t f : order) {
     const auto& c = fit.coefficients[1 + f];
     const double effect = 2 * c.estimate;
     const double pct = mean != 0 ? 100 * effect / std::abs(mean) : NAN;
-    Json e = {{"factor", s.factors[f].name},
-              {"coefficient", c.estimate},
-              {"effect", effect},
-              {"effect_pct_of_mean", pct},
-              {"std_error", c.std_error},
-              {"t", c.t},
-              {"p", c.p},
-              {"significant", c.p < o.alpha}};
+    Json e = {{"factor", s.factors[f].name}, {"coefficient", c.estimate}, {"effect", effect}};
+    put_statistic(e, "effect_pct_of_mean", pct, "the mean response of the screening is 0");
+    e["std_error"] = c.std_error;
+    put_statistic(e, "t", c.t, no_t);
+    put_statistic(e, "p", c.p, no_t);
+    e["significant"] = c.p < o.alpha;
     bool none = std::isfinite(pct) && std::abs(pct) < o.no_effect_pct;
     if (o.one_at_a_time) {
       const double change = oat_high[f] - oat_low[f];
@@ -173,12 +175,12 @@ void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) 
       const double deviation_pct = oat_centre != 0 ? 100 * deviation / std::abs(oat_centre) : NAN;
       none = std::isfinite(deviation_pct) && deviation_pct < o.no_effect_pct;
       // A difference of two single runs scatters by √2 · sd; within 2 of those it is not seen.
-      e["one_at_a_time"] = {{"low", oat_low[f]},
-                            {"high", oat_high[f]},
-                            {"change", change},
-                            {"change_pct", change_pct},
-                            {"largest_deviation_pct", deviation_pct},
-                            {"within_seed_scatter", seed_sd > 0 && deviation < 2 * std::sqrt(2.0) * seed_sd}};
+      Json oat = {{"low", oat_low[f]}, {"high", oat_high[f]}, {"change", change}};
+      const std::string zero_centre = "the response at the probe point is 0";
+      put_statistic(oat, "change_pct", change_pct, zero_centre);
+      put_statistic(oat, "largest_deviation_pct", deviation_pct, zero_centre);
+      oat["within_seed_scatter"] = seed_sd > 0 && deviation < 2 * std::sqrt(2.0) * seed_sd;
+      e["one_at_a_time"] = oat;
     }
     e["no_effect"] = none;
     if (none) no_effect.push_back(s.factors[f].name);
@@ -224,7 +226,7 @@ void run_screening(const StageSpec& spec, StudyContext& ctx, StudyState& state) 
       {"kind", design.kind}, {"runs", design.runs()}, {"centre_points", design.centre_points}, {"notes", design.notes}};
   rec["response"] = resp.name;
   rec["alpha"] = o.alpha;
-  rec["t_critical"] = t_crit;
+  put_statistic(rec, "t_critical", t_crit, no_t);
   rec["table"] = design_table(s, all, design.coded, runs, analysis);
   rec["effects"] = effects;
   rec["seed_scatter"] = scatter;

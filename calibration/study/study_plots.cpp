@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "calibration/analysis/atomic_write.hpp"
+#include "calibration/error.hpp"
 
 namespace ricecal::calibration {
 
@@ -37,7 +38,13 @@ double evaluate_terms(const Json& coefficients, const std::vector<std::string>& 
 
 namespace {
 
+// A number of plot data or a script: the result they come from holds finite numbers only, but
+// a surface evaluated over its grid (or a log factor's 10^v) can still overflow.
 std::string num(double v) {
+  if (!std::isfinite(v))
+    throw Error("calibration.output.300", "plots/",
+                std::string("a plotted number would be ") + (std::isnan(v) ? "NaN" : "infinite") +
+                    " (a surface evaluated beyond the range of a double); the plots are not written");
   char b[40];
   std::snprintf(b, sizeof b, "%.10g", v);
   return b;
@@ -111,15 +118,15 @@ void pareto(Writer& w, const Json& r) {
                      "\nset style fill solid 0.6\nset boxwidth 0.6\n"
                      "set key inside top right box opaque\n"
                      "set yrange [0:*]\nset xtics rotate by -30\n";
-  if (standardized && (*s)["t_critical"].is_number())
-    body += "tcrit = " + num((*s)["t_critical"].get<double>()) + "\n";
-  else
-    body += "tcrit = NaN\n";
+  const bool tcrit = standardized && (*s)["t_critical"].is_number();
+  if (tcrit) body += "tcrit = " + num((*s)["t_critical"].get<double>()) + "\n";
   body +=
       "plot 'pareto.dat' using 1:3:(($4 >= 0) ? 0x3070b0 : 0xd06020):xtic(2) with boxes lc rgb variable "
-      "title 'effect (blue +, orange -)', tcrit with lines dt 2 lc rgb 'black' title sprintf('t critical "
-      "(alpha %g) = %.3g', " +
-      num((*s)["alpha"].get<double>()) + ", tcrit)";
+      "title 'effect (blue +, orange -)'";
+  // Without t (an exact fit) there is no critical line to draw.
+  if (tcrit)
+    body += ", tcrit with lines dt 2 lc rgb 'black' title sprintf('t critical (alpha %g) = %.3g', " +
+            num((*s)["alpha"].get<double>()) + ", tcrit)";
   w.add("pareto", "Pareto chart of the screening's standardized effects", "screening", data, body);
 }
 

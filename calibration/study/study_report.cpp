@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "calibration/analysis/atomic_write.hpp"
+#include "calibration/error.hpp"
 #include "calibration/study/report_sections.hpp"
 
 namespace ricecal::calibration {
@@ -15,7 +16,13 @@ namespace ricecal::calibration {
 using Json = nlohmann::ordered_json;
 
 std::string readable(double v, int digits) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "–" : (v > 0 ? "inf" : "-inf");
+  // The report is rendered from a result checked to hold finite numbers only (an undefined
+  // statistic is null there and shows as an empty cell); a number computed from them that
+  // is not finite has no text in a report.
+  if (!std::isfinite(v))
+    throw Error("calibration.output.300", "report.md",
+                std::string("a number of the report would be ") + (std::isnan(v) ? "NaN" : "infinite") +
+                    "; the report is not written");
   char b[48];
   const double a = std::abs(v);
   if (a != 0 && (a < 1e-3 || a >= 1e6))
@@ -26,6 +33,13 @@ std::string readable(double v, int digits) {
 }
 
 namespace {
+
+// "4.46 %", or "n/a (why)" for a relative error the result leaves undefined (null).
+std::string percent(const Json& q, const char* key) {
+  if (q[key].is_number()) return readable(q[key].get<double>(), 3) + " %";
+  const Json& why = q.contains("undefined") ? q["undefined"].value(key, Json()) : Json();
+  return "n/a" + (why.is_string() ? " (" + why.get<std::string>() + ")" : std::string());
+}
 
 std::string summary(const Json& r) {
   std::string md = "## Result\n\n";
@@ -54,9 +68,9 @@ std::string summary(const Json& r) {
         md += "Verification: " + q["name"].get<std::string>() + " = " + readable(q["mean"].get<double>()) + " " +
               q["unit"].get<std::string>() + " (mean of " + std::to_string(q["values"].size()) +
               " fresh seeds) against " + readable(q["measured"].get<double>()) + " measured: **relative error " +
-              readable(q["rel_error_pct"].get<double>(), 3) + " %**";
+              percent(q, "rel_error_pct") + "**";
         if (q.contains("rel_error_vs_target_pct"))
-          md += " (" + readable(q["rel_error_vs_target_pct"].get<double>(), 3) + " % against the target " +
+          md += " (" + percent(q, "rel_error_vs_target_pct") + " against the target " +
                 readable(q["target"].get<double>()) + ")";
         md += ".\n\n";
       }
@@ -134,6 +148,8 @@ std::string render_report(const Json& r, const PlotSet& plots) {
 }
 
 void write_study_report(const Json& result, const std::filesystem::path& folder, bool draw) {
+  // report.md, csv/ and plots/ show the result's numbers: none may be NaN or infinite.
+  require_finite_output(result, "the study result");
   const PlotSet plots = write_plots(result, folder / "plots", draw);
   std::error_code ec;
   std::filesystem::create_directories(folder / "csv", ec);

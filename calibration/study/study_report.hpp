@@ -19,7 +19,8 @@ std::string render_report(const nlohmann::ordered_json& result, const PlotSet& p
 // The CSV tables: file name -> content.
 std::vector<std::pair<std::string, std::string>> study_tables(const nlohmann::ordered_json& result);
 
-// A number for a reader: 4 significant digits, scientific outside 1e-3..1e6.
+// A number for a reader: 4 significant digits, scientific outside 1e-3..1e6; Error
+// calibration.output.300 for NaN or infinity (a report shows neither).
 std::string readable(double v, int digits = 4);
 
 }  // namespace ricecal::calibration

@@ -39,7 +39,7 @@ nlohmann::ordered_json run_study(const Study& study, const RunStudyOptions& opti
 
   auto finish = [&](const std::string& status, const std::string& error) {
     nlohmann::ordered_json r = study_result(study, state, ctx, status, error, seconds_since(t0));
-    write_file_atomically(dir / kStudyResultFile, r.dump(1) + "\n");
+    write_json_atomically(dir / kStudyResultFile, r);
     write_study_report(r, dir, options.plots);
     return r;
   };

@@ -5,6 +5,7 @@
 // for the report's plot.
 #include <cmath>
 
+#include "calibration/analysis/atomic_write.hpp"
 #include "calibration/study/design_runs.hpp"
 #include "calibration/study/stages.hpp"
 
@@ -41,16 +42,18 @@ void run_verification(const StageSpec& spec, StudyContext& ctx, StudyState& stat
     j["sd"] = e.sd(q, 0);
     if (r.measured) {
       j["measured"] = r.measured->mean;
-      j["rel_error_pct"] = 100 * std::abs(e.mean(q, 0) - r.measured->mean) / std::abs(r.measured->mean);
+      put_statistic(j, "rel_error_pct", 100 * std::abs(e.mean(q, 0) - r.measured->mean) / std::abs(r.measured->mean),
+                    "the measured mean is 0: a relative error is undefined");
     }
     if (r.target && (!r.measured || *r.target != r.measured->mean)) {
       j["target"] = *r.target;
-      j["rel_error_vs_target_pct"] = 100 * std::abs(e.mean(q, 0) - *r.target) / std::abs(*r.target);
+      put_statistic(j, "rel_error_vs_target_pct", 100 * std::abs(e.mean(q, 0) - *r.target) / std::abs(*r.target),
+                    "the target is 0: a relative error is undefined");
     }
     if (at.predicted.contains(r.name)) {
       const auto& p = at.predicted[r.name];
       j["predicted"] = p;
-      if (p.contains("pi_low"))
+      if (p.contains("pi_low") && p["pi_low"].is_number() && p["pi_high"].is_number())
         j["inside_prediction_interval"] =
             e.mean(q, 0) >= p["pi_low"].get<double>() && e.mean(q, 0) <= p["pi_high"].get<double>();
     }

@@ -76,9 +76,17 @@ void CurveSink::commit() {
 
 void CurveSink::keep(const CurvePoint& p) {
   curve_.push_back(p);
-  if (csv_)
-    csv_->stream() << p.time_s << ',' << p.probe_travel_m << ',' << p.displacement_m << ',' << p.deflection_m << ','
-                   << p.force_N << ',' << p.support_force_N << ',' << p.kinetic_J << ',' << p.elastic_J << '\n';
+  if (!csv_) return;
+  // A CSV cell is a number: a point that is not one (a run gone unstable between the
+  // engine's checks) ends the run here, and the temporary file goes with the writer.
+  for (const double v : {p.time_s, p.probe_travel_m, p.displacement_m, p.deflection_m, p.force_N, p.support_force_N,
+                         p.kinetic_J, p.elastic_J})
+    if (!std::isfinite(v))
+      throw Error("sims.output.402", "/run/csv_path",
+                  "the curve point at t = " + std::to_string(p.time_s) + " s is not finite (the run went unstable: " +
+                      "reduce run.time_step_s or check the stiffness and speeds); the CSV is not written");
+  csv_->stream() << p.time_s << ',' << p.probe_travel_m << ',' << p.displacement_m << ',' << p.deflection_m << ','
+                 << p.force_N << ',' << p.support_force_N << ',' << p.kinetic_J << ',' << p.elastic_J << '\n';
 }
 
 double force_imbalance(const CurvePoint& p, double weight) {

@@ -259,7 +259,14 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
   if (!run.csv_path.empty()) {
     std::ostringstream csv;  // written whole or not at all (base/atomic_file.hpp)
     csv << "travel_m,force_N\n";
-    for (std::size_t i = 0; i < r.travel_m.size(); ++i) csv << r.travel_m[i] << ',' << r.force_N[i] << '\n';
+    for (std::size_t i = 0; i < r.travel_m.size(); ++i) {
+      if (!std::isfinite(r.travel_m[i]) || !std::isfinite(r.force_N[i]))
+        throw Error("sims.output.402", "/run/csv_path",
+                    "the force at travel " + std::to_string(r.travel_m[i]) +
+                        " m is not finite (the run went unstable: reduce run.time_step_s or check the bond "
+                        "stiffness); the CSV is not written");
+      csv << r.travel_m[i] << ',' << r.force_N[i] << '\n';
+    }
     try {
       write_file_atomically(run.csv_path, csv.str(), "sims.run.301");
     } catch (const ricecal::Error& e) {

@@ -1,12 +1,23 @@
 #include "sims/plant/geometry_vtk.hpp"
 
 #include "base/atomic_file.hpp"
+#include "sims/error.hpp"
+
+#include <cmath>
 
 #include <sstream>
 
 namespace ricecal::sims {
 
 void write_geometry_vtk(const PlantGeometry& g, const std::string& path) {
+  // A VTK value is a number: a sphere placed at NaN (geometry from settings beyond a
+  // double) is refused, naming the file, before anything is written.
+  for (std::size_t i = 0; i < g.spheres.size(); ++i)
+    if (!g.spheres[i].centre.allFinite() || !std::isfinite(g.spheres[i].radius_m))
+      throw Error("sims.output.402", path,
+                  "sphere " + std::to_string(i) +
+                      " has a centre or radius that is not finite; the VTK file is not "
+                      "written");
   std::ostringstream f;  // written whole or not at all (base/atomic_file.hpp)
   f.precision(9);
   f << "# vtk DataFile Version 3.0\nricecal plant geometry\nASCII\nDATASET POLYDATA\n";

@@ -8,7 +8,8 @@
 
 namespace ricecal::sims {
 
-// Throws Error [sims.output.401] if the file cannot be written.
+// Throws Error [sims.output.401] if the file cannot be written, [sims.output.402] if a
+// sphere is not finite (nothing is written then).
 void write_geometry_vtk(const PlantGeometry& g, const std::string& path);
 
 }  // namespace ricecal::sims
