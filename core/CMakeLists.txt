@@ -54,6 +54,7 @@ ricecal_add_test(NAME core_tests
     bond_test.cpp
     clump_test.cpp
     contact_test.cpp
+    output_test.cpp
     simulation_controls_test.cpp
     simulation_test.cpp
     models/contact_models_test.cpp

@@ -9,24 +9,36 @@
 //   <prefix>_walls_<frame>.vtk    triangulated wall surfaces with wall_id
 // TimeSeriesCsv appends one line per record(): time, energies, contacts,
 // intact bonds and every wall's force and torque.
-#include <fstream>
+//
+// Every file is whole or absent (base/atomic_file.hpp): a VTK frame is written to a temporary
+// file and renamed when complete; the time series grows in its temporary file and becomes
+// the target at commit(). A value that is not finite (a run gone unstable between the
+// engine's checks) is refused with Error [core.output.403] naming the file and the value,
+// and nothing is written in its place.
 #include <string>
 #include <vector>
+
+#include "base/atomic_file.hpp"
 
 namespace ricecal::core {
 
 class Simulation;
 
-// Returns the three file names written. Throws Error [core.output.401] if a file cannot be written.
+// Returns the three file names written. Throws Error [core.output.401] if a file cannot be
+// written, [core.output.403] if a value is not finite.
 std::vector<std::string> write_vtk(const Simulation& sim, const std::string& prefix, int frame);
 
 class TimeSeriesCsv {
  public:
-  TimeSeriesCsv(const std::string& path, const Simulation& sim);  // writes the header
-  void record(const Simulation& sim);
+  // Writes the header to a temporary file beside `path`; throws [core.output.401] if it cannot.
+  TimeSeriesCsv(const std::string& path, const Simulation& sim);
+  void record(const Simulation& sim);  // one line; [core.output.403] for a value that is not finite
+  // The series is complete: it replaces `path`. Without commit() (an exception, an interrupted
+  // run) the temporary file is removed and a previous file at `path` stays as it was.
+  void commit();
 
  private:
-  std::ofstream out_;
+  ricecal::AtomicFileWriter file_;
   std::string path_;
 };
 

@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
       peak = std::max(peak, sim.wall_force(probe).norm());
     }
   }
+  csv.commit();  // the series is complete: only now does pob_series.csv replace an earlier one
   std::printf("%s\nwrote %s/pob_{spheres,bonds,walls}_0000..0055.vtk and pob_series.csv\n",
               sim.summary().brief_report().c_str(), folder.c_str());
   return 0;
