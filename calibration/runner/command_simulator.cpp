@@ -1,5 +1,7 @@
 #include "calibration/runner/command_simulator.hpp"
 
+#include "base/atomic_file.hpp"
+#include "base/finite.hpp"
 #include "base/json_text.hpp"
 #include "calibration/error.hpp"
 #include "calibration/runner/detail/child_process.hpp"
@@ -99,11 +101,17 @@ class CommandSimulator final : public Simulator {
     RunFolder folder{fs::absolute(tmpl)};
     const fs::path input = folder.dir / "input.json", output = folder.dir / "output.json";
     {
-      std::ofstream f(input, std::ios::binary);
-      f << nlohmann::json{{"seed", seed}, {"settings", settings}}.dump(2, ' ', false,
-                                                                       nlohmann::json::error_handler_t::replace)
-        << "\n";
-      if (!f) return fail("was not run: cannot write " + input.string());
+      // The program's input, whole (temporary file + rename, base/atomic_file.hpp) and with numbers
+      // only: nlohmann would write a NaN setting as null.
+      const nlohmann::json doc{{"seed", seed}, {"settings", settings}};
+      if (const auto bad = ricecal::find_non_finite(doc))
+        return fail("was not run: its input would hold " + bad->text() + " at " + bad->pointer);
+      try {
+        ricecal::write_file_atomically(input, doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n",
+                                       "runner.command.401");
+      } catch (const ricecal::Error& e) {
+        return fail("was not run: cannot write " + input.string() + ": " + e.message());
+      }
     }
     std::vector<std::string> args;
     for (const auto& a : argv_) {

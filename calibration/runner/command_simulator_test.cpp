@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <fstream>
 #include <thread>
@@ -67,6 +68,26 @@ bool process_alive(pid_t pid) {
 }
 
 }  // namespace
+
+TEST_CASE("a command simulator's input file is whole JSON, and a setting that is NaN is not run",
+          "[calibration][runner]") {
+  Scripts s;
+  // The program copies its input to the output's detail: what it read is what was written.
+  const char* echo = R"(#!/usr/bin/env python3
+import json, sys
+run = json.load(open(sys.argv[1]))
+json.dump({"responses": {"y": 1.0}, "input": run}, open(sys.argv[2], "w"))
+)";
+  const json spec = s.spec(s.write("echo.py", echo));
+  const RunOutput good = run_once(spec, {{"x", 1.5}, {"name", "a"}});
+  INFO(good.error);
+  REQUIRE(good.ok);
+  CHECK(good.detail["input"] == json{{"seed", 7}, {"settings", {{"name", "a"}, {"x", 1.5}}}});
+  const RunOutput bad = run_once(spec, {{"x", std::nan("")}});
+  CHECK_FALSE(bad.ok);
+  CHECK_THAT(bad.error, Catch::Contains("was not run: its input would hold NaN at /settings/x"));
+  CHECK(s.work_dir_empty());
+}
 
 TEST_CASE("a command simulator runs the program on the settings and reads its responses", "[calibration][runner]") {
   Scripts s;
