@@ -100,16 +100,23 @@ void read_fields(const nlohmann::json& j, const std::string& path, std::span<con
             if (!v.is_number()) type_error("a number");
             out.*member = v.get<double>();
           } else if constexpr (std::is_same_v<M, int> || std::is_same_v<M, std::int64_t>) {
-            if (!v.is_number_integer()) type_error("an integer");
-            // Bounds first, in 64 bits: a value is never wrapped into the member.
-            const bool huge =
-                v.is_number_unsigned() &&
-                v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
-            const double x =
-                huge ? static_cast<double>(v.get<std::uint64_t>()) : static_cast<double>(v.get<std::int64_t>());
-            if (huge || !f->limits.contains(x))
+            // JSON has one number type: 1e9 and 1000000000.0 are the integer 10^9 (as in
+            // base/json_number.hpp). A value that is not whole is no integer; a whole one outside
+            // the limits is out of range, checked on the value as given before it is stored, so
+            // that it is never wrapped into the member.
+            if (!v.is_number()) type_error("an integer");
+            const double x = v.is_number_unsigned()  ? static_cast<double>(v.get<std::uint64_t>())
+                             : v.is_number_integer() ? static_cast<double>(v.get<std::int64_t>())
+                                                     : v.get<double>();
+            if (v.is_number_float() && !(std::isfinite(x) && std::floor(x) == x)) type_error("an integer");
+            if (!f->limits.contains(x))
               throw Error("sims.settings.113", where, limits_message(x, f->unit, f->limits, f->help));
-            out.*member = static_cast<M>(v.get<std::int64_t>());
+            if (!(x >= static_cast<double>(std::numeric_limits<M>::min()) &&
+                  x <= static_cast<double>(std::numeric_limits<M>::max())))
+              throw Error("sims.settings.113", where,
+                          format_number(x) + " is out of range: an integer setting holds at most " +
+                              format_number(static_cast<double>(std::numeric_limits<M>::max())));
+            out.*member = v.is_number_float() ? static_cast<M>(x) : static_cast<M>(v.get<std::int64_t>());
           } else if constexpr (std::is_same_v<M, bool>) {
             if (!v.is_boolean()) type_error("true or false");
             out.*member = v.get<bool>();

@@ -66,6 +66,8 @@ TEST_CASE("Field table: ranges are checked with their bounds, open or closed", "
 }
 
 TEST_CASE("Field table: integers are read as integers and bounded before they are stored, never wrapped", "[sims]") {
+  CHECK(read(R"({"count": 7.0})").count == 7);  // JSON has one number type
+  CHECK(read(R"({"count": 5e1})").count == 50);
   CHECK_THROWS_WITH(read(R"({"count": 4294967299})"),
                     Catch::Contains("[sims.settings.113] /sample/count: 4.29497e+09 is outside the range [1, 100]"));
   CHECK_THROWS_WITH(read(R"({"count": 0})"), Catch::Contains("/sample/count") && Catch::Contains("at least 1"));
@@ -73,6 +75,15 @@ TEST_CASE("Field table: integers are read as integers and bounded before they ar
   CHECK_THROWS_WITH(read(R"({"seed": -1})"), Catch::Contains("/sample/seed"));
   CHECK_THROWS_WITH(read(R"({"count": 2.5})"),
                     Catch::Contains("[sims.settings.103] /sample/count: expected an integer, got number 2.5"));
+  // A whole number written as 1e9 or 1000000000.0 is an integer, out of range here, not "not an integer".
+  for (const char* big : {R"({"count": 1e9})", R"({"count": 1000000000.0})"})
+    CHECK_THROWS_WITH(read(big), Catch::Contains("[sims.settings.113] /sample/count: 1e+09 is outside the range "
+                                                 "[1, 100]") &&
+                                     Catch::Contains("it must be at most 100"));
+  CHECK_THROWS_WITH(read(R"({"count": 1e300})"),
+                    Catch::Contains("[sims.settings.113] /sample/count: 1e+300 is outside"));
+  CHECK_THROWS_WITH(read(R"({"count": -0.5})"),
+                    Catch::Contains("[sims.settings.103] /sample/count: expected an integer"));
   CHECK_THROWS_WITH(read(R"({"flag": 1})"), Catch::Contains("expected true or false"));
   CHECK_THROWS_WITH(read(R"({"lenght_m": 1})"), Catch::Contains("[sims.settings.102] /sample/lenght_m: unknown key") &&
                                                     Catch::Contains("length_m"));
