@@ -1,5 +1,6 @@
 #include "sims/lab/plant_report.hpp"
 
+#include "sims/lab/detail/run_setup.hpp"
 #include "sims/lab/lab_settings.hpp"
 #include "sims/plant/geometry_vtk.hpp"
 #include "sims/plant/plant_geometry.hpp"
@@ -13,6 +14,9 @@ nlohmann::json plant_report_defaults() { return lab_defaults("plant"); }
 nlohmann::json run_plant_report(const nlohmann::json& s, const ProgressObserver&) {
   const LabSettings c = read_lab_settings(s, "plant", "");
   throw_if_any(c.run.validate());
+  throw_if_any(c.plant.validate());  // the counts below read valid settings
+  const PlantSize size = plant_size(c.plant);
+  detail::check_scene_size(size.spheres, size.bonds, c.run, "the plant", "reduce " + size.largest);
   const PlantGeometry g = build_plant(c.plant);
   nlohmann::json parts = nlohmann::json::object(), bonds = nlohmann::json::object();
   for (Part p : {Part::tertiary_stalk, Part::secondary_stalk, Part::primary_stalk, Part::rachis, Part::primary_branch,

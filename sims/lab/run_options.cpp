@@ -9,7 +9,7 @@ namespace {
 // 2^53 - 1: the largest seed every JSON reader holds exactly.
 constexpr double kMaxSeed = 9007199254740991.0;
 
-const std::array<Field<RunOptions>, 20> kRunFields{{
+const std::array<Field<RunOptions>, 21> kRunFields{{
     {"time_step_s", &RunOptions::time_step_s, "s", closed(0, 1e-3),
      "explicit time step; 0 = time_step_fraction x stable step"},
     {"time_step_fraction", &RunOptions::time_step_fraction, "", above(0, 1), "fraction of the stable step"},
@@ -41,6 +41,8 @@ const std::array<Field<RunOptions>, 20> kRunFields{{
     {"vtk_frames", &RunOptions::vtk_frames, "", closed(0, 10000), "number of VTK snapshots"},
     {"max_bond_steps", &RunOptions::max_bond_steps, "", above(0, 1e13),
      "refuse runs costing more element-steps (1e13: ~40 days at 3e6 per s)"},
+    {"max_elements", &RunOptions::max_elements, "", above(0, 1e9),
+     "refuse scenes of more spheres + bonds (counted from the settings before anything is built)"},
 }};
 }  // namespace
 

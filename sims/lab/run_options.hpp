@@ -35,6 +35,7 @@ struct RunOptions {
   std::string vtk_prefix;        // write VTK snapshots with this prefix ("" = none)
   int vtk_frames = 0;            // number of VTK snapshots over the run
   double max_bond_steps = 2e10;  // refuse runs costing more (bonds x steps; ~2 h at the engine's ~3e6 bond-steps/s)
+  double max_elements = 1e7;     // refuse scenes of more spheres + bonds, counted from the settings before building
   std::vector<Problem> validate(const std::string& path = "/run") const;
 };
 

@@ -82,6 +82,10 @@ struct Rig {
 Rig build_plants(const ThreshingOptions& o, const PlantOptions& plant, const RunOptions& run, int held_rings) {
   Rig rig;
   rig.held_rings = held_rings;
+  throw_if_any(plant.validate());  // the counts below read valid settings
+  const PlantSize size = plant_size(plant);
+  detail::check_scene_size(o.plants * size.spheres, o.plants * size.bonds, run, std::to_string(o.plants) + " plants",
+                           "reduce threshing.plants or " + size.largest);
   const PlantGeometry one = build_plant(plant);
   if (o.plants > 1) {  // two plants must not stand in each other: their extent along the hinge axis (x) plus the jitter
     double lo = 1e300, hi = -1e300;

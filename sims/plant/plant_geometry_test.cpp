@@ -272,3 +272,35 @@ TEST_CASE("A coarse stalk segment keeps the spheres and bonds only the ring pair
   CHECK_THROWS_WITH(build_coarse_stalk_segment(s, 30, 7, BondClass::primary_stalks, Part::primary_stalk),
                     Catch::Contains("divisor"));
 }
+
+TEST_CASE("The plant's size counted from its settings is what build_plant makes", "[sims]") {
+  std::vector<PlantOptions> plants(4, PlantOptions::article());
+  plants[1].grain.per_top_branch = 12;  // more grains on the top branches
+  plants[1].grain.top_step_branch_spheres = 4;
+  plants[2].primary_branch.top_branches = 0;  // no top branches, fewer side branches
+  plants[2].primary_branch.side_branches = 6;
+  plants[3].secondary_stalk.spheres_per_ring = 20;  // nodes bond the smaller ring's spheres
+  plants[3].rachis.spheres = 50;
+  for (const auto& o : plants) {
+    const PlantGeometry g = build_plant(o);
+    const PlantSize n = plant_size(o);
+    CHECK(n.spheres == static_cast<double>(g.spheres.size()));
+    CHECK(n.bonds == static_cast<double>(g.bonds.size()));
+  }
+  // 502 rings of 16 spheres: more than 607 of 13 or 384 of 18
+  CHECK(plant_size(plants[0]).largest == "/plant/secondary_stalk/rings and spheres_per_ring");
+}
+
+TEST_CASE("Every count at its upper bound is counted without overflow and names the largest part", "[sims]") {
+  PlantOptions o = PlantOptions::article();
+  for (StalkOptions* s : {&o.tertiary_stalk, &o.secondary_stalk, &o.primary_stalk})
+    s->rings = 10000, s->spheres_per_ring = 1000;
+  o.rachis.spheres = 10000;
+  o.primary_branch.side_branches = 1000, o.primary_branch.top_branches = 2, o.primary_branch.spheres = 10000;
+  o.grain.per_side_branch = 1000, o.grain.per_top_branch = 1000;
+  const PlantSize n = plant_size(o);
+  // 3 stalks of 1e7 spheres; 1002 branches of 1e4; 1 002 000 grains of 1 + 5 spheres.
+  CHECK(n.spheres == 3e7 + 1e4 + 1002 * 1e4 + 1002000.0 * 6);
+  CHECK(n.bonds == 3 * 9999e3 + 2 * 1000 + 9999 + 1000 + 1002 * 1e4 + 2 * 1002000.0);
+  CHECK(n.largest == "/plant/primary_branch/side_branches and spheres");  // 2.004e7 elements, a stalk 2e7
+}

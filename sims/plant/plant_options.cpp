@@ -3,6 +3,7 @@
 #include "sims/article_data.hpp"
 #include "sims/field_table.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -163,6 +164,40 @@ std::vector<Problem> PlantOptions::validate(const std::string& path) const {
                          "; reduce top_step_branch_spheres or top_first_branch_sphere"});
   }
   return out;
+}
+
+PlantSize plant_size(const PlantOptions& p) {
+  // As build_plant (plant_geometry.cpp) makes them, part by part; the part with the most
+  // elements names the settings to reduce.
+  PlantSize n;
+  double most = -1;
+  auto add = [&](double spheres, double bonds, const std::string& settings) {
+    n.spheres += spheres;
+    n.bonds += bonds;
+    if (spheres + bonds > most) most = spheres + bonds, n.largest = settings;
+  };
+  const StalkOptions* stalks[] = {&p.tertiary_stalk, &p.secondary_stalk, &p.primary_stalk};
+  const char* names[] = {"tertiary_stalk", "secondary_stalk", "primary_stalk"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double rings = stalks[k]->rings, per_ring = stalks[k]->spheres_per_ring;
+    // Ring to ring, sphere for sphere; the node below: each sphere of the smaller ring to the
+    // nearest of the other.
+    const double node = k > 0 ? std::min<double>(stalks[k - 1]->spheres_per_ring, per_ring) : 0.0;
+    add(rings * per_ring, (rings - 1) * per_ring + node,
+        "/plant/" + std::string(names[k]) + "/rings and spheres_per_ring");
+  }
+  // The chain, and the top ring of the primary stalk to its first sphere.
+  add(p.rachis.spheres, (p.rachis.spheres - 1.0) + p.primary_stalk.spheres_per_ring, "/plant/rachis/spheres");
+  // Each branch: its chain, and its first sphere to the rachis.
+  const double branches = static_cast<double>(p.primary_branch.side_branches) + p.primary_branch.top_branches;
+  add(branches * p.primary_branch.spheres, branches * p.primary_branch.spheres,
+      "/plant/primary_branch/side_branches and spheres");
+  // Each grain: its clump and a grain-stalk sphere bonded to the branch and to the clump.
+  const double grains = static_cast<double>(p.primary_branch.side_branches) * p.grain.per_side_branch +
+                        static_cast<double>(p.primary_branch.top_branches) * p.grain.per_top_branch;
+  add(grains * (1.0 + static_cast<double>(p.grain.sphere_diameters_m.size())), 2 * grains,
+      "/plant/grain/per_side_branch and per_top_branch");
+  return n;
 }
 
 const StalkOptions& PlantOptions::stalk(const std::string& name) const {

@@ -81,6 +81,16 @@ struct PlantOptions {
   std::vector<Problem> validate(const std::string& path = "/plant") const;
 };
 
+// The spheres and bonds build_plant makes from `options`, counted from the settings alone
+// (in doubles: no count overflows, whatever the settings), so that a plant too large to
+// afford is refused before anything is built.
+struct PlantSize {
+  double spheres = 0;
+  double bonds = 0;
+  std::string largest;  // the settings of the part with the most spheres + bonds, e.g. "/plant/primary_stalk/rings"
+};
+PlantSize plant_size(const PlantOptions& options);
+
 // Reads a "plant" object over `base`: only the keys present are changed.
 PlantOptions plant_options_from_json(const nlohmann::json& j, const std::string& path,
                                      PlantOptions base = PlantOptions::article());

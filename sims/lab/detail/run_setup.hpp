@@ -100,6 +100,20 @@ inline void check_budget(const core::Simulation& sim, double steps, const RunOpt
   throw Error("sims.run.310", "/run/max_bond_steps", buf);
 }
 
+// Refuses a scene of more spheres + bonds than run.max_elements before it is built: `spheres`
+// and `bonds` are counted from the settings (doubles: no overflow), `what` names the scene
+// and `cheaper` says which settings make it smaller.
+inline void check_scene_size(double spheres, double bonds, const RunOptions& run, const std::string& what,
+                             const std::string& cheaper) {
+  if (spheres + bonds <= run.max_elements) return;
+  char buf[600];
+  std::snprintf(buf, sizeof buf,
+                "%s would have %.3g spheres and %.3g bonds (%.3g elements), above max_elements %.3g; nothing was "
+                "built: %s, or raise run.max_elements",
+                what.c_str(), spheres, bonds, spheres + bonds, run.max_elements, cheaper.c_str());
+  throw Error("sims.run.312", "/run/max_elements", buf);
+}
+
 // CPU seconds of this run: the calling thread's clock when the run is on one
 // thread (so runs in parallel threads of one process each count their own),
 // the process's when the engine uses several.
