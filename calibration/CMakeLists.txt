@@ -103,7 +103,7 @@ add_library(ricecal_runner_testing STATIC runner/testing/test_simulators.cpp)
 target_link_libraries(ricecal_runner_testing PUBLIC ricecal_calibration PRIVATE ricecal_options)
 
 ricecal_add_test(NAME calibration_tests
-  SOURCES analysis/analysis_test.cpp analysis/analyze_file_test.cpp audit/audit_test.cpp audit/slips_test.cpp regression/check_test.cpp
+  SOURCES analysis/analysis_test.cpp analysis/analyze_file_test.cpp analysis/atomic_write_test.cpp audit/audit_test.cpp audit/slips_test.cpp regression/check_test.cpp
           runner/command_simulator_test.cpp runner/progress_test.cpp runner/run_key_test.cpp
           runner/run_store_test.cpp runner/runner_test.cpp
           study/study_pipeline_test.cpp study/study_reader_test.cpp

@@ -55,6 +55,7 @@ ricecal_add_test(NAME doe_tests
     elimination_test.cpp
     equation_test.cpp
     factorial_test.cpp
+    finite_output_test.cpp
     fit_collinear_test.cpp
     fit_degenerate_test.cpp
     fit_summary_test.cpp

@@ -202,6 +202,15 @@ std::string format_solutions(const std::vector<Solution>& sols, const std::vecto
     }
     os << pad(format_number(sols[i].desirability, 3), 14) << "\n";
   }
+  // The reason behind an N/A interval: the fit's own note on its intervals, once per response.
+  for (std::size_t g = 0; g < goals.size() && g < fits.size(); ++g) {
+    bool na = false;
+    for (const auto& sol : sols)
+      na = na || (g < sol.responses.size() &&
+                  !(std::isfinite(sol.responses[g].pi_low) && std::isfinite(sol.responses[g].pi_high)));
+    if (na && !fits[g].inference_note.empty())
+      os << "N/A (95% PI of " << goals[g].response << "): " << fits[g].inference_note << "\n";
+  }
   return os.str();
 }
 

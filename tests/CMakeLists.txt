@@ -158,3 +158,4 @@ foreach(pair "study-step-01-analytic-bowl;studies/step-01-analytic-bowl/study.js
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 include(${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/finite_outputs.cmake)

@@ -1,5 +1,7 @@
 #include "calibration/audit/audit_json.hpp"
 
+#include <cmath>
+
 namespace ricecal::calibration {
 
 nlohmann::ordered_json audit_json(const FileAudit& audit) {
@@ -7,13 +9,19 @@ nlohmann::ordered_json audit_json(const FileAudit& audit) {
   Json blocks = Json::array();
   for (const auto& b : audit.blocks) {
     Json cells = Json::array();
-    for (const auto& c : b.cells)
-      cells.push_back({{"row", c.row},
-                       {"column", c.column},
-                       {"printed", c.printed.text},
-                       {"computed", c.computed ? Json(*c.computed) : Json(nullptr)},
-                       {"agrees", c.agrees},
-                       {"explanation", c.explained_by >= 0 ? Json(c.explained_by + 1) : Json(nullptr)}});
+    for (const auto& c : b.cells) {
+      // computed is null when nothing corresponds, or when the statistic is undefined for
+      // this fit (NaN inside doe; the analysis gives the reason, the text shows N/A).
+      const bool undefined = c.computed && !std::isfinite(*c.computed);
+      Json cell = {{"row", c.row},
+                   {"column", c.column},
+                   {"printed", c.printed.text},
+                   {"computed", c.computed && !undefined ? Json(*c.computed) : Json(nullptr)},
+                   {"agrees", c.agrees},
+                   {"explanation", c.explained_by >= 0 ? Json(c.explained_by + 1) : Json(nullptr)}};
+      if (undefined) cell["undefined"] = "the computed statistic is undefined for this fit (see the file's analysis)";
+      cells.push_back(cell);
+    }
     blocks.push_back({{"title", b.title}, {"agree", b.agreeing()}, {"cells", cells}, {"notes", b.notes}});
   }
   Json explanations = Json::array();

@@ -126,7 +126,10 @@ void add_sim_verb(CLI::App& app, int& exit_code) {
     }
     if (*effects) {
       if (*json)
-        std::printf("%s\n", ricecal::sims::effect_catalog().dump(2).c_str());
+        std::fputs(
+            ricecal::finite_json_text(ricecal::sims::effect_catalog(), 2, "the effects catalog", "sims.output.402")
+                .c_str(),
+            stdout);
       else
         for (const auto& line : ricecal::sims::describe_effects()) std::printf("%s\n", line.c_str());
       exit_code = kOk;
@@ -137,7 +140,8 @@ void add_sim_verb(CLI::App& app, int& exit_code) {
     const auto* t = ricecal::sims::find_virtual_test(*test);
     if (!t) (void)ricecal::sims::run_virtual_test(*test, {});  // throws the "unknown test" message
     if (*defaults) {
-      std::printf("%s\n", t->defaults().dump(2).c_str());
+      std::fputs(ricecal::finite_json_text(t->defaults(), 2, "the defaults of " + *test, "sims.output.402").c_str(),
+                 stdout);
       exit_code = kOk;
       return;
     }

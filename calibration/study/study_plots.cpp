@@ -145,8 +145,9 @@ void path(Writer& w, const Json& r) {
       // The key in the corner the responses leave free.
       ((*s)["direction"] == "descent" ? "set key inside top right box opaque\n"
                                       : "set key inside bottom right box opaque\n");
+  // 1/0 is gnuplot's undefined value: the point is not drawn (the scripts hold no NaN either).
   std::string plot = "plot 'path.dat' using 1:2 with linespoints pt 7 lc rgb '#3070b0' title " + quote(resp) +
-                     ", '' using ($3 > 0 ? $1 : NaN):2 with points pt 6 ps 2.5 lc rgb 'black' title 'chosen step'";
+                     ", '' using ($3 > 0 ? $1 : 1/0):2 with points pt 6 ps 2.5 lc rgb 'black' title 'chosen step'";
   if (s->contains("target"))
     plot += ", " + num((*s)["target"].get<double>()) + " with lines dt 2 lc rgb '#d06020' title 'target'";
   w.add("path", "Responses along the path", "path", data, body + plot);
@@ -237,8 +238,8 @@ void surface_plots(Writer& w, const Json& r) {
           ".dat' using 1:2:3 with pm3d notitle, '' using 1:2:3 nosurface with lines lc rgb "
           "'black' notitle, '' using 1:2:3 nosurface with labels notitle, '" +
           nm +
-          ".pts' using 1:2:($3 == 0 ? 0 : NaN) nocontours with points pt 7 ps 0.8 lc rgb 'black' title "
-          "'surface runs', '' using 1:2:($3 == 1 ? 0 : NaN) nocontours with points pt 3 ps 3 lw 2 lc rgb 'white' "
+          ".pts' using 1:2:($3 == 0 ? 0 : 1/0) nocontours with points pt 7 ps 0.8 lc rgb 'black' title "
+          "'surface runs', '' using 1:2:($3 == 1 ? 0 : 1/0) nocontours with points pt 3 ps 3 lw 2 lc rgb 'white' "
           "title 'optimum'";
       w.add(nm, "Contours of the fitted " + resp + " over " + names[i] + " and " + names[j], "surface", data, body);
     }
