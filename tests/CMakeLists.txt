@@ -203,3 +203,4 @@ ricecal_expect(NAME "cli: selftest on bending-analytic names the planted effects
                MATCH "recovery rate +100.0 %.*false alarms +0.000 %"
                ARGS selftest --test bending-analytic --trials 3 --clean 2 --no-cv -q -j1
                     -o ${CMAKE_CURRENT_BINARY_DIR}/selftest-analytic)
+include(${CMAKE_CURRENT_SOURCE_DIR}/finite_outputs.cmake)

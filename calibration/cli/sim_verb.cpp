@@ -7,6 +7,7 @@
 // derivation (Eqs 1-10 beside Table A7).
 #include "verb.hpp"
 
+#include "base/finite.hpp"
 #include "base/json_text.hpp"
 #include "sims/effects/effect.hpp"
 #include "sims/error.hpp"
@@ -125,7 +126,10 @@ void add_sim_verb(CLI::App& app, int& exit_code) {
     }
     if (*effects) {
       if (*json)
-        std::printf("%s\n", ricecal::sims::effect_catalog().dump(2).c_str());
+        std::fputs(
+            ricecal::finite_json_text(ricecal::sims::effect_catalog(), 2, "the effects catalog", "sims.output.402")
+                .c_str(),
+            stdout);
       else
         for (const auto& line : ricecal::sims::describe_effects()) std::printf("%s\n", line.c_str());
       exit_code = kOk;
@@ -136,7 +140,8 @@ void add_sim_verb(CLI::App& app, int& exit_code) {
     const auto* t = ricecal::sims::find_virtual_test(*test);
     if (!t) (void)ricecal::sims::run_virtual_test(*test, {});  // throws the "unknown test" message
     if (*defaults) {
-      std::printf("%s\n", t->defaults().dump(2).c_str());
+      std::fputs(ricecal::finite_json_text(t->defaults(), 2, "the defaults of " + *test, "sims.output.402").c_str(),
+                 stdout);
       exit_code = kOk;
       return;
     }
@@ -144,8 +149,11 @@ void add_sim_verb(CLI::App& app, int& exit_code) {
     const nlohmann::json out = ricecal::sims::run_virtual_test(
         *test, read_settings(*settings), [line](const ricecal::sims::Progress& p) { line->update(p); });
     line.reset();  // ends the progress line before the result is printed
+    // Both forms show the result's numbers (the responses, the derive-bonds table made from
+    // the same values): none may be NaN or infinite (JSON would show null).
+    const std::string text = ricecal::finite_json_text(out, 2, "the result of sim " + *test, "sims.output.402");
     if (*json)
-      std::printf("%s\n", out.dump(2).c_str());
+      std::fputs(text.c_str(), stdout);
     else
       print_human(out);
     exit_code = kOk;
