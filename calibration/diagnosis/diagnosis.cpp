@@ -160,7 +160,9 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
     }
   const auto sens = model_at_conditions(ctx, obs, pts, extra, seeds, "diagnose: sensitivities");
   const Eigen::MatrixXd& J = bf.fit.jacobian;
-  const Eigen::VectorXd& r = bf.fit.residuals;
+  // The score test on the specimen-adjusted residuals: with SEs from 5-10 specimens the plain
+  // residuals have t tails and the test would reject a correct model too often.
+  const Eigen::VectorXd r_adjusted = specimen_adjusted_z(bf.fit.residuals, obs);
   std::size_t col = 1;
   std::vector<double> ps;
   for (auto& c : cands) {
@@ -190,7 +192,7 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
     }
     c.g.resize(n, static_cast<Eigen::Index>(cols.size()));
     for (std::size_t u = 0; u < cols.size(); ++u) c.g.col(static_cast<Eigen::Index>(u)) = cols[u];
-    c.score = doe::score_test(r, J, c.g);
+    c.score = doe::score_test(r_adjusted, J, c.g);
     c.testable = c.score.testable;
     for (const auto& q : c.score.confounding)
       if (q) c.rho2 = std::max(c.rho2, *q);
@@ -260,7 +262,10 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
       }
       const int q = static_cast<int>(f.extra.size());
       const auto ic = doe::information_criteria(ef.fit.chi2, n, p + q);
-      const auto lr = doe::likelihood_ratio_test(bf.fit.chi2, ef.fit.chi2, q);
+      // The likelihood ratio on the specimen-adjusted χ² (as the goodness of fit): with SEs from
+      // 5-10 specimens the plain χ² drop of a useless parameter exceeds χ²₁ too often.
+      const auto lr = doe::likelihood_ratio_test(specimen_adjusted_chi2(bf.fit.residuals, obs),
+                                                 specimen_adjusted_chi2(ef.fit.residuals, obs), q);
       const auto ev = doe::bic_evidence(ic_base.bic, ic.bic);
       const auto after = doe::chi2_goodness_of_fit(specimen_adjusted_chi2(ef.fit.residuals, obs), n - p - q);
       rj["chi2_after"] = ef.fit.chi2;
@@ -342,7 +347,14 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   for (const auto& t : cmp.trends)
     if (t.trend.testable && t.p_holm < follows_p) follows = t.name, follows_p = t.p_holm;
   Json verdict;
-  const bool within = before.p_value && *before.p_value >= o.alpha;
+  // The omnibus χ² test has little power against one specific departure: a model may pass it
+  // while its residuals follow a covariate just as an effect predicts. So the model counts as
+  // fitting within the noise only when the χ² test passes and no candidate's targeted tests
+  // (the Holm-adjusted score test, then the refit's likelihood ratio and ΔBIC) find it.
+  // A candidate confounded with the calibrated factors (ρ² above confounded_rho2) moves every
+  // condition nearly alike: it cannot overrule a passing χ² test.
+  const bool omnibus_within = before.p_value && *before.p_value >= o.alpha;
+  const bool within = omnibus_within && (!best || cands[*best].rho2 > o.confounded_rho2);
   const bool explains = best && refit_json[*best].value("within_noise_after", false);
   // Without degrees of freedom there is no χ²/dof and no p: the words say so instead.
   const std::string fit_words = before.ratio && before.p_value
@@ -361,9 +373,12 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
                {"follows_covariate", !reads.empty() ? Json(reads[0])
                                      : follows      ? Json(*follows)
                                                     : Json(nullptr)}};
-    std::string w = "the misfit (" + fit_words + ") is explained by the missing effect " + c.name +
-                    ": adding it lowers χ² from " + g3(bf.fit.chi2) + " to " + g3(rj["chi2_after"].get<double>()) +
-                    " (" + rj["evidence"].get<std::string>() + ")";
+    std::string w = omnibus_within ? "the overall fit is within the noise (" + fit_words +
+                                         "), but the residuals follow what the missing effect " + c.name +
+                                         " predicts (score test Holm p = " + g3(c.p_holm) + ")"
+                                   : "the misfit (" + fit_words + ") is explained by the missing effect " + c.name;
+    w += ": adding it lowers χ² from " + g3(bf.fit.chi2) + " to " + g3(rj["chi2_after"].get<double>()) + " (" +
+         rj["evidence"].get<std::string>() + ")";
     for (auto it = rj["parameters"].begin(); it != rj["parameters"].end(); ++it)
       w += "; " + it.key() + " = " + g3((*it)["value"].get<double>()) + " " + interval((*it)["ci95"]);
     for (std::size_t idx : order)

@@ -2,6 +2,7 @@
 // whose effects have a known form: the score statistic and the χ² drop against a hand
 // computation, the planted effect named and clean data left alone, add-and-watch, and bad
 // measurement datasets refused with the JSON path.
+#include <unistd.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -20,7 +21,8 @@ using nlohmann::json;
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("ricecal-diagnosis-test-" + name);
+  const auto p =
+      std::filesystem::temp_directory_path() / ("ricecal-diagnosis-test-" + std::to_string(::getpid()) + "-" + name);
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p;

@@ -58,13 +58,13 @@ std::vector<double> observation_sigma(const std::vector<Observation>& obs, const
   return s;
 }
 
-double specimen_adjusted_chi2(const Eigen::VectorXd& z, const std::vector<Observation>& obs,
-                              const std::vector<bool>& use) {
-  double chi2 = 0;
+Eigen::VectorXd specimen_adjusted_z(const Eigen::VectorXd& z, const std::vector<Observation>& obs,
+                                    const std::vector<bool>& use) {
+  Eigen::VectorXd out(z.size());
   Eigen::Index k = 0;
   for (std::size_t i = 0; i < obs.size(); ++i) {
     if (!use.empty() && !use[i]) continue;
-    const double x = z(k++);
+    const double x = z(k);
     double y = x;
     if (obs[i].n > 1) {
       // The upper tail for x > 0 keeps precision far out (P near 1 loses it).
@@ -72,9 +72,14 @@ double specimen_adjusted_chi2(const Eigen::VectorXd& z, const std::vector<Observ
       y = x > 0 ? -gsl_cdf_ugaussian_Pinv(gsl_cdf_tdist_Q(x, nu)) : gsl_cdf_ugaussian_Pinv(gsl_cdf_tdist_P(x, nu));
       if (!std::isfinite(y)) y = x;  // beyond double range in the tail: as large as it is
     }
-    chi2 += y * y;
+    out(k++) = y;
   }
-  return chi2;
+  return out.head(k);
+}
+
+double specimen_adjusted_chi2(const Eigen::VectorXd& z, const std::vector<Observation>& obs,
+                              const std::vector<bool>& use) {
+  return specimen_adjusted_z(z, obs, use).squaredNorm();
 }
 
 Comparison compare_conditions(const Study& study, const std::vector<Observation>& obs, const ConditionValues& v,

@@ -57,6 +57,10 @@ std::vector<double> observation_sigma(const std::vector<Observation>& observatio
 // it is mapped to the normal with the same tail probability, z*_i = Φ⁻¹(F_t(z_i; n_i − 1)),
 // before squaring; then Σ z*² follows χ² under the model (Fisher's probability integral
 // transform). z_i of an n_i = 1 condition (a given instrument sd) is used as it is.
+// Each z mapped through its Student t (n − 1 df) to the normal quantile of the same tail
+// probability: what the χ² and the score tests take when a condition's SE comes from n specimens.
+Eigen::VectorXd specimen_adjusted_z(const Eigen::VectorXd& z, const std::vector<Observation>& observations,
+                                    const std::vector<bool>& use = {});
 double specimen_adjusted_chi2(const Eigen::VectorXd& z, const std::vector<Observation>& observations,
                               const std::vector<bool>& use = {});
 

@@ -1,6 +1,7 @@
 // Studies on the analytic simulators, whose answers are known, through every stage.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <Eigen/Dense>
 #include <filesystem>
 
@@ -18,7 +19,8 @@ using nlohmann::json;
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("ricecal-study-test-" + name);
+  const auto p =
+      std::filesystem::temp_directory_path() / ("ricecal-study-test-" + std::to_string(::getpid()) + "-" + name);
   std::filesystem::remove_all(p);
   return p;
 }
@@ -140,9 +142,11 @@ TEST_CASE("An unreachable target stops the study with an error naming the target
     where = "[" + e.id() + "] " + e.location();
   }
   CHECK(where == "[study.stage.301] /responses/0/measured/mean");  // where the target comes from
-  const auto saved = ricecal::read_json_file(
-      (scratch("unreachable-probe").parent_path() / "ricecal-study-test-unreachable" / kStudyResultFile).string(),
-      "test");
+  const auto saved =
+      ricecal::read_json_file((scratch("unreachable-probe").parent_path() /
+                               ("ricecal-study-test-" + std::to_string(::getpid()) + "-unreachable") / kStudyResultFile)
+                                  .string(),
+                              "test");
   CHECK(saved["status"] == "failed");
   CHECK(saved["stages"][0]["kind"] == "screening");
   CHECK(saved["reachability"][0]["reached"] == false);
