@@ -14,9 +14,14 @@
 //     ΔBIC in Kass-Raftery words, the leave-one-condition-out cross-validation error against
 //     the base model's, and each parameter with its 95 % interval;
 //  4. the verdict: the effect that explains the misfit (its refit has a significant likelihood-
-//     ratio p, ΔBIC < −2, and a χ² within the noise, p ≥ explained_p), or none — when the base fit is already within the noise (no false alarm), or
-//     when no candidate brings the fit within the noise; then the covariate the residuals
-//     follow, if any.
+//     ratio p, ΔBIC < −2, and a χ² within the noise, p ≥ explained_p), or none — when the
+//     base fit is within the noise and no candidate's targeted tests find an effect (or only
+//     one confounded with the factors, ρ² > confounded_rho2), or when no candidate brings the
+//     fit within the noise; then the covariate the residuals follow, if any.
+// The χ², score and likelihood-ratio tests take the specimen-adjusted residuals (each z mapped
+// through its Student t with n − 1 df): a condition's SE from 5-10 specimens has heavier tails
+// than a known σ. The omnibus χ² test alone would miss a weak effect that the score test,
+// aimed at that effect's pattern across the conditions, finds.
 // The JSON is "ricecal-diagnosis/1".
 #include <nlohmann/json.hpp>
 #include <string>
