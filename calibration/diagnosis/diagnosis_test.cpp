@@ -2,6 +2,7 @@
 // whose effects have a known form: the score statistic and the χ² drop against a hand
 // computation, the planted effect named and clean data left alone, add-and-watch, and bad
 // measurement datasets refused with the JSON path.
+#include <gsl/gsl_cdf.h>
 #include <unistd.h>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -98,16 +99,29 @@ TEST_CASE("The score statistic and the chi2 drop agree with a hand computation o
     chi2 += w[i] * (y[i] - s_hat) * (y[i] - s_hat);
   }
   const double lm = u * u / m;
+  // The score test takes the specimen-adjusted residuals: z_i = √w_i (y_i − ŝ) mapped through
+  // Student's t with n_i − 1 df to the normal quantile of the same tail probability. With
+  // J_i = √w_i and g_i = ŝ L_i √w_i, projecting J out of g gives
+  //   LM = [Σ √w_i (L_i − L̄) z̃_i]² / Σ w (L − L̄)²,  one-step estimate Σ √w_i (L_i − L̄) z̃_i / (ŝ·m).
+  double ua = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double z = std::sqrt(w[i]) * (y[i] - s_hat), nu = n[i] - 1.0;
+    const double zt =
+        z > 0 ? -gsl_cdf_ugaussian_Pinv(gsl_cdf_tdist_Q(z, nu)) : gsl_cdf_ugaussian_Pinv(gsl_cdf_tdist_P(z, nu));
+    ua += std::sqrt(w[i]) * (L[i] - l_bar) * zt;
+  }
+  const double lm_adjusted = ua * ua / m;
   const Json d = diagnose_file(dir / "study.json", "hand-out", false);
   CHECK(d["fit_before"]["chi2"].get<double>() == Approx(chi2).epsilon(1e-6));
   const Json& c = candidate(d, "loading_rate");
   // Sensitivities are forward differences of an exactly linear function: rounding-level agreement.
-  CHECK(c["lm"].get<double>() == Approx(lm).epsilon(1e-5));
-  CHECK(c["predicted_chi2_drop"].get<double>() == Approx(lm).epsilon(1e-5));
+  CHECK(c["lm"].get<double>() == Approx(lm_adjusted).epsilon(1e-5));
+  CHECK(c["predicted_chi2_drop"].get<double>() == Approx(lm_adjusted).epsilon(1e-5));
+  // The refit's plain χ² drop is the unadjusted LM: s + s·c·L is the straight line a + b·L.
   REQUIRE(c.contains("actual_chi2_drop"));
   CHECK(c["actual_chi2_drop"].get<double>() == Approx(lm).epsilon(1e-4));
-  // b/a = c: the one-step estimate U/(gᵀMg) = u/(ŝ·m).
-  CHECK(c["one_step_estimate"][0].get<double>() == Approx(u / (s_hat * m)).epsilon(1e-4));
+  // b/a = c: the one-step estimate U/(gᵀMg) on the adjusted residuals.
+  CHECK(c["one_step_estimate"][0].get<double>() == Approx(ua / (s_hat * m)).epsilon(1e-4));
   // uniform_scale is s·(1 + k): entirely inside the span of the strength's sensitivity.
   CHECK_FALSE(candidate(d, "uniform_scale")["testable"].get<bool>());
   CHECK(candidate(d, "uniform_scale")["confounded"].get<bool>());

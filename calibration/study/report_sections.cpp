@@ -264,8 +264,10 @@ std::string optimum(const Json& r, const Json& s) {
 }
 
 std::string verification(const Json& r, const Json& s, const PlotSet& plots) {
-  std::string md = "## Verification\n\n" + num(s["seeds"].size()) + " runs with fresh seeds at the " +
-                   s["at"].get<std::string>() +
+  std::string md = "## Verification\n\n" +
+                   (s["seeds"].size() == 1 ? std::string("One run with a fresh seed")
+                                           : num(s["seeds"].size()) + " runs with fresh seeds") +
+                   " at the " + s["at"].get<std::string>() +
                    ".\n\n| response | runs | mean | sd | measured | relative error | predicted (PI) "
                    "|\n|---|---|---|---|---|---|---|\n";
   for (const auto& q : s["responses"]) {

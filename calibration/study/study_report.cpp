@@ -66,8 +66,10 @@ std::string summary(const Json& r) {
       for (const auto& q : s["responses"]) {
         if (!q.contains("measured")) continue;
         md += "Verification: " + q["name"].get<std::string>() + " = " + readable(q["mean"].get<double>()) + " " +
-              q["unit"].get<std::string>() + " (mean of " + std::to_string(q["values"].size()) +
-              " fresh seeds) against " + readable(q["measured"].get<double>()) + " measured: **relative error " +
+              q["unit"].get<std::string>() +
+              (q["values"].size() == 1 ? std::string(" (one fresh seed)")
+                                       : " (mean of " + std::to_string(q["values"].size()) + " fresh seeds)") +
+              " against " + readable(q["measured"].get<double>()) + " measured: **relative error " +
               percent(q, "rel_error_pct") + "**";
         if (q.contains("rel_error_vs_target_pct"))
           md += " (" + percent(q, "rel_error_vs_target_pct") + " against the target " +
