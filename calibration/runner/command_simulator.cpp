@@ -176,10 +176,12 @@ bool is_command_spec(const nlohmann::json& spec) { return spec.is_object() && sp
 std::unique_ptr<Simulator> make_command_simulator(const nlohmann::json& spec, const std::string& path) {
   static const char* const keys[] = {"command", "name", "settings", "timeout_s", "version", "work_dir"};
   if (!spec.is_object()) throw Error("study.schema.103", path, "a simulator is an object");
-  for (const auto& [k, v] : spec.items())
+  for (const auto& item : spec.items()) {
+    const std::string& k = item.key();  // a plain name: clang 14 cannot capture a structured binding
     if (std::find_if(std::begin(keys), std::end(keys), [&](const char* x) { return k == x; }) == std::end(keys))
       throw Error("study.schema.101", path + "/" + k,
                   "unknown key; a command simulator has command, name, settings, timeout_s, version, work_dir");
+  }
   const nlohmann::json& cmd = spec.at("command");
   if (!cmd.is_array() || cmd.empty())
     throw Error("study.schema.103", path + "/command",
