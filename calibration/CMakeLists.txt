@@ -25,6 +25,7 @@ add_library(ricecal_calibration
   diagnosis/condition_runs.cpp
   diagnosis/covariate_settings.cpp
   diagnosis/diagnosis.cpp
+  diagnosis/diagnosis_text.cpp
   diagnosis/measurements.cpp
   diagnosis/measurements_csv.cpp
   diagnosis/model_comparison.cpp

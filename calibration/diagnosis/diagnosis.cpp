@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
+#include "calibration/diagnosis/detail/diagnosis_words.hpp"
 #include "calibration/diagnosis/model_comparison.hpp"
 #include "calibration/error.hpp"
 #include "doe/model_selection.hpp"
@@ -14,28 +14,12 @@
 namespace ricecal::calibration {
 
 using Json = nlohmann::ordered_json;
+using detail::g3;
+using detail::interval;
 
 namespace {
 
-// Three significant digits for the words and tables. Every number shown is in the JSON
-// document too, which is checked before any of it is written; a number that is not finite
-// here has no words.
-std::string g3(double v) {
-  if (!std::isfinite(v))
-    throw Error("calibration.output.300", "diagnosis",
-                std::string("a number of the diagnosis would be ") + (std::isnan(v) ? "NaN" : "infinite"));
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
-
 Json opt(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
-
-// "[low, high]" of a 95 % interval, or "[interval undefined]" where it is null.
-std::string interval(const Json& ci) {
-  return ci.is_array() ? "[" + g3(ci[0].get<double>()) + ", " + g3(ci[1].get<double>()) + "]"
-                       : std::string("[interval undefined]");
-}
 
 struct Candidate {
   std::string name, description;
@@ -419,38 +403,6 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   out["stop_below_step"] = o.stop_below_step;
   out["sensitivity_step"] = o.step_fraction;
   return out;
-}
-
-std::string diagnosis_text(const Json& d) {
-  std::string t = "# Diagnosis\n\n**Verdict:** " + d["verdict"]["words"].get<std::string>() + ".\n\n";
-  t += "Base fit to every condition: χ² = " + g3(d["fit_before"]["chi2"].get<double>()) + " on " +
-       std::to_string(d["fit_before"]["dof"].get<int>()) + " dof";
-  if (d["fit_before"]["p"].is_number()) t += ", p = " + g3(d["fit_before"]["p"].get<double>());
-  t += ".\n\n| effect | LM | Holm p | predicted Δχ² | ρ² | χ² after | ΔAICc | ΔBIC | evidence | CV ratio | parameters "
-       "|\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  auto num = [](const Json& j, const char* k) {
-    return j.contains(k) && j[k].is_number() ? g3(j[k].get<double>()) : "–";
-  };
-  for (const auto& c : d["candidates"]) {
-    std::string params;
-    if (c.contains("parameters"))
-      for (auto it = c["parameters"].begin(); it != c["parameters"].end(); ++it)
-        params += it.key() + " = " + g3((*it)["value"].get<double>()) + " " + interval((*it)["ci95"]) + " ";
-    t += "| " + c["effect"].get<std::string>() + " | " + num(c, "lm") + " | " + num(c, "score_p_holm") + " | " +
-         num(c, "predicted_chi2_drop") + " | " + num(c, "rho2") + " | " + num(c, "chi2_after") + " | " +
-         num(c, "delta_aicc") + " | " + num(c, "delta_bic") + " | " + c.value("evidence", "–") + " | " +
-         num(c, "cv_error_ratio") + " | " + params + " |\n";
-  }
-  for (const auto& c : d["candidates"]) {
-    if (!c["testable"].get<bool>())
-      t += "\n- " + c["effect"].get<std::string>() + ": not testable (" + c["reason"].get<std::string>() + ")";
-    if (c["confounded"].get<bool>())
-      t += "\n- " + c["effect"].get<std::string>() +
-           " is confounded with the calibrated factors (ρ² = " + g3(c["rho2"].get<double>()) +
-           "): " + c["suggested_condition"].get<std::string>();
-  }
-  return t + "\n";
 }
 
 }  // namespace ricecal::calibration
