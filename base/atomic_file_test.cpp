@@ -178,7 +178,7 @@ TEST_CASE("A streaming writer replaces the target on commit only", "[base]") {
   CHECK(contents(target) == "moved");
 }
 
-TEST_CASE("Temporaries of dead writers and of reused pids are removed; live ones are kept", "[base]") {
+TEST_CASE("Temporaries of dead writers and of reused pids are removed, live ones are kept", "[base]") {
   Folder f("stale");
   const fs::path target = f.path / "result.json";
   const long dead = dead_pid();
@@ -214,7 +214,7 @@ TEST_CASE("Temporaries of dead writers and of reused pids are removed; live ones
   CHECK(ricecal::detail::temporary_name(long_target, 4194304, 0xffffffff).size() <= 255);
 }
 
-TEST_CASE("A writer killed at random moments never leaves a partial target; the next write cleans up", "[base]") {
+TEST_CASE("A writer killed at random moments never leaves a partial target, the next write cleans up", "[base]") {
   Folder f("kill");
   const fs::path target = f.path / "snapshot.vtk";
   std::mt19937 rng(20240613);

@@ -27,7 +27,7 @@ TEST_CASE("The first non-finite number is named by its JSON pointer", "[base]") 
   CHECK_FALSE(ricecal::find_non_finite(json::array({json::array(), json::object(), 1, "x"})));
 }
 
-TEST_CASE("Ordered documents are walked in their key order; keys are escaped", "[base]") {
+TEST_CASE("Ordered documents are walked in their key order, keys are escaped", "[base]") {
   nlohmann::ordered_json doc;
   doc["z"] = std::nan("");
   doc["a/b"] = std::numeric_limits<double>::infinity();

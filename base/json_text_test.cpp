@@ -145,7 +145,7 @@ TEST_CASE("Bytes that are not UTF-8 are refused at their line and column", "[bas
   CHECK_THAT(error_of("{\"é\": x}"), Catch::StartsWith("[t.json.100] t.json:1:7: not valid JSON"));
 }
 
-TEST_CASE("A UTF-8 byte-order mark is skipped; UTF-16 and UTF-32 are refused", "[base]") {
+TEST_CASE("A UTF-8 byte-order mark is skipped, UTF-16 and UTF-32 are refused", "[base]") {
   CHECK(parse_json("\xEF\xBB\xBF{\"a\": 1}", "t.json", "t.json.100")["a"] == 1);
   CHECK_THAT(error_of("\xEF\xBB\xBF{\"a\": x}"), Catch::StartsWith("[t.json.100] t.json:1:7: not valid JSON"));
   CHECK(error_of(std::string("\xFF\xFE{\0\"\0", 6)) ==

@@ -43,14 +43,19 @@ function(ricecal_add_test)
   # Two discoveries: everything but [long] (the default suite), and the
   # [long] validations under the CTest label "long" (ctest -L long).
   # One label each: Catch's discovery script flattens a list-valued
-  # property, so "a;b" would not reach CTest as two labels.
+  # property, so "a;b" would not reach CTest as two labels. For the same
+  # reason a test case name must not hold ';' (CTest would run a cut name
+  # that matches nothing); --warn NoTests makes such a run fail instead of
+  # passing with no test run.
   catch_discover_tests(${T_NAME}
     TEST_SPEC "~[long]"
+    EXTRA_ARGS --warn NoTests
     TEST_PREFIX "${T_NAME}: "
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES LABELS "${T_NAME}")
   catch_discover_tests(${T_NAME}
     TEST_SPEC "[long]"
+    EXTRA_ARGS --warn NoTests
     TEST_PREFIX "${T_NAME}: "
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES LABELS long)

@@ -75,7 +75,7 @@ TEST_CASE("A VTK frame is three complete files and no temporary one", "[core][ou
   CHECK(text(names[2]).find("POLYGONS 1 5\n4 0 1 3 2\n") != std::string::npos);
 }
 
-TEST_CASE("A time series becomes the file at commit(); without it the previous file stays", "[core][output]") {
+TEST_CASE("A time series becomes the file at commit(), without it the previous file stays", "[core][output]") {
   Folder f("series");
   const fs::path path = f.path / "series.csv";
   std::ofstream(path) << "the previous run's series\n";

@@ -51,7 +51,7 @@ TEST_CASE("A prescribed spin holds against torque and friction until released", 
   CHECK((sim.angular_velocity(0) - omega).norm() > 1e-3);
 }
 
-TEST_CASE("Clumps take external loads and prescribed spins; hinged bodies prescribed rates and torques", "[core]") {
+TEST_CASE("Clumps take external loads and prescribed spins, hinged bodies prescribed rates and torques", "[core]") {
   Scene scene;
   const MaterialId m = scene.add_material({"grain", 1e7, 0.3, 1000});
   scene.set_pair(m, m, {});

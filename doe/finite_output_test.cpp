@@ -92,10 +92,10 @@ TEST_CASE("An equation whose coefficient is not a number is refused, not printed
   CHECK_THAT(what, Catch::Contains("the coefficient of x2 is not finite"));
 }
 
-TEST_CASE("A range near the largest double codes without overflow; levels beyond it are refused", "[doe]") {
+TEST_CASE("A range near the largest double codes without overflow, levels beyond it are refused", "[doe]") {
   const Coding c = coding_from_range("a", "", 1e308, 1.7e308);
   CHECK(c.centre == 1.35e308);
-  CHECK(c.half_range == 0.35e308);
+  CHECK(c.half_range == Approx(0.35e308).epsilon(1e-15));  // finite: no overflow in the difference
   CHECK(coding_from_range("b", "", 36.1, 38.0).centre == 0.5 * (36.1 + 38.0));  // the same bits as before
   DesignSpec spec;
   spec.type = "ccd";

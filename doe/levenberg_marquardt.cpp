@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "doe/error.hpp"
 
@@ -66,7 +67,29 @@ class Residuals {
  public:
   Residuals(const LeastSquaresProblem& pr) : pr_(pr) {}
 
+  // Every point must be accepted by the model (the start, a Jacobian's points).
   std::vector<VectorXd> operator()(const std::vector<VectorXd>& thetas) {
+    std::vector<VectorXd> out = call(thetas);
+    for (std::size_t k = 0; k < out.size(); ++k)
+      if (out[k].size() == 0)
+        throw Error("doe.lsq.407", "theta = " + vec(thetas[k]),
+                    "the model refuses this parameter vector (no residuals); start further inside the region "
+                    "the model accepts, or narrow the bounds to it");
+    return out;
+  }
+
+  // One trial point that the model may refuse: nullopt then.
+  std::optional<VectorXd> trial(const VectorXd& theta) {
+    VectorXd r = call({theta})[0];
+    if (r.size() == 0) return std::nullopt;
+    return r;
+  }
+
+  int evaluations = 0;
+  Eigen::Index n = -1;
+
+ private:
+  std::vector<VectorXd> call(const std::vector<VectorXd>& thetas) {
     std::vector<VectorXd> out = pr_.evaluate(thetas);
     evaluations += static_cast<int>(thetas.size());
     if (out.size() != thetas.size())
@@ -74,6 +97,7 @@ class Residuals {
                   "returned " + std::to_string(out.size()) + " residual vectors for " + std::to_string(thetas.size()) +
                       " parameter vectors; return one per parameter vector");
     for (std::size_t k = 0; k < out.size(); ++k) {
+      if (out[k].size() == 0) continue;  // refused: the caller decides what that means
       if (n < 0) {
         n = out[k].size();
         if (n < pr_.start.size())
@@ -94,10 +118,6 @@ class Residuals {
     return out;
   }
 
-  int evaluations = 0;
-  Eigen::Index n = -1;
-
- private:
   const LeastSquaresProblem& pr_;
 };
 
@@ -214,6 +234,7 @@ LeastSquaresFit levenberg_marquardt(const LeastSquaresProblem& pr, const LeastSq
   int iterations = 0;
   bool converged = false;
   bool resolution_stop = false;  // stop_below_step: the next step is below the differences' resolution
+  int refused = 0;               // trial points the model refused (counted as failed steps)
   std::string reason;
 
   while (true) {
@@ -282,10 +303,15 @@ LeastSquaresFit levenberg_marquardt(const LeastSquaresProblem& pr, const LeastSq
           break;
         }
       }
-      if (moved.norm() == 0 || predicted <= 0) {
+      std::optional<VectorXd> tried;
+      if (moved.norm() > 0 && predicted > 0) {
+        tried = res.trial(trial);
+        if (!tried) ++refused;
+      }
+      if (!tried) {
         fail_step();
       } else {
-        const VectorXd rt = res({trial})[0];
+        const VectorXd& rt = *tried;
         const double chi2t = rt.squaredNorm();
         const double rho = (chi2 - chi2t) / predicted;
         if (chi2t < chi2) {
@@ -368,6 +394,9 @@ LeastSquaresFit levenberg_marquardt(const LeastSquaresProblem& pr, const LeastSq
     reason += "; " + param(i) + " is on its " + (lo ? "lower" : "upper") +
               " bound: its standard error is computed as if it were free and is not meaningful";
   }
+  if (refused > 0)
+    reason += "; the model refused " + std::to_string(refused) +
+              " trial point(s), counted as failed steps (shorter steps were tried instead)";
   fit.stop_reason = reason;
   return fit;
 }

@@ -39,6 +39,13 @@
 //   doe.lsq.405  a parameter's effect is a combination of others' (dependent Jacobian columns)
 //   doe.lsq.406  evaluate returned the wrong number of vectors, vectors of different lengths,
 //                or fewer residuals than parameters
+//   doe.lsq.407  the model refused the start or a finite-difference point (an empty residual
+//                vector there; names the parameter vector)
+// A model may refuse a parameter vector (a simulator that rejects the settings it leads to:
+// a friction beyond its physical range) by returning an empty residual vector for it. At a
+// trial point of a step that is a failed step: the damping grows and a shorter step is tried,
+// as after a step that raised χ². At the start or at a finite-difference point it is
+// doe.lsq.407, because no Jacobian can be formed there.
 #include <Eigen/Dense>
 
 #include <functional>
@@ -49,7 +56,8 @@ namespace ricecal::doe {
 
 struct LeastSquaresProblem {
   Eigen::VectorXd lower, upper, start;  // bounds and start (the caller's coded units)
-  // Whitened residual vectors r(θ) = (y − f(θ))/σ for several θ at once.
+  // Whitened residual vectors r(θ) = (y − f(θ))/σ for several θ at once; an empty vector for
+  // a θ the model refuses.
   std::function<std::vector<Eigen::VectorXd>(const std::vector<Eigen::VectorXd>& thetas)> evaluate;
 };
 

@@ -303,3 +303,44 @@ TEST_CASE("On a rippled response stop_below_step ends at the resolution of the d
   CHECK(smooth.converged);
   CHECK(smooth.estimate(1) == Approx(1.99).epsilon(1e-10));
 }
+
+TEST_CASE("A trial point the model refuses is a failed step, a refused start or difference point is an error", "[doe]") {
+  // f(θ) = atan(θ)·x with y = atan(1)·x: from θ = 3 the curve is flat (f' = 0.1), so the
+  // Gauss–Newton step overshoots to θ ≈ −1.6, where the model refuses to run (θ < 0.5, like
+  // a simulator refusing a friction beyond its physical range). The search must damp the step
+  // and still reach θ = 1.
+  LeastSquaresProblem pr;
+  pr.lower = VectorXd::Constant(1, -5);
+  pr.upper = VectorXd::Constant(1, 5);
+  pr.start = VectorXd::Constant(1, 3);
+  int refusals = 0;
+  pr.evaluate = [&](const std::vector<VectorXd>& thetas) {
+    std::vector<VectorXd> out;
+    for (const auto& t : thetas) {
+      if (t(0) < 0.5) {
+        ++refusals;
+        out.emplace_back();
+        continue;
+      }
+      VectorXd r(4);
+      for (int i = 0; i < 4; ++i) r(i) = std::atan(1.0) * (i + 1) - std::atan(t(0)) * (i + 1);
+      out.push_back(r);
+    }
+    return out;
+  };
+  const LeastSquaresFit fit = levenberg_marquardt(pr);
+  INFO(fit.stop_reason);
+  CHECK(refusals >= 1);
+  CHECK(fit.converged);
+  CHECK(std::abs(fit.estimate(0) - 1) < 1e-6);
+  CHECK_THAT(fit.stop_reason, Catch::Contains("the model refused " + std::to_string(refusals) + " trial point"));
+
+  std::string what;
+  pr.start = VectorXd::Constant(1, 0.2);  // the start itself is refused
+  CHECK(error_id([&] { levenberg_marquardt(pr); }, &what) == "doe.lsq.407");
+  CHECK_THAT(what, Catch::Contains("theta = (0.2)"));
+  pr.lower = VectorXd::Constant(1, 0.45);  // the start is accepted, its difference point (−h) is not
+  pr.upper = VectorXd::Constant(1, 0.5);
+  pr.start = VectorXd::Constant(1, 0.5);
+  CHECK(error_id([&] { levenberg_marquardt(pr); }, &what) == "doe.lsq.407");
+}

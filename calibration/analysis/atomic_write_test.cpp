@@ -56,7 +56,7 @@ TEST_CASE("A JSON output with NaN is refused naming the file and the pointer, an
   fs::remove_all(dir);
 }
 
-TEST_CASE("An undefined statistic is null beside its reason; a defined one is the number", "[calibration]") {
+TEST_CASE("An undefined statistic is null beside its reason, a defined one is the number", "[calibration]") {
   Json r = Json::object();
   put_statistic(r, "t", 2.5, "unused");
   put_statistic(r, "p", std::nan(""), "the fit is exact");
@@ -69,7 +69,7 @@ TEST_CASE("An undefined statistic is null beside its reason; a defined one is th
   CHECK_FALSE(Json{{"t", 1}}.contains("undefined"));
 }
 
-TEST_CASE("The analyze result nulls only the statistics the fit explains; any other NaN is refused",
+TEST_CASE("The analyze result nulls only the statistics the fit explains, any other NaN is refused",
           "[calibration][analyze]") {
   // A saturated 2x2 factorial: std_dev, intervals, F and p undefined, each with its reason.
   const AnalyzeFile f = parse_analyze_file(R"({"format": "ricecal-analyze/1",

@@ -262,6 +262,8 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
       rj["delta_aic"] = ic.aic - ic_base.aic;
       rj["delta_bic"] = ic.bic - ic_base.bic;
       rj["evidence"] = ev.words;
+      rj["refit_converged"] = ef.fit.converged;
+      rj["refit_stop_reason"] = ef.fit.stop_reason;
       Json params = Json::object();
       for (std::size_t e = 0; e < f.extra.size(); ++e) {
         const double v = ef.extra_values[e], se = ef.extra_se[e];

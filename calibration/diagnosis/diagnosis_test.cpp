@@ -173,6 +173,38 @@ TEST_CASE("No effect in the library: the verdict names the covariate the residua
   CHECK(d["fit_before"]["p"].get<double>() < 1e-6);
 }
 
+TEST_CASE("A refit whose trial step the simulator refuses takes a shorter step", "[calibration]") {
+  // A strong negative rate effect over three decades of speed: y = 2(1 − 0.3·L), L = log10(v/v_ref).
+  // From the no-effect fit the linearised (Gauss–Newton) step asks for strength_per_decade
+  // beyond its range; clamped to −0.5 it gives a negative force at the fastest speed, which
+  // planted_beam refuses (as a DEM test refuses a friction beyond its range). The refit must
+  // count that as a failed step and still find −0.3.
+  const auto dir = scratch("refused");
+  json conds = json::array();
+  for (double l : {0.0, 0.7, 1.4, 2.1, 2.78})
+    conds.push_back({{"covariates", {{"loading_speed_m_s", 1.667e-4 * std::pow(10.0, l)}}},
+                     {"mean", 2.0 * (1 - 0.3 * l)},
+                     {"sd", 0.02},
+                     {"n", 5}});
+  write(dir / "m.json", {{"format", "ricecal-measurements/1"},
+                         {"test", "planted_beam"},
+                         {"response", "peak_force_N"},
+                         {"unit", "N"},
+                         {"covariates", {{{"name", "loading_speed_m_s"}, {"unit", "m/s"},
+                                          {"setting", "/bending/loading_speed_m_s"}}}},
+                         {"conditions", conds}});
+  write(dir / "study.json", planted_study("m.json"));
+  const Json d = diagnose_file(dir / "study.json", "refused-out", false);
+  const Json& c = candidate(d, "loading_rate");
+  INFO(c.dump(1));
+  REQUIRE(c.contains("refit_stop_reason"));
+  CHECK_THAT(c["refit_stop_reason"].get<std::string>(), Catch::Contains("refused"));
+  CHECK_THAT(c["refit_stop_reason"].get<std::string>(), Catch::Contains("must be > 0"));
+  CHECK(c["refit_converged"] == true);
+  CHECK(std::abs(c["parameters"]["strength_per_decade"]["value"].get<double>() + 0.3) < 1e-4);
+  CHECK(d["verdict"]["missing_effect"] == "loading_rate");
+}
+
 TEST_CASE("Adding the effect to the study shows the error fall before/after", "[calibration]") {
   const auto out = scratch("watch");
   const std::string data = "calibration/diagnosis/testdata/planted/";

@@ -79,7 +79,8 @@ json power_run(const json& s, std::uint64_t seed) {
 // with v = /bending/loading_speed_m_s, w = /covariates/moisture_content_pct (reference 30 %
 // when not given), c_r = /effects/loading_rate/strength_per_decade, c_m =
 // /effects/moisture/strength_per_pct and s = /effects/uniform_scale/scale (no covariate:
-// indistinguishable from `strength`, the confounded case). Every effect is absent at 0.
+// indistinguishable from `strength`, the confounded case). Every effect is absent at 0. A
+// peak force <= 0 is refused (the run fails), as a DEM test refuses unphysical settings.
 json planted_defaults() {
   return {{"x", {{"strength", 1.0}}},
           {"bending", {{"loading_speed_m_s", 1.667e-4}}},
@@ -128,6 +129,9 @@ json planted_run(const json& s, std::uint64_t seed) {
   if (std::abs(cm) > 0.05) throw std::runtime_error("/effects/moisture/strength_per_pct: outside [-0.05, 0.05]");
   if (std::abs(sc) > 0.5) throw std::runtime_error("/effects/uniform_scale/scale: outside [-0.5, 0.5]");
   double y = number(s, "x", "strength") * (1 + cr * std::log10(v / 1.667e-4)) * (1 + cm * (w - 30)) * (1 + sc);
+  // Like a lab test refusing settings outside its physical range: no beam breaks at a
+  // force <= 0, so the fits must cope with a trial point the simulator refuses.
+  if (!(y > 0)) throw std::runtime_error("the peak force would be " + std::to_string(y) + " N; it must be > 0");
   y *= 1 + s.at("noise_rel").get<double>() * gaussian(seed);
   return {{"responses", {{"peak_force_N", y}}}, {"detail", json::object()}};
 }

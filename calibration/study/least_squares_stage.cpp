@@ -8,6 +8,7 @@
 // the screening (log10 for log factors); the search box is ±box_half_ranges around
 // the screening centre, cut at the physical limits.
 #include <cmath>
+#include <exception>
 
 #include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
@@ -171,10 +172,23 @@ void run_least_squares(const StageSpec& spec, StudyContext& ctx, StudyState& sta
   };
   const std::uint64_t seed = o.seed ? o.seed : s.seeds.base;
   auto to_point = [&](const Eigen::VectorXd& theta) { return point_from_coded(s, base, factors, coding, theta); };
+  // A trial point of a step (a batch of one) whose run fails is answered with no residuals:
+  // the fit counts it as a failed step and tries a shorter one. The start and the difference
+  // points must run.
+  std::string refusal;
+  std::exception_ptr refused;  // the failed run's own error, rethrown when the start fails
   problem.evaluate = [&](const std::vector<Eigen::VectorXd>& thetas) {
     std::vector<std::vector<double>> pts;
     for (const auto& t : thetas) pts.push_back(to_point(t));
-    const Evaluation e = ctx.evaluate_common(pts, {seed}, "least squares");
+    Evaluation e;
+    try {
+      e = ctx.evaluate_common(pts, {seed}, "least squares");
+    } catch (const Error& err) {
+      if (thetas.size() != 1 || err.id() != "study.run.201") throw;
+      refusal = err.what();
+      refused = std::current_exception();
+      return std::vector<Eigen::VectorXd>(1);
+    }
     std::vector<Eigen::VectorXd> out;
     for (std::size_t i = 0; i < thetas.size(); ++i) {
       Eigen::VectorXd r(static_cast<Eigen::Index>(measured.size()));
@@ -197,8 +211,12 @@ void run_least_squares(const StageSpec& spec, StudyContext& ctx, StudyState& sta
   try {
     fit = doe::levenberg_marquardt(problem, lo);
   } catch (const doe::Error& e) {
-    throw Error("study.stage.302", spec.pointer, std::string("the least-squares fit cannot go on: ") + e.what());
+    if (e.id() == "doe.lsq.407" && refused) std::rethrow_exception(refused);
+    throw Error("study.stage.302", spec.pointer,
+                std::string("the least-squares fit cannot go on: ") + e.what() +
+                    (refusal.empty() ? "" : " (the last failed run: " + refusal + ")"));
   }
+  if (!refusal.empty()) fit.stop_reason += " (the last failed run: " + refusal + ")";
   // The fit's own time, without the simulations it asked for.
   ctx.timing().statistics += seconds_since(t0) - (ctx.timing().runner - runner_before);
 

@@ -191,7 +191,7 @@ TEST_CASE("The seed scatter sits beside the effects, and replicated centre point
   CHECK(pure_error);
 }
 
-TEST_CASE("A study rerun gives the same result, and check finds no moved value; a perturbed one moves",
+TEST_CASE("A study rerun gives the same result, and check finds no moved value, a perturbed one moves",
           "[calibration][study]") {
   const Json a = run(power_law(), "again-1");
   const Json b = run(power_law(), "again-2");
