@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Install ricecal's build dependencies (Debian packages only) and build it.
-#   scripts/setup.sh [PRESET]     PRESET = release (default) | debug | asan
+#   scripts/setup.sh [PRESET]     PRESET = release (default) | debug | asan | fuzz
 # As root the missing packages are installed with apt-get; otherwise the exact
 # command to run is printed and the script stops.
 set -euo pipefail
@@ -10,6 +10,8 @@ preset="${1:-release}"
 packages=(cmake ninja-build g++ ccache libeigen3-dev libgsl-dev libnlopt-cxx-dev
           nlohmann-json3-dev catch2 libcli11-dev libsqlite3-dev libxxhash-dev
           libopenmpi-dev openmpi-bin gnuplot-nox)
+# The libFuzzer build (preset fuzz) needs clang and its sanitizer runtimes.
+[ "$preset" = fuzz ] && packages+=(clang-14 libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -3,18 +3,23 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string>
 #include <string_view>
 
 namespace ricecal::sims {
 
 std::string format_number(double x) {
   std::ostringstream s;
-  if (x == std::floor(x) && std::abs(x) < 1e7) {
+  const bool whole = x == std::floor(x) && std::abs(x) < 9007199254740992.0;  // 2^53: every integer exact
+  if (whole && std::abs(x) < 1e7) {
     s << static_cast<long long>(x);  // counts and bounds as written: 1000000, not 1e+06
-  } else {
-    s.precision(6);
-    s << x;
+    return s.str();
   }
+  s.precision(6);
+  s << x;
+  // A large count keeps its digits when six would change it (2147483647, not 2.14748e+09);
+  // a round one stays short (1e+09).
+  if (whole && std::stod(s.str()) != x) return std::to_string(static_cast<long long>(x));
   return s.str();
 }
 

@@ -69,7 +69,7 @@ TEST_CASE("Field table: integers are read as integers and bounded before they ar
   CHECK(read(R"({"count": 7.0})").count == 7);  // JSON has one number type
   CHECK(read(R"({"count": 5e1})").count == 50);
   CHECK_THROWS_WITH(read(R"({"count": 4294967299})"),
-                    Catch::Contains("[sims.settings.113] /sample/count: 4.29497e+09 is outside the range [1, 100]"));
+                    Catch::Contains("[sims.settings.113] /sample/count: 4294967299 is outside the range [1, 100]"));
   CHECK_THROWS_WITH(read(R"({"count": 0})"), Catch::Contains("/sample/count") && Catch::Contains("at least 1"));
   CHECK_THROWS_WITH(read(R"({"seed": 18446744073709551615})"), Catch::Contains("/sample/seed"));
   CHECK_THROWS_WITH(read(R"({"seed": -1})"), Catch::Contains("/sample/seed"));
@@ -98,4 +98,14 @@ TEST_CASE("Field table: --list lines show key, unit, range and help", "[sims]") 
   CHECK(lines[0].find("a length") != std::string::npos);
   CHECK(lines[3].find("true|false") != std::string::npos);
   CHECK(lines[4].find("a|b") != std::string::npos);
+}
+
+TEST_CASE("Field table: numbers in messages keep a count's digits and stay short otherwise", "[sims]") {
+  CHECK(format_number(1000000) == "1000000");
+  CHECK(format_number(2147483647.0) == "2147483647");  // 2.14748e+09 would hide which count it was
+  CHECK(format_number(4294967299.0) == "4294967299");
+  CHECK(format_number(1e9) == "1e+09");
+  CHECK(format_number(0.0025) == "0.0025");
+  CHECK(format_number(1e308) == "1e+308");
+  CHECK(format_number(-3) == "-3");
 }

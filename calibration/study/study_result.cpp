@@ -86,6 +86,10 @@ Json study_result(const Study& s, const StudyState& st, const StudyContext& ctx,
               {"to_setting", f.to_setting},
               {"limits", {finite_or_null(f.limit_low), finite_or_null(f.limit_high)}},
               {"held", f.held()}};
+    if (!std::isfinite(f.limit_low) || !std::isfinite(f.limit_high))
+      j["undefined"]["limits"] = std::string("null where the factor has no limit on that side (") +
+                                 (std::isfinite(f.limit_low) ? "above" : std::isfinite(f.limit_high) ? "below" : "either side") +
+                                 "): the path and the fits may move it without bound there; give \"limits\" to bound it";
     if (f.article) j["article"] = *f.article;
     factors.push_back(j);
   }

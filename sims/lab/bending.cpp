@@ -68,7 +68,10 @@ BendingOptions BendingOptions::article() {
 
 int BendingOptions::rings(const PlantOptions& plant) const {
   if (!detail::is_stalk(stalk)) return 0;
-  return static_cast<int>(std::lround(sample_length_m / plant.stalk(stalk).pitch_m()));
+  // In doubles first: a pitch of 1e-300 m must not overflow the count (it is refused by
+  // the scene-size check, as every count too large to build is).
+  const double n = std::round(sample_length_m / plant.stalk(stalk).pitch_m());
+  return n < 1e9 ? static_cast<int>(n) : 1000000000;
 }
 
 std::vector<Problem> BendingOptions::validate(const PlantOptions& plant, const std::string& path) const {
@@ -344,6 +347,9 @@ BendingResult run_bending(const BendingOptions& o, const PlantOptions& plant, co
   const double cpu_start = detail::cpu_seconds(run);
   throw_if_any(o.validate(plant));
   throw_if_any(run.validate());
+  const double rings = o.rings(plant), per_ring = plant.stalk(o.stalk).spheres_per_ring;
+  detail::check_scene_size(rings * per_ring, (rings - 1) * per_ring, run, "the bending sample",
+                           "shorten /bending/sample_length_m or use fewer /plant/" + o.stalk + "/spheres_per_ring");
   const bool relaxed = o.mode == "relaxed";
   if (relaxed && run.damping != "local")
     throw Error("sims.settings.216", "/run/damping",

@@ -142,5 +142,5 @@ TEST_CASE("Common blocks: a value outside its range names the path, the range an
       Catch::Contains("/materials/grain/poisson_ratio") && Catch::Contains("at most 0.49"));
   CHECK_THROWS_WITH(
       read_lab_settings(json::parse(R"({"plant": {"primary_stalk": {"rings": 4294967297}}})"), "plant", ""),
-      Catch::Contains("/plant/primary_stalk/rings: 4.29497e+09 is outside the range [2, 10000]"));
+      Catch::Contains("/plant/primary_stalk/rings: 4294967297 is outside the range [2, 10000]"));
 }

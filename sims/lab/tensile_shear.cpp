@@ -39,16 +39,26 @@ struct Member {
   std::string member;  // name in bond_derivation's member sections
 };
 
-Member make_member(const SampleTestOptions& o, const PlantOptions& p, BondClass c) {
+// The member's rings (spheres of a chain) for the sample length, refused before anything is
+// built when the sample would have more spheres + bonds than run.max_elements (counted in
+// doubles, so a pitch of 1e-300 m overflows nothing).
+Member make_member(const SampleTestOptions& o, const PlantOptions& p, BondClass c, const RunOptions& run) {
   Member m;
+  const std::string what = "the " + o.kind + " sample", shorter = "shorten /" + o.kind + "/sample_length_m";
+  auto count = [&](double pitch) { return std::max(3.0, std::round(o.sample_length_m / pitch)); };
   auto stalk = [&](const StalkOptions& s, Part part, const char* name) {
-    m.rings = std::max(3, static_cast<int>(std::lround(o.sample_length_m / s.pitch_m())));
+    const double rings = count(s.pitch_m()), per_ring = s.spheres_per_ring;
+    detail::check_scene_size(rings * per_ring, (rings - 1) * per_ring, run, what,
+                             shorter + " or use fewer /plant/" + name + "/spheres_per_ring");
+    m.rings = static_cast<int>(rings);
     m.per_ring = s.spheres_per_ring;
     m.member = name;
     m.geometry = build_stalk_segment(s, m.rings, c, part);
   };
   auto chain = [&](double d, Part part, const char* name) {
-    m.rings = std::max(3, static_cast<int>(std::lround(o.sample_length_m / d)));
+    const double spheres = count(d);
+    detail::check_scene_size(spheres, spheres - 1, run, what, shorter + " or enlarge /plant/" + name + "/sphere_diameter_m");
+    m.rings = static_cast<int>(spheres);
     m.member = name;
     m.geometry = build_chain(m.rings, d, c, part);
   };
@@ -141,14 +151,15 @@ SampleTestResult run_sample_test(const SampleTestOptions& o, const PlantOptions&
   throw_if_any(o.validate(plant, path));
   throw_if_any(run.validate());
   const BondClass cls = *bond_class_from_name(o.structure);
-  const Member m = make_member(o, plant, cls);
+  const Member m = make_member(o, plant, cls, run);
   const PlantGeometry& g = m.geometry;
   const bool tensile = o.kind == "tensile";
   const int n = m.rings;
   // Shear: the rings under the blade (centred) move; all others are held.
   const double pitch =
       n > 1 ? (g.spheres[g.bodies[1].first_sphere].centre - g.spheres[g.bodies[0].first_sphere].centre).norm() : 0;
-  const int blade_rings = std::max(1, static_cast<int>(std::lround(o.blade_thickness_m / pitch)));
+  const int blade_rings =
+      static_cast<int>(std::clamp(std::round(o.blade_thickness_m / pitch), 1.0, static_cast<double>(n)));
   const int blade_first = (n - blade_rings) / 2;
   auto moving = [&](int ring) {
     return tensile ? ring == n - 1 : (ring >= blade_first && ring < blade_first + blade_rings);
