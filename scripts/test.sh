@@ -5,7 +5,7 @@
 #   2. the fast subset under AddressSanitizer + UBSan (scripts/asan-subset.sh,
 #      on the clang build the fuzz targets share);
 #   3. the libFuzzer smoke: every reader's target for RICECAL_FUZZ_SECONDS
-#      (default 30) after replaying the inputs that once failed (scripts/fuzz.sh).
+#      (default 60) after replaying the inputs that once failed (scripts/fuzz.sh).
 # A failure in any part fails the command. `scripts/test.sh release quick`
 # runs part 1 only (the everyday check while editing).
 #   scripts/test.sh [PRESET [quick]]
@@ -22,5 +22,5 @@ echo "test: default suite ($preset) built and passed in $((suite - start)) s"
 [ "$mode" = quick ] && exit 0
 scripts/setup.sh fuzz
 bash scripts/asan-subset.sh fuzz
-RICECAL_FUZZ_NO_BUILD=1 bash scripts/fuzz.sh "${RICECAL_FUZZ_SECONDS:-30}"
+RICECAL_FUZZ_NO_BUILD=1 bash scripts/fuzz.sh "${RICECAL_FUZZ_SECONDS:-60}"
 echo "test: all parts passed in $(( $(date +%s) - start )) s (sanitizers and fuzzing $(( $(date +%s) - suite )) s)"

@@ -221,25 +221,47 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
     Candidate& c = cands[idx];
     if (!c.testable || c.p_holm >= o.alpha || refits >= o.max_refits) continue;
     ++refits;
+    // Forward selection inside the effect: the refit starts with the parameter whose own
+    // score (the χ² drop it predicts alone, beyond the factors) is largest, then adds the
+    // others in turn, each kept when the fit succeeds and lowers χ² significantly (1 df,
+    // alpha). Freeing every parameter at once lets a weakly felt one (a friction in a
+    // bending test, felt through the DEM's ripple only) take Gauss–Newton steps to the edge
+    // of its range, where the simulator refuses the settings and the fit stalls. A parameter
+    // that does nothing at "absent" (a strength while no bond breaks) may act once the others
+    // have moved, so it is tried last.
+    std::vector<std::size_t> trial_order;
+    {
+      const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qj(J);
+      std::vector<std::pair<double, std::size_t>> drops;
+      for (std::size_t u = 0; u < c.kept.size(); ++u) {
+        const Eigen::VectorXd gu = c.g.col(static_cast<Eigen::Index>(u));
+        const Eigen::VectorXd perp = gu - J * qj.solve(gu);
+        const double pn = perp.squaredNorm();
+        drops.emplace_back(pn > 0 ? std::pow(perp.dot(r_adjusted), 2) / pn : 0.0, c.kept[u]);
+      }
+      std::stable_sort(drops.begin(), drops.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      for (const auto& d : drops) trial_order.push_back(d.second);
+      for (std::size_t k = 0; k < c.params.size(); ++k)
+        if (std::find(c.kept.begin(), c.kept.end(), k) == c.kept.end()) trial_order.push_back(k);
+    }
     ConditionFitSpec f = base;
     f.base = bf.point;
-    for (std::size_t k : c.kept) f.extra.push_back(c.params[k]);
+    f.extra.push_back(c.params[trial_order[0]]);
     f.stage = "diagnose: refit with " + c.name;
     Json rj;
     try {
       ConditionFit ef = fit_to_conditions(ctx, obs, f);
-      // A parameter that does nothing at "absent" (a strength while no bond breaks) may act
-      // once the others have moved: from the estimate, add each such parameter in turn and keep
-      // it when the fit succeeds and lowers χ² significantly (1 df, alpha).
-      for (std::size_t k = 0; k < c.params.size(); ++k) {
-        if (std::find(c.kept.begin(), c.kept.end(), k) != c.kept.end()) continue;
+      for (std::size_t t = 1; t < trial_order.size(); ++t) {
+        const std::size_t k = trial_order[t];
         ConditionFitSpec g = f;
         g.base = ef.point;
         for (std::size_t e = 0; e < f.extra.size(); ++e) g.extra[e].start = ef.extra_values[e];
         g.extra.push_back(c.params[k]);
         try {
           ConditionFit gf = fit_to_conditions(ctx, obs, g);
-          const auto lr = doe::likelihood_ratio_test(ef.fit.chi2, gf.fit.chi2, 1);
+          // On the specimen-adjusted χ², as the candidate's own likelihood ratio below.
+          const auto lr = doe::likelihood_ratio_test(specimen_adjusted_chi2(ef.fit.residuals, obs),
+                                                     specimen_adjusted_chi2(gf.fit.residuals, obs), 1);
           if (lr.p_value && *lr.p_value < o.alpha) f = g, ef = std::move(gf);
         } catch (const Error&) {  // still no influence, or dependent on the others: left out
         }
