@@ -221,23 +221,30 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
     Candidate& c = cands[idx];
     if (!c.testable || c.p_holm >= o.alpha || refits >= o.max_refits) continue;
     ++refits;
-    // Forward selection inside the effect: the refit starts with the parameter whose own
-    // score (the χ² drop it predicts alone, beyond the factors) is largest, then adds the
-    // others in turn, each kept when the fit succeeds and lowers χ² significantly (1 df,
+    // Forward selection inside the effect: the refit starts with the parameter that predicts
+    // the largest χ² drop alone, beyond the factors and within its physical range, then adds
+    // the others in turn, each kept when the fit succeeds and lowers χ² significantly (1 df,
     // alpha). Freeing every parameter at once lets a weakly felt one (a friction in a
     // bending test, felt through the DEM's ripple only) take Gauss–Newton steps to the edge
-    // of its range, where the simulator refuses the settings and the fit stalls. A parameter
-    // that does nothing at "absent" (a strength while no bond breaks) may act once the others
-    // have moved, so it is tried last.
+    // of its range, where the simulator refuses the settings and the fit stalls. The range
+    // matters for the order: the unbounded drop (p·r)²/‖p‖² does not depend on the size of
+    // the sensitivity p, so a ripple that happens to line up with the residuals would rank
+    // as high as the physics; within the range, a parameter that can move the conditions by
+    // a fraction of a σ predicts a drop of that size. A parameter that does nothing at
+    // "absent" (a strength while no bond breaks) may act once the others have moved, so it
+    // is tried last.
     std::vector<std::size_t> trial_order;
     {
       const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qj(J);
       std::vector<std::pair<double, std::size_t>> drops;
       for (std::size_t u = 0; u < c.kept.size(); ++u) {
+        const ExtraParameter& x = c.params[c.kept[u]];
         const Eigen::VectorXd gu = c.g.col(static_cast<Eigen::Index>(u));
         const Eigen::VectorXd perp = gu - J * qj.solve(gu);
-        const double pn = perp.squaredNorm();
-        drops.emplace_back(pn > 0 ? std::pow(perp.dot(r_adjusted), 2) / pn : 0.0, c.kept[u]);
+        const double pn = perp.squaredNorm(), pr = perp.dot(r_adjusted);
+        // χ²(δ) ≈ ‖r − p δ‖²: the best δ = p·r/‖p‖², clamped to the parameter's range.
+        const double d = pn > 0 ? std::clamp(pr / pn, x.low - x.start, x.high - x.start) : 0.0;
+        drops.emplace_back(2 * d * pr - d * d * pn, c.kept[u]);
       }
       std::stable_sort(drops.begin(), drops.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
       for (const auto& d : drops) trial_order.push_back(d.second);
