@@ -10,9 +10,10 @@
 //     predicted χ² drop and the confounding ρ² with the factors, with a condition to add when
 //     ρ² is high;
 //  3. the strongest candidates (Holm p < alpha, largest LM first) refitted with their
-//     parameters free beside the factors (forward selection: the parameter of the largest own
-//     score first, each other one kept on a significant likelihood ratio; the refit's stop
-//     reason says which trial steps the simulator refused): the actual χ² drop, its likelihood-ratio p, ΔAICc,
+//     parameters free beside the factors (forward selection: the parameter predicting the
+//     largest χ² drop within its range first, each other one kept on a significant
+//     likelihood ratio; the refit's stop reason says which trial steps the simulator
+//     refused): the actual χ² drop, its likelihood-ratio p, ΔAICc,
 //     ΔBIC in Kass-Raftery words, the leave-one-condition-out cross-validation error against
 //     the base model's, and each parameter with its 95 % interval;
 //  4. the verdict: the effect that explains the misfit (its refit has a significant likelihood-
