@@ -1,11 +1,11 @@
 #include "calibration/diagnosis/condition_runs.hpp"
 
 #include <cmath>
-#include <exception>
 
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/error.hpp"
 #include "calibration/study/design_runs.hpp"
+#include "calibration/study/detail/refused_trials.hpp"
 #include "doe/error.hpp"
 
 namespace ricecal::calibration {
@@ -167,44 +167,34 @@ ConditionFit fit_to_conditions(StudyContext& ctx, const std::vector<Observation>
   std::vector<std::size_t> used;
   for (std::size_t i = 0; i < obs.size(); ++i)
     if (spec.use.empty() || spec.use[i]) used.push_back(i);
-  // A trial point of a step (a batch of one) that the simulator refuses, e.g. an effect
-  // parameter that pushes a friction beyond its physical range, is answered with no residuals:
-  // the fit counts it as a failed step and tries a shorter one. The start and the difference
-  // points must run.
-  std::string refusal;
-  std::exception_ptr refused;  // the simulator's own error, rethrown when the start is refused
+  // A trial point the simulator refuses is a failed step of the fit (refused_trials.hpp).
+  detail::RefusedTrials refusals("measurements.condition.120");
   problem.evaluate = [&](const std::vector<Eigen::VectorXd>& thetas) {
-    std::vector<std::vector<double>> pts(thetas.size());
-    std::vector<SettingValues> extra(thetas.size());
-    for (std::size_t i = 0; i < thetas.size(); ++i) decode(thetas[i], pts[i], extra[i]);
-    std::vector<ConditionValues> values;
-    try {
-      values = model_at_conditions(ctx, obs, pts, extra, spec.seeds, spec.stage);
-    } catch (const Error& e) {
-      if (thetas.size() != 1 || e.id() != "measurements.condition.120") throw;
-      refusal = e.what();
-      refused = std::current_exception();
-      return std::vector<Eigen::VectorXd>(1);
-    }
-    std::vector<Eigen::VectorXd> out;
-    for (const auto& v : values) {
-      Eigen::VectorXd r(static_cast<Eigen::Index>(used.size()));
-      for (std::size_t u = 0; u < used.size(); ++u)
-        r(static_cast<Eigen::Index>(u)) = (obs[used[u]].mean - v.mean[used[u]]) / spec.sigma[used[u]];
-      out.push_back(r);
-    }
-    return out;
+    return refusals.evaluate(thetas.size(), [&] {
+      std::vector<std::vector<double>> pts(thetas.size());
+      std::vector<SettingValues> extra(thetas.size());
+      for (std::size_t i = 0; i < thetas.size(); ++i) decode(thetas[i], pts[i], extra[i]);
+      const auto values = model_at_conditions(ctx, obs, pts, extra, spec.seeds, spec.stage);
+      std::vector<Eigen::VectorXd> out;
+      for (const auto& v : values) {
+        Eigen::VectorXd r(static_cast<Eigen::Index>(used.size()));
+        for (std::size_t u = 0; u < used.size(); ++u)
+          r(static_cast<Eigen::Index>(u)) = (obs[used[u]].mean - v.mean[used[u]]) / spec.sigma[used[u]];
+        out.push_back(r);
+      }
+      return out;
+    });
   };
   ConditionFit out;
   try {
     out.fit = doe::levenberg_marquardt(problem, spec.options);
   } catch (const doe::Error& e) {
-    if (e.id() == "doe.lsq.407" && refused) std::rethrow_exception(refused);
+    refusals.rethrow_refused_start(e);
     throw Error("study.stage.302", spec.stage,
                 std::string("the fit to the measured conditions cannot go on: ") + e.what() +
-                    (refusal.empty() ? "" : " (the simulator's last refusal: " + refusal + ")"));
+                    refusals.note("the simulator's last refusal"));
   }
-  if (!refusal.empty()) out.fit.stop_reason += " (the last refusal: " + refusal + ")";
+  out.fit.stop_reason += refusals.note("the last refusal");
   decode(out.fit.estimate, out.point, out.settings);
   for (std::size_t j = 0; j < k; ++j) {
     const StudyFactor& f = s.factors[spec.factors[j]];

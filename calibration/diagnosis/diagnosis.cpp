@@ -217,6 +217,7 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   std::optional<std::size_t> best;
   double best_chi2 = INFINITY;
   std::vector<Json> refit_json(cands.size(), Json::object());
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qj(J);  // projects a sensitivity off the factors'
   for (std::size_t idx : order) {
     Candidate& c = cands[idx];
     if (!c.testable || c.p_holm >= o.alpha || refits >= o.max_refits) continue;
@@ -235,7 +236,6 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
     // is tried last.
     std::vector<std::size_t> trial_order;
     {
-      const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qj(J);
       std::vector<std::pair<double, std::size_t>> drops;
       for (std::size_t u = 0; u < c.kept.size(); ++u) {
         const ExtraParameter& x = c.params[c.kept[u]];

@@ -41,6 +41,18 @@ json planted_study(const std::string& measurements) {
           {"stages", {{{"kind", "least_squares"}, {"data", "measurements"}}}}};
 }
 
+// A planted_beam measurement file (peak forces at `conditions`, one covariate) and the study
+// that calibrates to it, both in `dir`.
+void write_planted(const std::filesystem::path& dir, const json& covariate, const json& conditions) {
+  write(dir / "m.json", {{"format", "ricecal-measurements/1"},
+                         {"test", "planted_beam"},
+                         {"response", "peak_force_N"},
+                         {"unit", "N"},
+                         {"covariates", json::array({covariate})},
+                         {"conditions", conditions}});
+  write(dir / "study.json", planted_study("m.json"));
+}
+
 Json diagnose_file(const std::filesystem::path& study_file, const std::string& name, bool cv = true) {
   const Study s = read_study(study_file);
   CompareOptions o;
@@ -75,14 +87,7 @@ TEST_CASE("The score statistic and the chi2 drop agree with a hand computation o
   json conds = json::array();
   for (std::size_t i = 0; i < v.size(); ++i)
     conds.push_back({{"covariates", {{"speed", v[i]}}}, {"mean", y[i]}, {"sd", sd[i]}, {"n", n[i]}});
-  write(dir / "m.json",
-        {{"format", "ricecal-measurements/1"},
-         {"test", "planted_beam"},
-         {"response", "peak_force_N"},
-         {"unit", "N"},
-         {"covariates", {{{"name", "speed"}, {"unit", "m/s"}, {"setting", "/bending/loading_speed_m_s"}}}},
-         {"conditions", conds}});
-  write(dir / "study.json", planted_study("m.json"));
+  write_planted(dir, {{"name", "speed"}, {"unit", "m/s"}, {"setting", "/bending/loading_speed_m_s"}}, conds);
   double sw = 0, swy = 0, swl = 0;
   std::vector<double> w, L;
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -160,13 +165,7 @@ TEST_CASE("No effect in the library: the verdict names the covariate the residua
                      {"mean", 1.0 * (1 + 0.002 * (w - 27) * (w - 27))},
                      {"sd", 0.02},
                      {"n", 10}});
-  write(dir / "m.json", {{"format", "ricecal-measurements/1"},
-                         {"test", "planted_beam"},
-                         {"response", "peak_force_N"},
-                         {"unit", "N"},
-                         {"covariates", {{{"name", "moisture_content_pct"}, {"unit", "%"}}}},
-                         {"conditions", conds}});
-  write(dir / "study.json", planted_study("m.json"));
+  write_planted(dir, {{"name", "moisture_content_pct"}, {"unit", "%"}}, conds);
   const Json d = diagnose_file(dir / "study.json", "quadratic-out", false);
   CHECK(d["verdict"]["missing_effect"].is_null());
   CHECK(d["verdict"]["explains_misfit"] == false);
@@ -186,14 +185,8 @@ TEST_CASE("A refit whose trial step the simulator refuses takes a shorter step",
                      {"mean", 2.0 * (1 - 0.3 * l)},
                      {"sd", 0.02},
                      {"n", 5}});
-  write(dir / "m.json", {{"format", "ricecal-measurements/1"},
-                         {"test", "planted_beam"},
-                         {"response", "peak_force_N"},
-                         {"unit", "N"},
-                         {"covariates", {{{"name", "loading_speed_m_s"}, {"unit", "m/s"},
-                                          {"setting", "/bending/loading_speed_m_s"}}}},
-                         {"conditions", conds}});
-  write(dir / "study.json", planted_study("m.json"));
+  write_planted(dir, {{"name", "loading_speed_m_s"}, {"unit", "m/s"}, {"setting", "/bending/loading_speed_m_s"}},
+                conds);
   const Json d = diagnose_file(dir / "study.json", "refused-out", false);
   const Json& c = candidate(d, "loading_rate");
   INFO(c.dump(1));

@@ -9,6 +9,7 @@
 
 #include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
+#include "calibration/diagnosis/detail/diagnosis_words.hpp"
 #include "calibration/error.hpp"
 
 #include <gsl/gsl_cdf.h>
@@ -19,17 +20,7 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-// Three significant digits for the words and tables. Every number shown is in the JSON
-// document too, which is checked before any of it is written; a number that is not finite
-// here has no words.
-std::string g3(double v) {
-  if (!std::isfinite(v))
-    throw Error("calibration.output.300", "comparison",
-                std::string("a number of the comparison would be ") + (std::isnan(v) ? "NaN" : "infinite"));
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
+std::string g3(double v) { return detail::g3(v, "comparison"); }
 
 // "too stiff"/"too soft" for forces and stiffnesses, else "too high"/"too low".
 std::string direction(const std::string& response, bool high) {

@@ -8,13 +8,13 @@
 // the screening (log10 for log factors); the search box is ±box_half_ranges around
 // the screening centre, cut at the physical limits.
 #include <cmath>
-#include <exception>
 
 #include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/diagnosis/condition_runs.hpp"
 #include "calibration/error.hpp"
 #include "calibration/study/design_runs.hpp"
+#include "calibration/study/detail/refused_trials.hpp"
 #include "calibration/study/stages.hpp"
 #include "doe/error.hpp"
 #include "doe/levenberg_marquardt.hpp"
@@ -172,32 +172,23 @@ void run_least_squares(const StageSpec& spec, StudyContext& ctx, StudyState& sta
   };
   const std::uint64_t seed = o.seed ? o.seed : s.seeds.base;
   auto to_point = [&](const Eigen::VectorXd& theta) { return point_from_coded(s, base, factors, coding, theta); };
-  // A trial point of a step (a batch of one) whose run fails is answered with no residuals:
-  // the fit counts it as a failed step and tries a shorter one. The start and the difference
-  // points must run.
-  std::string refusal;
-  std::exception_ptr refused;  // the failed run's own error, rethrown when the start fails
+  // A trial point whose run fails is a failed step of the fit (detail/refused_trials.hpp).
+  detail::RefusedTrials refusals("study.run.201");
   problem.evaluate = [&](const std::vector<Eigen::VectorXd>& thetas) {
-    std::vector<std::vector<double>> pts;
-    for (const auto& t : thetas) pts.push_back(to_point(t));
-    Evaluation e;
-    try {
-      e = ctx.evaluate_common(pts, {seed}, "least squares");
-    } catch (const Error& err) {
-      if (thetas.size() != 1 || err.id() != "study.run.201") throw;
-      refusal = err.what();
-      refused = std::current_exception();
-      return std::vector<Eigen::VectorXd>(1);
-    }
-    std::vector<Eigen::VectorXd> out;
-    for (std::size_t i = 0; i < thetas.size(); ++i) {
-      Eigen::VectorXd r(static_cast<Eigen::Index>(measured.size()));
-      for (std::size_t m = 0; m < measured.size(); ++m)
-        r(static_cast<Eigen::Index>(m)) =
-            (s.responses[measured[m]].measured->mean - e.mean(measured[m], i)) / se(measured[m]);
-      out.push_back(r);
-    }
-    return out;
+    return refusals.evaluate(thetas.size(), [&] {
+      std::vector<std::vector<double>> pts;
+      for (const auto& t : thetas) pts.push_back(to_point(t));
+      const Evaluation e = ctx.evaluate_common(pts, {seed}, "least squares");
+      std::vector<Eigen::VectorXd> out;
+      for (std::size_t i = 0; i < thetas.size(); ++i) {
+        Eigen::VectorXd r(static_cast<Eigen::Index>(measured.size()));
+        for (std::size_t m = 0; m < measured.size(); ++m)
+          r(static_cast<Eigen::Index>(m)) =
+              (s.responses[measured[m]].measured->mean - e.mean(measured[m], i)) / se(measured[m]);
+        out.push_back(r);
+      }
+      return out;
+    });
   };
   doe::LeastSquaresOptions lo;
   lo.relative_step = o.relative_step;
@@ -211,12 +202,11 @@ void run_least_squares(const StageSpec& spec, StudyContext& ctx, StudyState& sta
   try {
     fit = doe::levenberg_marquardt(problem, lo);
   } catch (const doe::Error& e) {
-    if (e.id() == "doe.lsq.407" && refused) std::rethrow_exception(refused);
+    refusals.rethrow_refused_start(e);
     throw Error("study.stage.302", spec.pointer,
-                std::string("the least-squares fit cannot go on: ") + e.what() +
-                    (refusal.empty() ? "" : " (the last failed run: " + refusal + ")"));
+                std::string("the least-squares fit cannot go on: ") + e.what() + refusals.note("the last failed run"));
   }
-  if (!refusal.empty()) fit.stop_reason += " (the last failed run: " + refusal + ")";
+  fit.stop_reason += refusals.note("the last failed run");
   // The fit's own time, without the simulations it asked for.
   ctx.timing().statistics += seconds_since(t0) - (ctx.timing().runner - runner_before);
 

@@ -10,6 +10,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
@@ -104,47 +105,26 @@ std::string cache_name(const DenseBedOptions& o) {
   return s.str();
 }
 
-// JSON text by hand (core has no JSON library): a number that is not finite is null (a
-// timer that read zero), and strings are escaped (a cache folder may hold any character).
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
-std::string json_string(const std::string& v) {
-  std::string out = "\"";
-  for (const char c : v) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (u < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", u);
-      out += b;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 std::string DenseBedResult::json() const {
-  std::ostringstream s;
-  s << "{\"benchmark\": \"dense-bed\", \"spheres\": " << spheres << ", \"threads\": " << threads
-    << ", \"steps\": " << steps << ", \"wall_seconds\": " << json_number(wall_seconds)
-    << ", \"cpu_seconds\": " << json_number(cpu_seconds) << ", \"skin_m\": " << json_number(skin_m)
-    << ", \"particle_steps_per_s\": " << json_number(particle_steps_per_s)
-    << ", \"contacts_per_sphere\": " << json_number(contacts_per_sphere)
-    << ", \"bytes_per_sphere\": " << json_number(bytes_per_sphere) << ", \"neighbour_rebuilds\": " << neighbour_rebuilds
-    << ", \"state_digest\": " << json_string(state_digest) << ", \"bed_from_cache\": " << (bed_from_cache ? "true" : "false")
-    << ", \"cache_file\": " << json_string(cache_file) << "}";
-  return s.str();
+  // nlohmann writes a non-finite number as null (a timer that read zero) and escapes the
+  // strings (a cache folder may hold any character).
+  const nlohmann::ordered_json j = {{"benchmark", "dense-bed"},
+                                    {"spheres", spheres},
+                                    {"threads", threads},
+                                    {"steps", steps},
+                                    {"wall_seconds", wall_seconds},
+                                    {"cpu_seconds", cpu_seconds},
+                                    {"skin_m", skin_m},
+                                    {"particle_steps_per_s", particle_steps_per_s},
+                                    {"contacts_per_sphere", contacts_per_sphere},
+                                    {"bytes_per_sphere", bytes_per_sphere},
+                                    {"neighbour_rebuilds", neighbour_rebuilds},
+                                    {"state_digest", state_digest},
+                                    {"bed_from_cache", bed_from_cache},
+                                    {"cache_file", cache_file}};
+  return j.dump();
 }
 
 std::string DenseBedResult::brief_report() const {

@@ -1,6 +1,7 @@
 #pragma once
-// The number formats of the diagnosis's verdict words and its markdown page (diagnosis.cpp,
-// diagnosis_text.cpp): three significant digits, and a 95 % interval in brackets.
+// The number formats of the comparison's and the diagnosis's words and markdown pages
+// (model_comparison.cpp, diagnosis.cpp, diagnosis_text.cpp): three significant digits, and a
+// 95 % interval in brackets.
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -12,11 +13,11 @@ namespace ricecal::calibration::detail {
 
 // Three significant digits for the words and tables. Every number shown is in the JSON
 // document too, which is checked before any of it is written; a number that is not finite
-// here has no words.
-inline std::string g3(double v) {
+// here has no words; `document` names the output in the error.
+inline std::string g3(double v, const std::string& document = "diagnosis") {
   if (!std::isfinite(v))
-    throw Error("calibration.output.300", "diagnosis",
-                std::string("a number of the diagnosis would be ") + (std::isnan(v) ? "NaN" : "infinite"));
+    throw Error("calibration.output.300", document,
+                "a number of the " + document + " would be " + (std::isnan(v) ? "NaN" : "infinite"));
   char b[32];
   std::snprintf(b, sizeof b, "%.3g", v);
   return b;
