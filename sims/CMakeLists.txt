@@ -30,6 +30,8 @@ add_library(ricecal_sims
   lab/heap_profile.cpp
   lab/impact_settle.cpp
   lab/junction.cpp
+  lab/junction_cut.cpp
+  lab/junction_hand.cpp
   lab/lab_settings.cpp
   lab/particle_factory.cpp
   lab/pendulum.cpp
@@ -69,6 +71,7 @@ ricecal_add_test(NAME sims_tests
     lab/bending_test.cpp
     lab/impact_settle_test.cpp
     lab/junction_test.cpp
+    lab/junction_structure_test.cpp
     lab/lab_settings_test.cpp
     lab/particle_factory_test.cpp
     lab/run_options_test.cpp
