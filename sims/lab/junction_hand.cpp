@@ -68,9 +68,10 @@ JunctionHand junction_hand(const std::vector<JunctionBondLine>& bonds, const Eig
       if (breaks_at[k] >= d) curve[k].at(d, f, sigma, tau), sum += f;
     return sum;
   };
-  // The peak: just before a bond breaks (the sum grows between breaks), or at the end of the travel.
+  // The peak: just before a bond breaks, or between breaks where the bonds' turn makes the sum fall again (the
+  // scan's travels), or at the end of the travel.
   std::vector<double> candidates = breaks_at;
-  candidates.push_back(max_travel);
+  for (int i = 1; i <= kScan; ++i) candidates.push_back(max_travel * i / kScan);
   for (const double d : candidates) {
     if (d > max_travel) continue;
     const double f = force(d);

@@ -17,7 +17,8 @@
 //   breaks at the first d with F_n / A >= sigma_c or F_t / A >= tau_c
 // and the junction's force is the sum over the bonds still intact; bonds
 // break in the order of their travels (the fibre bundle under displacement
-// control), so the peak is the largest sum just before a bond breaks. At small
+// control); the peak is the largest sum, just before a bond breaks or, when
+// the bonds turn far, where the sum falls again before any breaks. At small
 // travel F_u ~ A (S_n c^2 + S_t s^2) d: bonds along u give k = sum S_n A and,
 // breaking together, F = sum sigma_c A. The stiffness is the hand curve's
 // least-squares slope in the run's elastic window (the same fractions of the
@@ -46,7 +47,8 @@ struct JunctionHand {
   double failure_N = 0;              // the peak force
   double peak_travel_m = 0;          // d at the peak
   double last_failure_travel_m = 0;  // d at which the last bond breaks (0: none breaks within max_travel)
-  std::string limited_by;            // "tension" | "shear": what the bond breaking at the peak reaches
+  std::string limited_by;            // "tension" | "shear": what the bond breaking at the peak reaches; "none": the
+                                     // peak comes before any bond breaks
   int bonds_at_peak = 0;             // bonds intact at the peak (all of them: they break together)
   double turn_at_peak_deg = 0;       // largest turn of a bond axis at the peak travel
 };

@@ -173,6 +173,22 @@ TEST_CASE(
     }
 }
 
+TEST_CASE("A junction whose bonds turn so far that its force falls before any bond breaks peaks where the hand curve "
+          "does",
+          "[sims]") {
+  // Moved 1.1 mm across, the 16 stretched and sheared bonds of the secondary-tertiary node pass their largest
+  // component along the motion while still intact (tau_c out of reach): the peak is no bond's break.
+  BondTable t = BondTable::article();
+  BondParameters& b = t[BondClass::secondary_stalks_tertiary_stalks];
+  b.normal_stiffness_pa_per_m = 5e9, b.shear_stiffness_pa_per_m = 1.5e11;
+  b.critical_normal_stress_pa = 36.07e6, b.critical_shear_stress_pa = 300e6;
+  const JunctionTestResult r = run("secondary_stalks-tertiary_stalks", "shear", t, 100);
+  CHECK(r.limited_by == "none");
+  CHECK(r.bonds_at_peak == r.junction_bonds);
+  CHECK(r.failure_force_N == Approx(r.failure_bond_N).epsilon(0.01));
+  CHECK(r.stiffness_N_m == Approx(r.stiffness_bond_N_m).epsilon(0.01));
+}
+
 TEST_CASE("The threshing fast path keeps every structure junction's bonds as built (the same spheres, divisor 1)",
           "[sims]") {
   const PlantGeometry plant = build_plant(PlantOptions::article());
