@@ -106,6 +106,9 @@ set_tests_properties("sims cli: an unknown effect exits 2 naming its path" PROPE
 add_test(NAME "sims cli: ricecal sim junction-tensile pulls the grain off at the calibration's sigma_c A"
   COMMAND ricecal sim junction-tensile ${PROJECT_SOURCE_DIR}/studies/sims/junction-tensile-threshing45.json --json)
 set_tests_properties("sims cli: ricecal sim junction-tensile pulls the grain off at the calibration's sigma_c A" PROPERTIES PASS_REGULAR_EXPRESSION "\"failure_force_N\": 0\\.86")
+add_test(NAME "sims cli: ricecal sim junction-tensile pulls a branch off the rachis at its one bond's sigma_c A"
+  COMMAND ricecal sim junction-tensile ${PROJECT_SOURCE_DIR}/studies/sims/junction-tensile-primary_branches-rachis.json --json)
+set_tests_properties("sims cli: ricecal sim junction-tensile pulls a branch off the rachis at its one bond's sigma_c A" PROPERTIES PASS_REGULAR_EXPRESSION "\"failure_force_N\": 7\\.9[67]")
 add_test(NAME "sims cli: an unknown test exits 2" COMMAND sh -c "$<TARGET_FILE:ricecal> sim no-such-test; test $? -eq 2")
 
 # Long validations ([long]: CTest label "long", excluded from the default
