@@ -30,6 +30,8 @@ add_library(ricecal_sims
   lab/heap_profile.cpp
   lab/impact_settle.cpp
   lab/junction.cpp
+  lab/junction_cut.cpp
+  lab/junction_hand.cpp
   lab/lab_settings.cpp
   lab/particle_factory.cpp
   lab/pendulum.cpp
@@ -69,6 +71,7 @@ ricecal_add_test(NAME sims_tests
     lab/bending_test.cpp
     lab/impact_settle_test.cpp
     lab/junction_test.cpp
+    lab/junction_structure_test.cpp
     lab/lab_settings_test.cpp
     lab/particle_factory_test.cpp
     lab/run_options_test.cpp
@@ -103,6 +106,9 @@ set_tests_properties("sims cli: an unknown effect exits 2 naming its path" PROPE
 add_test(NAME "sims cli: ricecal sim junction-tensile pulls the grain off at the calibration's sigma_c A"
   COMMAND ricecal sim junction-tensile ${PROJECT_SOURCE_DIR}/studies/sims/junction-tensile-threshing45.json --json)
 set_tests_properties("sims cli: ricecal sim junction-tensile pulls the grain off at the calibration's sigma_c A" PROPERTIES PASS_REGULAR_EXPRESSION "\"failure_force_N\": 0\\.86")
+add_test(NAME "sims cli: ricecal sim junction-tensile pulls a branch off the rachis at its one bond's sigma_c A"
+  COMMAND ricecal sim junction-tensile ${PROJECT_SOURCE_DIR}/studies/sims/junction-tensile-primary_branches-rachis.json --json)
+set_tests_properties("sims cli: ricecal sim junction-tensile pulls a branch off the rachis at its one bond's sigma_c A" PROPERTIES PASS_REGULAR_EXPRESSION "\"failure_force_N\": 7\\.9[67]")
 add_test(NAME "sims cli: an unknown test exits 2" COMMAND sh -c "$<TARGET_FILE:ricecal> sim no-such-test; test $? -eq 2")
 
 # Long validations ([long]: CTest label "long", excluded from the default
