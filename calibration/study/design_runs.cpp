@@ -1,5 +1,7 @@
 #include "calibration/study/design_runs.hpp"
 
+#include <algorithm>
+
 #include "calibration/error.hpp"
 #include "doe/error.hpp"
 
@@ -11,8 +13,14 @@ std::vector<double> point_from_coded(const Study& study, const std::vector<doubl
                                      const std::vector<std::size_t>& factors, const std::vector<doe::Coding>& coding,
                                      const Eigen::VectorXd& coded) {
   std::vector<double> p = base;
-  for (std::size_t j = 0; j < factors.size(); ++j)
-    p[factors[j]] = study.factors[factors[j]].unscale(coding[j].to_actual(coded(static_cast<Eigen::Index>(j))));
+  for (std::size_t j = 0; j < factors.size(); ++j) {
+    const StudyFactor& f = study.factors[factors[j]];
+    // A fit's box ends at to_coded(limit); decoding that bound can land an ulp outside the
+    // limit (centre + half * ((limit - centre) / half) != limit in floating point), which
+    // the run check refuses. Only round-off is clamped: the box never reaches further.
+    p[factors[j]] = std::clamp(f.unscale(coding[j].to_actual(coded(static_cast<Eigen::Index>(j)))), f.limit_low,
+                               f.limit_high);
+  }
   return p;
 }
 

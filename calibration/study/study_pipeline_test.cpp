@@ -8,6 +8,7 @@
 #include "base/json_text.hpp"
 #include "calibration/error.hpp"
 #include "calibration/regression/study_check.hpp"
+#include "calibration/study/design_runs.hpp"
 #include "calibration/study/study.hpp"
 #include "calibration/study/study_report.hpp"
 #include "calibration/study/study_run.hpp"
@@ -256,4 +257,27 @@ TEST_CASE("Least squares on two tests sharing the factors recovers them with the
   CHECK(v["at"] == "least_squares");
   CHECK(v["responses"][0]["mean"].get<double>() == Approx(12).epsilon(1e-6));
   CHECK(v["responses"][1]["mean"].get<double>() == Approx(1.5).epsilon(1e-6));
+}
+
+TEST_CASE("A coded point on a factor's physical limit decodes inside the limit despite round-off",
+          "[calibration][study]") {
+  // low 0.01, high 0.7 (linear): centre 0.355, half range 0.345. The lower limit 0 codes to
+  // -0.355/0.345 and back to -5.55e-17 in IEEE doubles (checked by hand in Python: 0.355 +
+  // 0.345 * (-0.355 / 0.345)), an ulp below the limit the run check enforces.
+  Study s;
+  StudyFactor f;
+  f.name = "sigma_c";
+  f.unit = "MPa";
+  f.low = 0.01;
+  f.high = 0.7;
+  f.limit_low = 0;
+  f.limit_high = 10;
+  s.factors.push_back(f);
+  const auto coding = factor_coding(f, f.low, f.high);
+  const double lower = coding.to_coded(0.0);
+  REQUIRE(coding.to_actual(lower) < 0);  // the round-off this guards against happens
+  const auto p = point_from_coded(s, {0.3}, {0}, {coding}, Eigen::VectorXd::Constant(1, lower));
+  CHECK(p[0] == 0.0);
+  const auto q = point_from_coded(s, {0.3}, {0}, {coding}, Eigen::VectorXd::Constant(1, 0.5));
+  CHECK(q[0] == Approx(0.5275).epsilon(1e-12));
 }
