@@ -11,6 +11,7 @@
 
 #include "../models/small_angle.hpp"
 #include "parallel.hpp"
+#include "rotation_packed.hpp"
 #include "state.hpp"
 
 namespace ricecal::core::detail {
@@ -78,7 +79,20 @@ void hold_clump_spin(ClumpStore& cl, int c) {
   cl.L[c] = rot * (rot.transpose() * cl.spin_value[c]).cwiseProduct(cl.inertia[c]);
 }
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#define RICECAL_PACKED_ROTATIONS 1
+// Compiled for AVX2 (rotate_four_clumps and what it calls are always_inline;
+// no FMA). Chosen at run time.
+__attribute__((target("avx2"))) void rotate_clumps_avx2(ClumpStore& cl, const int* list, int n, Vec3* pi,
+                                                        double dt) {
+  for (int m = 0; m < n; m += models::kPackWidth)
+    rotate_four_clumps(cl, list + m, std::min(models::kPackWidth, n - m), pi + m, dt);
+}
+#endif
+
 }  // namespace
+
+bool cpu_has_avx2();  // contact_pass.cpp
 
 void rotate_free_rigid_body(Quat& q, Vec3& pi, const Vec3& inertia, double dt) {
   rotate_about(2, 0.5 * dt, q, pi, inertia);
@@ -159,25 +173,47 @@ void integrate_first_half(State& s) {
       if (angle > 0.0) sp.q[i] = (Quat(Eigen::AngleAxisd(angle, sp.w[i] / sp.w[i].norm())) * sp.q[i]).normalized();
     });
   auto& cl = s.cl;
-  for_each_index(s.threads, cl.size(), [&](int c) {
-    if (cl.fixed[c]) {  // its spheres drift by themselves (they are fixed spheres)
+  // Chunks of clumps: in each, the kicks and drifts, then the free rotations (four at a time where the CPU
+  // has AVX2, rotation_packed.hpp; the same numbers as one at a time), then the spheres follow.
+  constexpr int kClumpChunk = 32;
+#ifdef RICECAL_PACKED_ROTATIONS
+  const bool packed = s.opt.packed_rotations && cpu_has_avx2();
+#else
+  const bool packed = false;
+#endif
+  for_each_chunk(s.threads, cl.size(), kClumpChunk, [&](int c0, int c1) {
+    int free_list[kClumpChunk] = {};
+    Vec3 pi[kClumpChunk];
+    int n_free = 0;
+    for (int c = c0; c < c1; ++c) {
+      if (cl.fixed[c]) {  // its spheres drift by themselves (they are fixed spheres)
+        cl.x[c] += dt * cl.v[c];
+        continue;
+      }
+      cl.v[c] += (half / cl.m[c]) * cl.f[c];
+      cl.L[c] += half * cl.t[c];
       cl.x[c] += dt * cl.v[c];
-      return;
+      if (cl.spin_held[c]) {  // turns at the prescribed rate, whatever the torque
+        const Vec3& omega = cl.spin_value[c];
+        if (omega.norm() > 0.0)
+          cl.q[c] = (Quat(Eigen::AngleAxisd(omega.norm() * dt, omega.normalized())) * cl.q[c]).normalized();
+        hold_clump_spin(cl, c);
+      } else {
+        pi[n_free] = cl.q[c].conjugate() * cl.L[c];
+        free_list[n_free++] = c;
+      }
     }
-    cl.v[c] += (half / cl.m[c]) * cl.f[c];
-    cl.L[c] += half * cl.t[c];
-    cl.x[c] += dt * cl.v[c];
-    if (cl.spin_held[c]) {  // turns at the prescribed rate, whatever the torque
-      const Vec3& omega = cl.spin_value[c];
-      if (omega.norm() > 0.0)
-        cl.q[c] = (Quat(Eigen::AngleAxisd(omega.norm() * dt, omega.normalized())) * cl.q[c]).normalized();
-      hold_clump_spin(cl, c);
-    } else {
-      Vec3 pi = cl.q[c].conjugate() * cl.L[c];
-      rotate_free_rigid_body(cl.q[c], pi, cl.inertia[c], dt);
-      cl.L[c] = cl.q[c] * pi;
+#ifdef RICECAL_PACKED_ROTATIONS
+    if (packed) {
+      rotate_clumps_avx2(cl, free_list, n_free, pi, dt);
+      for (int m = 0; m < n_free; ++m) cl.q[free_list[m]].normalize();  // as rotate_free_rigid_body ends
     }
-    update_clump_spheres(s, c);
+#endif
+    if (!packed)
+      for (int m = 0; m < n_free; ++m) rotate_free_rigid_body(cl.q[free_list[m]], pi[m], cl.inertia[free_list[m]], dt);
+    for (int m = 0; m < n_free; ++m) cl.L[free_list[m]] = cl.q[free_list[m]] * pi[m];
+    for (int c = c0; c < c1; ++c)
+      if (!cl.fixed[c]) update_clump_spheres(s, c);
   });
   for (auto& h : s.hinged) {
     if (!h.released && s.t + dt >= h.body.release_time_s - 1e-15) {
