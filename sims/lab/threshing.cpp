@@ -29,7 +29,7 @@ namespace {
 constexpr double kG = 9.81;
 
 // The article's pendulum: 0.3 kg, 0.25 m, 45 deg, 0.3 s; the bounds keep one impact affordable.
-const std::array<Field<ThreshingOptions>, 25> kThreshingFields{{
+const std::array<Field<ThreshingOptions>, 27> kThreshingFields{{
     {"pendulum_mass_kg", &ThreshingOptions::pendulum_mass_kg, "kg", above(0, 100),
      "pendulum mass (arm + head as a point mass at arm length)"},
     {"arm_length_m", &ThreshingOptions::arm_length_m, "m", above(0, 5), "hinge to head centre"},
@@ -65,6 +65,10 @@ const std::array<Field<ThreshingOptions>, 25> kThreshingFields{{
      "coarse spike: grain stalk rigid on its branch; grain-stalk - grain bond (S/2) kept"},
     {"twist_inertia_scale", &ThreshingOptions::twist_inertia_scale, "", closed(1, 1e6),
      "smallest principal moment of elongated bodies x this, capped at the middle one (acceleration)"},
+    {"stalk_rotation_inertia_scale", &ThreshingOptions::stalk_rotation_inertia_scale, "", closed(1, 1e4),
+     "coarse stalk bodies: all three principal moments x this after the twist cap (acceleration; mass unchanged)"},
+    {"spike_rotation_inertia_scale", &ThreshingOptions::spike_rotation_inertia_scale, "", closed(1, 1e4),
+     "rachis and branch segments: all three principal moments x this after the twist cap (acceleration)"},
     {"seeds", &ThreshingOptions::seeds, "", closed(1, 100),
      "impacts at run.seed, run.seed + 1, ...: mean, standard deviation and each seed's rate"},
     {"stop_when_settled", &ThreshingOptions::stop_when_settled, "", yes_no(),
@@ -131,6 +135,8 @@ Rig build_plants(const ThreshingOptions& o, const PlantOptions& plant, const Run
   so.twist_inertia_scale = o.twist_inertia_scale;
   rig.coarse = coarsen_spike(coarsen_stalks(rig.fine, co), so);
   const PlantGeometry& g = rig.coarse.geometry;
+  // Rotational inertia of the stalk's bodies and the spike's segments (threshing_step.hpp).
+  scale_body_rotation(rig.coarse, o.stalk_rotation_inertia_scale, o.spike_rotation_inertia_scale);
   // Held: the bodies holding the lowest `held_rings` rings of each plant's tertiary stalk.
   rig.held.assign(g.bodies.size(), 0);
   for (int b = 0; b < static_cast<int>(g.bodies.size()); ++b)
@@ -208,6 +214,13 @@ std::vector<Problem> ThreshingOptions::validate(const std::string& path) const {
     out.push_back(
         {"sims.settings.227", path + "/grain_stalk_density_scale",
          "with grain_stalk_on_branch the grain stalks are part of their branch (no grain-stalk body to scale); use 1"});
+  if (stalk_rotation_inertia_scale != 1 && rings_per_body == 1)
+    out.push_back({"sims.settings.226", path + "/stalk_rotation_inertia_scale",
+                   "scales the coarse stalk's bodies, and rings_per_body 1 makes none; use 1 or rings_per_body > 1"});
+  if (spike_rotation_inertia_scale != 1 && branch_spheres_per_body == 1 && rachis_spheres_per_body == 1)
+    out.push_back({"sims.settings.225", path + "/spike_rotation_inertia_scale",
+                   "scales the spike's rigid segments, and branch_spheres_per_body = rachis_spheres_per_body = 1 make "
+                   "none; use 1 or segments of several spheres"});
   return out;
 }
 
@@ -277,10 +290,12 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
   r.step_limited_by = sim.time_step_estimate().limited_by;
   r.step_limits = step_limits_json(sim, g, placed);
   r.physical_stable_step_s = detail::physical_stable_step(sim, 1.0);
-  const bool accelerated = o.grain_stalk_density_scale != 1 || o.twist_inertia_scale != 1;
+  const bool rotation_scaled = o.stalk_rotation_inertia_scale != 1 || o.spike_rotation_inertia_scale != 1;
+  const bool accelerated = o.grain_stalk_density_scale != 1 || o.twist_inertia_scale != 1 || rotation_scaled;
   if (accelerated) {  // the unaccelerated model: the same plant at the physical grain-stalk density and inertia
     CoarsePlant unscaled = rig.coarse;
     std::fill(unscaled.body_inertia_scale.begin(), unscaled.body_inertia_scale.end(), 1.0);
+    unscaled.body_rotation_scale.clear();
     r.physical_stable_step_s = physical_step(nullptr, &unscaled, rig, bonds, materials, run).stable_s;
   }
   const bool coarse =
@@ -293,6 +308,10 @@ ThreshingResult run_threshing(const ThreshingOptions& o, const PlantOptions& pla
     r.warnings.push_back("twist inertia x " + std::to_string(o.twist_inertia_scale) +
                          " (smallest principal moment of elongated bodies): an acceleration; checked against the fine "
                          "spike (sims/README.md)");
+  if (rotation_scaled)
+    r.warnings.push_back("rotational inertia of the coarse stalk bodies x " + format_number(o.stalk_rotation_inertia_scale) +
+                         " and of the spike's segments x " + format_number(o.spike_rotation_inertia_scale) +
+                         ": an acceleration; checked over seeds (sims/README.md)");
   if (o.grain_stalk_density_scale != 1)
     r.warnings.push_back(
         "grain-stalk density x " + std::to_string(o.grain_stalk_density_scale) +

@@ -60,6 +60,8 @@ struct ThreshingOptions {
   int rachis_spheres_per_body = 1;         // coarse spike: rachis spheres per rigid segment (1 = resolved)
   bool grain_stalk_on_branch = false;  // coarse spike: grain stalk rigid on its branch, grain-stalk - grain bond S/2
   double twist_inertia_scale = 1;      // smallest principal moment of elongated bodies x this, capped at the middle one
+  double stalk_rotation_inertia_scale = 1;  // coarse stalk bodies: all three moments x this after the twist cap
+  double spike_rotation_inertia_scale = 1;  // rachis and branch segments: all three moments x this after the twist cap
   int seeds = 1;                       // impacts at run.seed, run.seed + 1, ...: mean, standard deviation, each rate
   bool stop_when_settled = false;      // end the run at the first settled window (impact_settle.hpp), not at duration_s
   double settle_window_s = 5e-3;       // the settling criteria must hold over this much simulated time

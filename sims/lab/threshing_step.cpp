@@ -66,4 +66,20 @@ nlohmann::json step_limits_json(const core::Simulation& sim, const PlantGeometry
           {"bodies", bodies}};
 }
 
+void scale_body_rotation(CoarsePlant& plant, double stalk, double spike) {
+  plant.body_rotation_scale.clear();
+  if (stalk == 1 && spike == 1) return;
+  const PlantGeometry& g = plant.geometry;
+  plant.body_rotation_scale.assign(g.bodies.size(), 1.0);
+  for (std::size_t b = 0; b < g.bodies.size(); ++b) {
+    const GeometryBody& body = g.bodies[b];
+    if (body.shape < 0 || plant.shape_parts[body.shape].empty()) continue;  // not composite
+    const Part p = body.part;
+    if (p == Part::tertiary_stalk || p == Part::secondary_stalk || p == Part::primary_stalk)
+      plant.body_rotation_scale[b] = stalk;
+    else if (p == Part::rachis || p == Part::primary_branch)
+      plant.body_rotation_scale[b] = spike;
+  }
+}
+
 }  // namespace ricecal::sims

@@ -7,6 +7,7 @@
 // a coarsening can be aimed at what holds the step. The smallest value equals
 // core's min(bond_limit_s, clump_limit_s) (tested). step_limits_json puts the
 // same in every lab result (threshing, bending, tensile, shear).
+#include "sims/plant/coarse_stalk.hpp"
 #include "sims/plant/plant_geometry.hpp"
 #include "sims/plant/plant_scene.hpp"
 
@@ -44,5 +45,14 @@ std::vector<BodyStepLimit> body_step_limits(const core::Scene& scene, const Plan
 // / steps_per_contact), and the `count` smallest per-body limits described.
 nlohmann::json step_limits_json(const core::Simulation& sim, const PlantGeometry& geometry,
                                 const PlacedGeometry& placed, int count = 3);
+
+// The rotational step lever of an impact: every principal moment of the
+// composite bodies x a scale (after the twist cap; plant_scene.cpp), mass
+// unchanged, so their bond-rotation limits sqrt(I_min / kr_sum) rise by the
+// square root and the translation limits stay. `stalk` scales the coarse
+// stalk's bodies (tertiary, secondary, primary), `spike` the rachis and branch
+// segments; single spheres and grains keep their inertia. Sets
+// plant.body_rotation_scale (left empty when both are 1).
+void scale_body_rotation(CoarsePlant& plant, double stalk, double spike);
 
 }  // namespace ricecal::sims
