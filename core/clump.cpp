@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "error.hpp"
 
@@ -52,6 +53,11 @@ MassProperties union_mass_properties(const std::vector<ClumpSphere>& spheres, do
   double count = 0.0;
   Vec3 first = Vec3::Zero();
   Mat3 second = Mat3::Zero();
+  // Per row of cells along z, each sphere is tested only on the cells its chord could reach (its exact
+  // half-width plus two cells of slack); the test itself and the cells' order of summation are those of
+  // testing every sphere on every cell, so the result is the same bit for bit, and a ring of many spheres
+  // costs its cells, not cells x spheres.
+  std::vector<unsigned char> inside(n.z());
   for (int ix = 0; ix < n.x(); ++ix) {
     const double x = lo.x() + (ix + 0.5) * h;
     double c_slab = 0.0;
@@ -59,15 +65,25 @@ MassProperties union_mass_properties(const std::vector<ClumpSphere>& spheres, do
     Mat3 s_slab = Mat3::Zero();
     for (int iy = 0; iy < n.y(); ++iy) {
       const double y = lo.y() + (iy + 0.5) * h;
-      for (int iz = 0; iz < n.z(); ++iz) {
+      std::fill(inside.begin(), inside.end(), 0);
+      int first = n.z(), last = -1;
+      for (const auto& s : spheres) {
+        const double dx = x - s.centre.x(), dy = y - s.centre.y(), r2 = s.radius_m * s.radius_m;
+        const double chord2 = r2 - (dx * dx + dy * dy);
+        if (chord2 < -4.0 * h * h) continue;  // the row passes well outside this sphere
+        const double half = std::sqrt(std::max(chord2, 0.0));
+        const double z0 = (s.centre.z() - half - lo.z()) / h - 0.5, z1 = (s.centre.z() + half - lo.z()) / h - 0.5;
+        const int k0 = std::max(0, static_cast<int>(std::floor(z0)) - 2);
+        const int k1 = std::min(n.z() - 1, static_cast<int>(std::ceil(z1)) + 2);
+        for (int iz = k0; iz <= k1; ++iz) {
+          if (inside[iz]) continue;
+          const Vec3 p(x, y, lo.z() + (iz + 0.5) * h);
+          if ((p - s.centre).squaredNorm() <= r2) inside[iz] = 1, first = std::min(first, iz), last = std::max(last, iz);
+        }
+      }
+      for (int iz = first; iz <= last; ++iz) {
+        if (!inside[iz]) continue;
         const Vec3 p(x, y, lo.z() + (iz + 0.5) * h);
-        bool inside = false;
-        for (const auto& s : spheres)
-          if ((p - s.centre).squaredNorm() <= s.radius_m * s.radius_m) {
-            inside = true;
-            break;
-          }
-        if (!inside) continue;
         c_slab += 1.0;
         f_slab += p;
         s_slab += p * p.transpose();

@@ -2,8 +2,11 @@
 // asymmetric top (energy and angular momentum over 1e5 steps).
 #include <catch2/catch.hpp>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "clump.hpp"
 #include "simulation.hpp"
@@ -68,4 +71,72 @@ TEST_CASE("A torque-free asymmetric clump conserves energy and angular momentum 
   CHECK(e_err < 1e-6);
   CHECK(l_err < 1e-6);
   CHECK(body_change > 0.2);  // the momentum really moved through the body frame
+}
+
+namespace {
+// The grid integration as first written: every sphere tested on every cell (clump.cpp's midpoint rule).
+MassProperties every_cell_every_sphere(const std::vector<ClumpSphere>& spheres, double density, int cells) {
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  double r_min = 1e300;
+  for (const auto& s : spheres) {
+    lo = lo.cwiseMin(s.centre - Vec3::Constant(s.radius_m));
+    hi = hi.cwiseMax(s.centre + Vec3::Constant(s.radius_m));
+    r_min = std::min(r_min, s.radius_m);
+  }
+  const double h = 2.0 * r_min / cells;
+  const Eigen::Vector3i n = ((hi - lo) / h).array().ceil().cast<int>().cwiseMax(1);
+  double count = 0.0;
+  Vec3 first = Vec3::Zero();
+  Mat3 second = Mat3::Zero();
+  for (int ix = 0; ix < n.x(); ++ix) {
+    double c_slab = 0.0;
+    Vec3 f_slab = Vec3::Zero();
+    Mat3 s_slab = Mat3::Zero();
+    for (int iy = 0; iy < n.y(); ++iy)
+      for (int iz = 0; iz < n.z(); ++iz) {
+        const Vec3 p(lo.x() + (ix + 0.5) * h, lo.y() + (iy + 0.5) * h, lo.z() + (iz + 0.5) * h);
+        bool inside = false;
+        for (const auto& s : spheres) inside = inside || (p - s.centre).squaredNorm() <= s.radius_m * s.radius_m;
+        if (!inside) continue;
+        c_slab += 1.0;
+        f_slab += p;
+        s_slab += p * p.transpose();
+      }
+    count += c_slab;
+    first += f_slab;
+    second += s_slab;
+  }
+  MassProperties mp;
+  const double cell_volume = h * h * h;
+  mp.volume_m3 = count * cell_volume;
+  mp.mass_kg = density * mp.volume_m3;
+  mp.centre_of_mass = first / count;
+  const Mat3 cov = second / count - mp.centre_of_mass * mp.centre_of_mass.transpose() + Mat3::Identity() * (h * h / 12.0);
+  const Mat3 inertia = mp.mass_kg * (cov.trace() * Mat3::Identity() - cov);
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia);
+  mp.principal_inertia = eig.eigenvalues();
+  return mp;
+}
+}  // namespace
+
+TEST_CASE("The mass integration gives bit for bit the sums of testing every sphere on every cell", "[core]") {
+  // A stalk ring (13 spheres of 0.2 mm on a 0.8 mm circle, as the article's primary stalk), a lens, a cluster
+  // of unequal overlapping spheres off the grid's axes.
+  std::vector<std::vector<ClumpSphere>> shapes(3);
+  for (int k = 0; k < 13; ++k) {
+    const double a = 2 * 3.141592653589793 * k / 13;
+    shapes[0].push_back({{8e-4 * std::cos(a), 8e-4 * std::sin(a), 1e-5 * k}, 2e-4});
+  }
+  shapes[1] = {{{0, 0, 0}, 1e-3}, {{1.3e-3, 0, 0}, 1e-3}};
+  for (int k = 0; k < 7; ++k)
+    shapes[2].push_back({{3.1e-4 * k, 1.7e-4 * (k % 3), -2.3e-4 * (k % 2)}, 2.0e-4 + 4e-5 * (k % 4)});
+  for (std::size_t k = 0; k < shapes.size(); ++k)
+    for (int cells : {12, 40}) {
+      INFO("shape " << k << ", " << cells << " cells per diameter");
+      const MassProperties a = union_mass_properties(shapes[k], 1000, {cells});
+      const MassProperties b = every_cell_every_sphere(shapes[k], 1000, cells);
+      CHECK(a.volume_m3 == b.volume_m3);
+      CHECK(a.centre_of_mass == b.centre_of_mass);
+      CHECK(a.principal_inertia == b.principal_inertia);
+    }
 }
