@@ -55,8 +55,8 @@ struct SimulationOptions {
                                           // false: one at a time, e.g. to compare the two)
   bool packed_bonds = true;               // elastic bonds four at a time where the CPU has AVX2 (same results;
                                           // false: one at a time)
-  bool packed_rotations = true;           // clumps' free rotations four at a time where the CPU has AVX2 (same
-                                          // results; false: one at a time)
+  bool packed_rotations = true;           // clumps' free rotations, and their spheres' moves, four at a time where
+                                          // the CPU has AVX2 (same results; false: one at a time)
   std::vector<std::string> validate() const;
   TimeStepSettings time_step_settings() const;  // the part estimate_time_step reads
 };

@@ -43,13 +43,35 @@ void rotate_about(int k, double tau, Quat& q, Vec3& pi, const Vec3& inertia) {
   v[b] = h.c * vb - h.s * va;
 }
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#define RICECAL_PACKED_ROTATIONS 1
+// Compiled for AVX2 (rotate_four_clumps and what it calls are always_inline;
+// no FMA). Chosen at run time.
+__attribute__((target("avx2"))) void rotate_clumps_avx2(ClumpStore& cl, const int* list, int n, Vec3* pi,
+                                                        double dt) {
+  for (int m = 0; m < n; m += models::kPackWidth)
+    rotate_four_clumps(cl, list + m, std::min(models::kPackWidth, n - m), pi + m, dt);
+}
+__attribute__((target("avx2"))) void follow_spheres_avx2(SphereStore& sp, const int* ks, int n, const Mat3& rot,
+                                                         const Vec3& xc, const Vec3& vc, const Vec3& omega,
+                                                         const Vec3& v_end, const Vec3& omega_end) {
+  for (int m = 0; m < n; m += models::kPackWidth)
+    follow_four_spheres(sp, ks + m, std::min(models::kPackWidth, n - m), rot, xc, vc, omega, v_end, omega_end);
+}
+#endif
+#ifndef RICECAL_PACKED_ROTATIONS
+// Without AVX2 the spheres follow one at a time (the packed flag is never set).
+inline void follow_spheres_avx2(SphereStore&, const int*, int, const Mat3&, const Vec3&, const Vec3&, const Vec3&,
+                               const Vec3&, const Vec3&) {}
+#endif
+
 // The clump's spheres follow it: x, v, w, and the velocities predicted at
 // the end of the step (v_end, w_end) for the dashpots. `all`: every sphere
 // (rebuilds), else only the active ones (the others cannot touch anything
 // before the next rebuild). Only the drift moves them: nothing reads a clump
 // sphere's v or w between the closing kick and the next drift (the readouts
 // compute them from the clump), so the closing kick updates the clump alone.
-void update_clump_spheres(State& s, int c, bool all = false) {
+void update_clump_spheres(State& s, int c, bool all = false, bool packed = false) {
   auto& cl = s.cl;
   auto& sp = s.sp;
   const Mat3 rot = cl.q[c].toRotationMatrix();
@@ -65,6 +87,9 @@ void update_clump_spheres(State& s, int c, bool all = false) {
   };
   if (all || cl.live_offsets.empty()) {
     for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k) one(k);
+  } else if (packed) {
+    follow_spheres_avx2(sp, cl.live_sphere.data() + cl.live_offsets[c], cl.live_offsets[c + 1] - cl.live_offsets[c],
+                        rot, cl.x[c], cl.v[c], omega, v_end, omega_end);
   } else {
     for (int e = cl.live_offsets[c]; e < cl.live_offsets[c + 1]; ++e) one(cl.live_sphere[e]);
   }
@@ -79,16 +104,6 @@ void hold_clump_spin(ClumpStore& cl, int c) {
   cl.L[c] = rot * (rot.transpose() * cl.spin_value[c]).cwiseProduct(cl.inertia[c]);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#define RICECAL_PACKED_ROTATIONS 1
-// Compiled for AVX2 (rotate_four_clumps and what it calls are always_inline;
-// no FMA). Chosen at run time.
-__attribute__((target("avx2"))) void rotate_clumps_avx2(ClumpStore& cl, const int* list, int n, Vec3* pi,
-                                                        double dt) {
-  for (int m = 0; m < n; m += models::kPackWidth)
-    rotate_four_clumps(cl, list + m, std::min(models::kPackWidth, n - m), pi + m, dt);
-}
-#endif
 
 }  // namespace
 
@@ -213,7 +228,7 @@ void integrate_first_half(State& s) {
       for (int m = 0; m < n_free; ++m) rotate_free_rigid_body(cl.q[free_list[m]], pi[m], cl.inertia[free_list[m]], dt);
     for (int m = 0; m < n_free; ++m) cl.L[free_list[m]] = cl.q[free_list[m]] * pi[m];
     for (int c = c0; c < c1; ++c)
-      if (!cl.fixed[c]) update_clump_spheres(s, c);
+      if (!cl.fixed[c]) update_clump_spheres(s, c, false, packed);
   });
   for (auto& h : s.hinged) {
     if (!h.released && s.t + dt >= h.body.release_time_s - 1e-15) {

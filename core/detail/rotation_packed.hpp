@@ -81,6 +81,38 @@ template <typename Lane>
     for (int k = 0; k < 3; ++k) q.vec()[k] = r.v[k].lane(l), pi[M[l]][k] = r.pi[k].lane(l);
   }
 }
+// The spheres ks[0 .. count) of clump c, count <= 4 (unused lanes repeat the
+// first), follow it as update_clump_spheres (integrator.cpp) moves them one at
+// a time: arm = rot offset (the sums in turn_offset's order, state.hpp),
+// x = x_c + arm, v = v_c + omega x arm, w = omega, v_end = v_end_c + omega_end x arm,
+// w_end = omega_end.
+[[gnu::always_inline]] inline void follow_four_spheres(SphereStore& sp, const int* ks, int count, const Mat3& rot,
+                                                      const Vec3& xc, const Vec3& vc, const Vec3& omega,
+                                                      const Vec3& v_end, const Vec3& omega_end) {
+  using models::Pack;
+  using models::V3;
+  int K[models::kPackWidth];
+  for (int l = 0; l < models::kPackWidth; ++l) K[l] = ks[l < count ? l : 0];
+  const V3<Pack> o{rotation_pack([&](int l) { return sp.body_offset[K[l]].x(); }),
+                   rotation_pack([&](int l) { return sp.body_offset[K[l]].y(); }),
+                   rotation_pack([&](int l) { return sp.body_offset[K[l]].z(); })};
+  const V3<Pack> arm{(Pack(rot(0, 0)) * o.x + Pack(rot(0, 1)) * o.y) + Pack(rot(0, 2)) * o.z,
+                     (Pack(rot(1, 0)) * o.x + Pack(rot(1, 1)) * o.y) + Pack(rot(1, 2)) * o.z,
+                     Pack(rot(2, 0)) * o.x + (Pack(rot(2, 1)) * o.y + Pack(rot(2, 2)) * o.z)};
+  const V3<Pack> w{Pack(omega.x()), Pack(omega.y()), Pack(omega.z())};
+  const V3<Pack> we{Pack(omega_end.x()), Pack(omega_end.y()), Pack(omega_end.z())};
+  const V3<Pack> x = V3<Pack>{Pack(xc.x()), Pack(xc.y()), Pack(xc.z())} + arm;
+  const V3<Pack> v = V3<Pack>{Pack(vc.x()), Pack(vc.y()), Pack(vc.z())} + cross(w, arm);
+  const V3<Pack> ve = V3<Pack>{Pack(v_end.x()), Pack(v_end.y()), Pack(v_end.z())} + cross(we, arm);
+  for (int l = 0; l < count; ++l) {
+    const int k = K[l];
+    sp.x[k] = Vec3(x.x.lane(l), x.y.lane(l), x.z.lane(l));
+    sp.v[k] = Vec3(v.x.lane(l), v.y.lane(l), v.z.lane(l));
+    sp.w[k] = omega;
+    sp.v_end[k] = Vec3(ve.x.lane(l), ve.y.lane(l), ve.z.lane(l));
+    sp.w_end[k] = omega_end;
+  }
+}
 #pragma GCC diagnostic pop
 
 }  // namespace ricecal::core::detail

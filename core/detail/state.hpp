@@ -190,9 +190,16 @@ struct State {
 // World position and velocity of sphere k of (non-fixed) clump c, from the
 // clump's state: the one formula of the integrator and the readouts. Returns
 // the arm rot * offset from the clump's centre to the sphere's.
+// rot * offset with its sums in a fixed order: rows 0 and 1 (r0 o0 + r1 o1) + r2 o2, row 2 r0 o0 + (r1 o1 + r2 o2),
+// the order Eigen's SSE2 product takes, written out so that the four-sphere path (rotation_packed.hpp) gives the
+// same bits in any build.
+inline Vec3 turn_offset(const Mat3& r, const Vec3& o) {
+  return {(r(0, 0) * o.x() + r(0, 1) * o.y()) + r(0, 2) * o.z(), (r(1, 0) * o.x() + r(1, 1) * o.y()) + r(1, 2) * o.z(),
+          r(2, 0) * o.x() + (r(2, 1) * o.y() + r(2, 2) * o.z())};
+}
 inline Vec3 clump_sphere_motion(const ClumpStore& cl, int c, const Mat3& rot, const Vec3& omega, const Vec3& offset,
                                 Vec3& x, Vec3& v) {
-  const Vec3 arm = rot * offset;
+  const Vec3 arm = turn_offset(rot, offset);
   x = cl.x[c] + arm;
   v = cl.v[c] + omega.cross(arm);
   return arm;
