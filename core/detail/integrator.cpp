@@ -85,7 +85,13 @@ void update_clump_spheres(State& s, int c, bool all = false, bool packed = false
     sp.v_end[k] = v_end + omega_end.cross(arm);
     sp.w_end[k] = omega_end;
   };
-  if (all || cl.live_offsets.empty()) {
+  if ((all || cl.live_offsets.empty()) && packed) {  // every sphere, four consecutive ones at a time
+    for (int k0 = cl.first[c]; k0 < cl.first[c] + cl.count[c]; k0 += models::kPackWidth) {
+      const int ks[models::kPackWidth] = {k0, k0 + 1, k0 + 2, k0 + 3};
+      follow_spheres_avx2(sp, ks, std::min(models::kPackWidth, cl.first[c] + cl.count[c] - k0), rot, cl.x[c], cl.v[c],
+                          omega, v_end, omega_end);
+    }
+  } else if (all || cl.live_offsets.empty()) {
     for (int k = cl.first[c]; k < cl.first[c] + cl.count[c]; ++k) one(k);
   } else if (packed) {
     follow_spheres_avx2(sp, cl.live_sphere.data() + cl.live_offsets[c], cl.live_offsets[c + 1] - cl.live_offsets[c],
@@ -119,8 +125,13 @@ void rotate_free_rigid_body(Quat& q, Vec3& pi, const Vec3& inertia, double dt) {
 }
 
 void refresh_clump_spheres(State& s) {
+#ifdef RICECAL_PACKED_ROTATIONS
+  const bool packed = s.opt.packed_rotations && cpu_has_avx2();
+#else
+  const bool packed = false;
+#endif
   for_each_index(s.threads, s.cl.size(), [&](int c) {
-    if (!s.cl.fixed[c]) update_clump_spheres(s, c, true);
+    if (!s.cl.fixed[c]) update_clump_spheres(s, c, true, packed);
   });
 }
 

@@ -38,8 +38,10 @@ template <typename Visit>
 void candidates(const State& s, int i, Visit&& visit) {
   const auto& sp = s.sp;
   const Vec3& xi = sp.x[i];
+  const int ci = sp.clump[i];
   s.grid.for_each_near(xi, [&](int j) {
     if (j <= i) return;
+    if (ci >= 0 && sp.clump[j] == ci) return;  // a clump-mate (excluded below too): skip its distance test
     const double cut = sp.r[i] + sp.r[j] + s.skin;
     if ((xi - sp.x[j]).squaredNorm() < cut * cut && !excluded(s, i, j)) visit(j);
   });
