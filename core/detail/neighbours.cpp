@@ -68,6 +68,15 @@ template <typename Candidates>
 void build_lists(const State& s, Candidates&& cand, std::vector<int>& offsets, std::vector<int>& items) {
   const int n = s.sp.size();
   offsets.assign(n + 1, 0);
+  if (s.threads <= 1 || n < kMinParallelRange) {  // one thread: one search per sphere, the same lists as two passes
+    items.clear();
+    for (int i = 0; i < n; ++i) {
+      cand(i, [&items](int j) { items.push_back(j); });
+      offsets[i + 1] = static_cast<int>(items.size());
+      std::sort(items.begin() + offsets[i], items.end());
+    }
+    return;
+  }
   for_each_index_dynamic(s.threads, n, [&](int i) {
     int c = 0;
     cand(i, [&c](int) { ++c; });
