@@ -35,6 +35,7 @@ add_library(ricecal_doe
   score_test.cpp
   steepest_path.cpp
   term.cpp
+  variance_ratio.cpp
 )
 # Headers are included as "doe/xxx.hpp" from the project root.
 target_include_directories(ricecal_doe PUBLIC ${PROJECT_SOURCE_DIR})
@@ -78,6 +79,7 @@ ricecal_add_test(NAME doe_tests
     run_order_test.cpp
     score_test_test.cpp
     steepest_path_test.cpp
+    variance_ratio_test.cpp
   LIBS ricecal_doe)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(doe_tests PRIVATE -Wno-restrict)
