@@ -34,6 +34,7 @@ add_library(ricecal_calibration
   diagnosis/measurements.cpp
   diagnosis/measurements_csv.cpp
   diagnosis/model_comparison.cpp
+  diagnosis/scatter_evidence.cpp
   diagnosis/selftest.cpp
   regression/check.cpp
   regression/study_check.cpp
@@ -119,7 +120,8 @@ ricecal_add_test(NAME calibration_tests
 target_compile_options(calibration_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 target_compile_definitions(calibration_tests PRIVATE RICECAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The measurements reader's, compare's and diagnose's tests (tag [calibration]).
-target_sources(calibration_tests PRIVATE diagnosis/diagnosis_test.cpp diagnosis/measurements_test.cpp)
+target_sources(calibration_tests PRIVATE diagnosis/diagnosis_test.cpp diagnosis/measurements_test.cpp
+  diagnosis/scatter_evidence_test.cpp)
 # compare's plot scripts; the study report's sections and its responses at the calibration.
 target_sources(calibration_tests PRIVATE diagnosis/comparison_plots_test.cpp study/study_report_test.cpp)
 # The lab benchmark's digest and case list (never its timing: benchmarks are not tests).

@@ -21,9 +21,9 @@ void check_variance(double v, const char* which) {
 
 void check_dof(double df, const char* which) {
   if (!(df >= 1))
-    throw Error("doe.variance.451", which,
-                "degrees of freedom must be at least 1, found " + std::to_string(df) +
-                    "; a variance from n values has n - 1");
+    throw Error(
+        "doe.variance.451", which,
+        "degrees of freedom must be at least 1, found " + std::to_string(df) + "; a variance from n values has n - 1");
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ add_library(ricecal_sims
   effects/moisture.cpp
   effects/node_stiffening.cpp
   effects/pivot_friction.cpp
+  effects/seeded_effects.cpp
   effects/stalk_site.cpp
   effects/stalk_taper.cpp
   error.cpp

@@ -90,7 +90,8 @@ Json model_signature(const Study& s) {
 Json compare_study(const Study& study, const CompareOptions& o, std::string& text) {
   StudySession session(study, o);
   const auto& folder = session.folder();
-  const std::vector<Observation> obs = study_observations(study);
+  std::vector<Observation> obs = study_observations(study);
+  decide_condition_seeds(session.context(), obs, session.calibrated_point());
   const auto values =
       model_at_conditions(session.context(), obs, {session.calibrated_point()}, {}, condition_seeds(study), "compare");
   const Comparison c = compare_conditions(study, obs, values[0], session.fitted_to_measurements());

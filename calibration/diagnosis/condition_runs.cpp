@@ -28,6 +28,7 @@ std::vector<Observation> study_observations(const Study& study) {
       o.mean = mc.mean;
       o.se = mc.standard_error();
       o.n = mc.n;
+      o.seeds = study.seeds.replicates_given ? study.seeds.replicates : 1;
       o.where = m.origin + ":" + mc.location;
       if (!mc.label.empty()) {
         o.label = mc.label;
@@ -43,8 +44,9 @@ std::vector<Observation> study_observations(const Study& study) {
 }
 
 std::vector<std::uint64_t> condition_seeds(const Study& study) {
+  const int count = study.seeds.replicates_given ? study.seeds.replicates : kConditionSeeds;
   std::vector<std::uint64_t> s;
-  for (int r = 0; r < study.seeds.replicates; ++r) s.push_back(study.seeds.base + static_cast<std::uint64_t>(r));
+  for (int r = 0; r < count; ++r) s.push_back(study.seeds.base + static_cast<std::uint64_t>(r));
   return s;
 }
 
@@ -74,7 +76,21 @@ json condition_settings(const StudyContext& ctx, const Observation& o, const std
   return settings_at(ctx, o.test, o.file, c.covariates, point, extra);
 }
 
+// The seeds observation `o` runs with: the first o.seeds of `seeds` (at least one).
+std::size_t seeds_of(const Observation& o, const std::vector<std::uint64_t>& seeds) {
+  return std::min(seeds.size(), static_cast<std::size_t>(std::max(1, o.seeds)));
+}
+
 }  // namespace
+
+void decide_condition_seeds(const StudyContext& ctx, std::vector<Observation>& obs, const std::vector<double>& point,
+                            const SettingValues& extra) {
+  const Study& s = ctx.study();
+  for (Observation& o : obs)
+    o.seeds = s.seeds.replicates_given ? s.seeds.replicates
+              : ctx.seed_dependent(o.test, condition_settings(ctx, o, point, extra)) ? kConditionSeeds
+                                                                                      : 1;
+}
 
 std::vector<ConditionValues> model_at_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
                                                  const std::vector<std::vector<double>>& points,
@@ -84,7 +100,8 @@ std::vector<ConditionValues> model_at_conditions(StudyContext& ctx, const std::v
   std::vector<RunRequest> requests;
   for (std::size_t p = 0; p < points.size(); ++p)
     for (std::size_t i = 0; i < obs.size(); ++i)
-      for (std::uint64_t seed : seeds) {
+      for (std::size_t r = 0; r < seeds_of(obs[i], seeds); ++r) {
+        const std::uint64_t seed = seeds[r];
         RunRequest rq;
         rq.simulator = s.tests[obs[i].test].spec;
         rq.settings = condition_settings(ctx, obs[i], points[p], extra.empty() ? SettingValues{} : extra[p]);
@@ -100,7 +117,7 @@ std::vector<ConditionValues> model_at_conditions(StudyContext& ctx, const std::v
     for (std::size_t i = 0; i < obs.size(); ++i) {
       std::vector<double> v;
       std::vector<std::string> warnings;
-      for (std::size_t r = 0; r < seeds.size(); ++r, ++at) {
+      for (std::size_t r = 0; r < seeds_of(obs[i], seeds); ++r, ++at) {
         const RunResult& res = results[at];
         if (!res.output.ok)
           throw Error("measurements.condition.120", obs[i].where,

@@ -29,9 +29,16 @@ struct Observation {
   double mean = 0, se = 0;            // measured mean and its standard error sd/√n
   int n = 1;                          // specimens (the sd is estimated from them when n > 1)
   std::string where;                  // "data.json:/conditions/3"
+  // The model's own scatter here: the seeds a run of this condition takes (the first `seeds`
+  // of condition_seeds; decide_condition_seeds), and the sd over them at the point the σ of
+  // a fit or comparison comes from (with_model_scatter). σ² = SE² + seed_sd²/seeds, and the
+  // Student t of z takes the Welch–Satterthwaite df of that sum (model_comparison.hpp).
+  int seeds = 1;
+  double seed_sd = 0;
 };
 
-// Every condition of every measurements file, in file order.
+// Every condition of every measurements file, in file order (seeds: the study's explicit
+// "replicates", else 1 until decide_condition_seeds asks the simulator).
 std::vector<Observation> study_observations(const Study& study);
 
 // Setting values on top of the factors: {pointer, value} (an effect's parameters).
@@ -44,8 +51,21 @@ struct ConditionValues {
   std::vector<std::vector<std::string>> warnings;  // [observation]: the runs' warnings (the first seed's)
 };
 
-// The seeds every condition runs with: the study's base seed + 0 .. replicates − 1.
+// Seeds per measured condition of a test whose response follows its seed, when the study
+// gives no "seeds": {"replicates": N}: enough for a first estimate of the model's scatter
+// (its sd on 2 df) at three times the cost of a deterministic condition.
+inline constexpr int kConditionSeeds = 3;
+
+// The seeds a condition may run with: the study's base seed + 0 .. R − 1, R the study's
+// explicit replicates, else kConditionSeeds. A condition runs the first Observation::seeds.
 std::vector<std::uint64_t> condition_seeds(const Study& study);
+
+// Sets each observation's seeds: the study's explicit "replicates" when given, else
+// kConditionSeeds where the condition's test follows its seed at the condition's settings
+// at `point` (+ `extra`: Simulator::seed_dependent), else 1. Decided once, where a
+// comparison, fit or diagnosis starts; its refits keep it.
+void decide_condition_seeds(const StudyContext& context, std::vector<Observation>& observations,
+                            const std::vector<double>& point, const SettingValues& extra = {});
 
 // The model at every observation for each (point, extra settings), all in one batch.
 std::vector<ConditionValues> model_at_conditions(StudyContext& context, const std::vector<Observation>& observations,

@@ -92,17 +92,22 @@ std::string names_or(const std::vector<std::string>& v, const char* word) {
 
 }  // namespace
 
-Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
+Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& measured,
                          const std::vector<std::size_t>& factors, const std::vector<double>& start,
                          const DiagnoseOptions& o) {
   const Study& s = ctx.study();
-  const int n = static_cast<int>(obs.size()), p = static_cast<int>(factors.size());
+  const int n = static_cast<int>(measured.size()), p = static_cast<int>(factors.size());
   if (n <= p)
     throw Error("study.stage.302", "/measurements",
                 "a diagnosis needs more measured conditions (" + std::to_string(n) + ") than calibrated factors (" +
                     std::to_string(p) + ")");
+  // Seeds per condition decided at the start (a seed-dependent test: kConditionSeeds), kept
+  // by every refit; the model's scatter there gives σ and the t's df of every fit below.
+  std::vector<Observation> decided = measured;
+  decide_condition_seeds(ctx, decided, start);
   const auto seeds = condition_seeds(s);
-  const auto at_start = model_at_conditions(ctx, obs, {start}, {}, seeds, "diagnose");
+  const auto at_start = model_at_conditions(ctx, decided, {start}, {}, seeds, "diagnose");
+  const std::vector<Observation> obs = with_model_scatter(decided, at_start[0]);
 
   // 1. The base fit to every condition, on the specimen-adjusted χ² (model_comparison.hpp): a
   // condition's SE estimated from 5 specimens makes the plain χ² of a correct model twice too
@@ -130,7 +135,8 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   std::optional<doe::CrossValidation> cv_current;
   Json first_round = Json::array(), rounds = Json::array(), kept = Json::array();
   std::vector<Refit> kept_refits;
-  std::vector<std::string> ambiguous;
+  std::vector<std::string> ambiguous, scatter_vetoed;
+  std::vector<std::string> scatter_veto_words;
   Json ambiguity = Json::object();
   bool within = false;
   for (int round = 0; round < o.max_effects; ++round) {
@@ -173,6 +179,7 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
         if (r && r->ok) {
           r->json["lr_p_holm"] = adj[k];
           r->significant = r->significant && adj[k] < o.alpha;
+          r->means_significant = r->means_significant && adj[k] < o.alpha;
           r->json["significant"] = r->significant;
           ++k;
         }
@@ -186,7 +193,15 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
                {"dof", n - current.parameters()}, {"candidates", table}};
     std::optional<std::size_t> best;
     for (std::size_t i = 0; i < pool.size(); ++i)
-      if (refits[i] && refits[i]->significant && (!best || refits[i]->delta_bic < refits[*best]->delta_bic)) best = i;
+      if (refits[i] && refits[i]->significant && (!best || refits[i]->joint_delta_bic < refits[*best]->joint_delta_bic))
+        best = i;
+    // A refit that the means alone would keep but whose scatter got significantly worse: said.
+    for (std::size_t i = 0; i < pool.size(); ++i)
+      if (refits[i] && refits[i]->means_significant && !refits[i]->significant &&
+          std::find(scatter_vetoed.begin(), scatter_vetoed.end(), pool[i].name) == scatter_vetoed.end()) {
+        scatter_vetoed.push_back(pool[i].name);
+        scatter_veto_words.push_back(refits[i]->json["scatter_words"].get<std::string>());
+      }
     if (round == 0) {
       // The omnibus χ² test has little power against one specific departure: a model may pass
       // it while its residuals follow a covariate just as an effect predicts. So the model
@@ -215,7 +230,8 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
       const Refit& r = *refits[idx];
       const auto v = doe::vuong_test(log_likelihoods(b.model), log_likelihoods(r.model), b.model.parameters(),
                                      r.model.parameters());
-      const double dbic = r.delta_bic - b.delta_bic;
+      // On the joint ΔBIC: the scatter evidence can tell apart what the means cannot.
+      const double dbic = r.joint_delta_bic - b.joint_delta_bic;
       const bool tied = v.p_value >= o.alpha && std::abs(dbic) < 2;
       rival_tests.push_back({{"effect", pool[idx].name}, {"against", pool[*best].name}, {"vuong_statistic", v.statistic},
                              {"vuong_p", v.p_value}, {"delta_bic", dbic}, {"indistinguishable", tied}});
@@ -257,6 +273,10 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
                     {"lr_p_holm", b.json["lr_p_holm"]},
                     {"lr_null", b.json["lr_null"]},
                     {"delta_bic", b.delta_bic},
+                    {"joint_delta_bic", b.joint_delta_bic},
+                    {"scatter_chi2_before", b.scatter.applies ? Json(b.scatter.chi2_before) : Json(nullptr)},
+                    {"scatter_chi2_after", b.scatter.applies ? Json(b.scatter.chi2_after) : Json(nullptr)},
+                    {"scatter_dof", b.scatter.dof},
                     {"cv_error_ratio", opt(b.cv_ratio)}}}};
     kept.push_back(entry);
     kept_refits.push_back(b);
@@ -418,6 +438,8 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
     w = "no effect in the library explains the misfit (" + fit_words + ")";
     w += follows ? "; the residuals follow " + *follows : "; the residuals follow none of the measured covariates";
   }
+  verdict["scatter_vetoed"] = scatter_vetoed;
+  for (const auto& sw : scatter_veto_words) w += "; " + sw;
   verdict["words"] = w;
 
   Json out;
@@ -445,8 +467,15 @@ Json diagnose_conditions(StudyContext& ctx, const std::vector<Observation>& obs,
   out["selection"] = rounds;
   if (!ambiguous.empty()) out["ambiguity"] = ambiguity;
   out["comparison"] = comparison_json(cmp);
+  out["seeds"] = seeds_json(obs);
   out["alpha"] = o.alpha;
-  out["statistic"] = "specimen-adjusted chi2 (each z through its Student t with n - 1 df to the normal quantile)";
+  out["statistic"] =
+      "specimen-adjusted chi2 (each z through its Student t, n - 1 df or the Welch-Satterthwaite df with seed scatter, "
+      "to the normal quantile)";
+  out["scatter_rule"] =
+      "log-variance chi2 of specimen sd against model seed sd (scatter_chi2_before/after) added to delta BIC "
+      "(joint_delta_bic) where both are estimated; a refit whose scatter chi2 grows beyond chi2_{1-alpha}(1) is not "
+      "kept";
   out["fit_step"] = o.relative_step;
   out["stop_below_step"] = o.stop_below_step;
   out["sensitivity_step"] = o.step_fraction;

@@ -14,9 +14,11 @@ std::string diagnosis_text(const Json& d) {
   t += "Base fit to every condition (specimen-adjusted χ², the statistic of every test): χ² = " + g3(d["fit_before"]["chi2"].get<double>()) + " on " +
        std::to_string(d["fit_before"]["dof"].get<int>()) + " dof";
   if (d["fit_before"]["p"].is_number()) t += ", p = " + g3(d["fit_before"]["p"].get<double>());
-  t += ".\n\n| effect | LM | Holm p | predicted Δχ² | ρ² | χ² after | ΔAICc | ΔBIC | evidence | CV ratio | parameters "
-       "|\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  t += ". The model ran " + d["seeds"]["words"].get<std::string>() + "; its scatter: " +
+       d["comparison"]["scatter"]["words"].get<std::string>() + ".";
+  t += "\n\n| effect | LM | Holm p | predicted Δχ² | ρ² | χ² after | ΔAICc | ΔBIC | scatter χ² before → after | joint ΔBIC "
+       "| evidence | CV ratio | parameters |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto num = [](const Json& j, const char* k) {
     return j.contains(k) && j[k].is_number() ? g3(j[k].get<double>()) : "–";
   };
@@ -27,7 +29,12 @@ std::string diagnosis_text(const Json& d) {
         params += it.key() + " = " + g3((*it)["value"].get<double>()) + " " + interval((*it)["ci95"]) + " ";
     t += "| " + c["effect"].get<std::string>() + " | " + num(c, "lm") + " | " + num(c, "score_p_holm") + " | " +
          num(c, "predicted_chi2_drop") + " | " + num(c, "rho2") + " | " + num(c, "chi2_after") + " | " +
-         num(c, "delta_aicc") + " | " + num(c, "delta_bic") + " | " + c.value("evidence", "–") + " | " +
+         num(c, "delta_aicc") + " | " + num(c, "delta_bic") + " | " +
+         (c.value("scatter_applies", false)
+              ? g3(c["scatter_chi2_before"].get<double>()) + " → " + g3(c["scatter_chi2_after"].get<double>()) +
+                    " (" + std::to_string(c["scatter_dof"].get<int>()) + " dof)"
+              : std::string("–")) +
+         " | " + num(c, "joint_delta_bic") + " | " + c.value("evidence", "–") + " | " +
          num(c, "cv_error_ratio") + " | " + params + " |\n";
   }
   const Json& v = d["verdict"];

@@ -40,7 +40,12 @@ Json discriminating_conditions(StudyContext& ctx, const std::vector<Observation>
     if (o.file == file && o.mean != 0) rel_se.push_back(o.se / std::abs(o.mean)), specimens.push_back(o.n);
   const double rse = rel_se.empty() ? 0.05 : median(rel_se);
   const double n_new = specimens.empty() ? 1 : std::round(median(specimens));
-  const auto seeds = rivals[0]->spec.seeds;
+  // As many seeds as the file's measured conditions run (a deterministic test: one).
+  auto seeds = rivals[0]->spec.seeds;
+  int per_condition = 1;
+  for (const auto& o : obs)
+    if (o.file == file) per_condition = std::max(per_condition, o.seeds);
+  if (seeds.size() > static_cast<std::size_t>(per_condition)) seeds.resize(static_cast<std::size_t>(per_condition));
   auto predict = [&](const std::vector<double>& x) {
     std::vector<double> p;
     for (const ModelFit* r : rivals)

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "calibration/analysis/atomic_write.hpp"
+#include "calibration/diagnosis/detail/diagnosis_words.hpp"
 #include "calibration/diagnosis/model_comparison.hpp"
 #include "calibration/error.hpp"
 #include "doe/chi_bar_squared.hpp"
@@ -31,6 +32,22 @@ IntervalScale interval_scale(double chi2, int dof) {
   s.scaled = ratio > 1;
   s.scale = s.scaled ? std::sqrt(ratio) : 1.0;
   return s;
+}
+
+// The scatter evidence of a refit in its JSON (scatter_evidence.hpp).
+void put_scatter(Json& rj, const ScatterChange& sc) {
+  rj["scatter_applies"] = sc.applies;
+  if (!sc.applies) {
+    rj["scatter_reason"] = sc.reason;
+    return;
+  }
+  rj["scatter_chi2_before"] = sc.chi2_before;
+  rj["scatter_chi2_after"] = sc.chi2_after;
+  rj["scatter_dof"] = sc.dof;
+  rj["scatter_p_before"] = sc.p_before;
+  rj["scatter_p_after"] = sc.p_after;
+  rj["scatter_change"] = sc.change;
+  rj["scatter_worse"] = sc.worse;
 }
 
 }  // namespace
@@ -201,10 +218,25 @@ Refit refit_candidate(StudyContext& ctx, const std::vector<Observation>& obs, co
       rj["cv_error_ratio"] = opt(out.cv_ratio);
       if (!cv.note.empty()) rj["cv_note"] = cv.note;
     }
+    // The model's scatter before and after, on the same conditions (the runs at both points
+    // are the fits' own: from the store).
+    const auto sv = model_at_conditions(ctx, obs, {m.fit.point, em.fit.point}, {m.fit.settings, em.fit.settings},
+                                        m.spec.seeds, "diagnose: scatter");
+    out.scatter = scatter_change(obs, sv[0], sv[1], o.alpha);
+    out.joint_delta_bic = out.delta_bic + (out.scatter.applies ? out.scatter.change : 0.0);
+    put_scatter(rj, out.scatter);
+    rj["joint_delta_bic"] = out.joint_delta_bic;
     // Kept: a significant likelihood ratio, positive evidence by BIC and, when computed, a
-    // better prediction of held-out conditions than the model without it.
-    out.significant = out.lr_p && *out.lr_p < o.alpha && out.delta_bic < -2 &&
-                      (!o.cross_validation || !model_cv || (out.cv_ratio && *out.cv_ratio < 1));
+    // better prediction of held-out conditions than the model without it; and a scatter no
+    // significantly further from the specimens' than before.
+    out.means_significant = out.lr_p && *out.lr_p < o.alpha && out.delta_bic < -2 &&
+                            (!o.cross_validation || !model_cv || (out.cv_ratio && *out.cv_ratio < 1));
+    out.significant = out.means_significant && !(out.scatter.applies && out.scatter.worse);
+    if (out.means_significant && !out.significant)
+      rj["scatter_words"] = c.name + " fits the means (LR p = " + detail::g3(*out.lr_p) +
+                            ") but makes the model's scatter agree worse with the specimens' (scatter χ² " +
+                            detail::g3(out.scatter.chi2_before) + " → " + detail::g3(out.scatter.chi2_after) +
+                            " on " + std::to_string(out.scatter.dof) + " conditions): not kept";
     out.within_noise = after.p_value && *after.p_value >= o.alpha;
     rj["significant"] = out.significant;
     rj["within_noise_after"] = out.within_noise;

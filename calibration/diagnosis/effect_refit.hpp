@@ -10,6 +10,10 @@
 //  - each parameter with its 95 % interval: v ± t_{0.975, dof}·se·s, s = √(χ²/dof) when the
 //    refit's χ²/dof exceeds 1 (the conditions scatter more than their SEs say: the
 //    interval widens by the Birge ratio), else s = 1 (the SEs are the measurement's own);
+//  - the scatter evidence (scatter_evidence.hpp): the log-variance χ² of the specimens' sd
+//    against the model's seed sd before and after the refit, on the same conditions; where it
+//    applies it is added to ΔBIC (joint_delta_bic, by which the diagnosis ranks), and a refit
+//    whose scatter χ² grows beyond χ²_{1−α}(1) is not kept however well it fits the means;
 //  - leave-one-condition-out cross-validation of the refit and of the model, every fold
 //    started where the full fit started (not at the full-data optimum, which has seen the
 //    held-out condition); the refit is kept only if it predicts held-out conditions better
@@ -19,6 +23,7 @@
 #include <string>
 
 #include "calibration/diagnosis/effect_candidates.hpp"
+#include "calibration/diagnosis/scatter_evidence.hpp"
 #include "doe/model_selection.hpp"
 
 namespace ricecal::calibration {
@@ -35,6 +40,9 @@ struct Refit {
   double lr_statistic = 0;
   std::optional<double> lr_p, p_after, cv_ratio;
   double delta_bic = 0;
+  ScatterChange scatter;           // the scatter χ² before and after (scatter.applies: where both are estimated)
+  double joint_delta_bic = 0;      // ΔBIC + the scatter χ²'s change where it applies: what ranks the refits
+  bool means_significant = false;  // the means' tests alone (LR, ΔBIC, CV) would keep it
   bool significant = false, within_noise = false;
   nlohmann::ordered_json json;   // everything above, with the parameters and their intervals
 };

@@ -11,6 +11,7 @@
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/diagnosis/detail/diagnosis_words.hpp"
 #include "calibration/error.hpp"
+#include "doe/variance_ratio.hpp"
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_randist.h>
@@ -50,6 +51,21 @@ std::vector<double> observation_sigma(const std::vector<Observation>& obs, const
   return s;
 }
 
+std::vector<Observation> with_model_scatter(std::vector<Observation> obs, const ConditionValues& v) {
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    obs[i].seed_sd = v.seed_sd[i];
+    obs[i].seeds = static_cast<int>(std::max<std::size_t>(1, v.values[i].size()));
+  }
+  return obs;
+}
+
+double specimen_dof(const Observation& o) {
+  if (o.n <= 1) return 0;
+  if (o.seeds < 2 || !(o.seed_sd > 0)) return o.n - 1.0;
+  const double m = o.seeds;
+  return doe::welch_satterthwaite_dof({{o.se * o.se, o.n - 1.0}, {o.seed_sd * o.seed_sd / m, m - 1}});
+}
+
 Eigen::VectorXd specimen_adjusted_z(const Eigen::VectorXd& z, const std::vector<Observation>& obs,
                                     const std::vector<bool>& use) {
   Eigen::VectorXd out(z.size());
@@ -60,7 +76,7 @@ Eigen::VectorXd specimen_adjusted_z(const Eigen::VectorXd& z, const std::vector<
     double y = x;
     if (obs[i].n > 1) {
       // The upper tail for x > 0 keeps precision far out (P near 1 loses it).
-      const double nu = obs[i].n - 1;
+      const double nu = specimen_dof(obs[i]);
       y = x > 0 ? -gsl_cdf_ugaussian_Pinv(gsl_cdf_tdist_Q(x, nu)) : gsl_cdf_ugaussian_Pinv(gsl_cdf_tdist_P(x, nu));
       if (!std::isfinite(y)) y = x;  // beyond double range in the tail: as large as it is
     }
@@ -83,7 +99,7 @@ Eigen::VectorXd specimen_unadjusted_z(const Eigen::VectorXd& za, const std::vect
     const double y = za(k);
     double x = y;
     if (obs[i].n > 1) {
-      const double nu = obs[i].n - 1;
+      const double nu = specimen_dof(obs[i]);
       x = y > 0 ? gsl_cdf_tdist_Qinv(gsl_cdf_ugaussian_Q(y), nu) : gsl_cdf_tdist_Pinv(gsl_cdf_ugaussian_P(y), nu);
       if (!std::isfinite(x)) x = y;  // as specimen_adjusted_z keeps a value beyond double range
     }
@@ -101,15 +117,17 @@ Eigen::VectorXd specimen_adjusted_slope(const Eigen::VectorXd& za, const std::ve
     if (!use.empty() && !use[i]) continue;
     if (obs[i].n > 1) {
       const double phi = gsl_ran_ugaussian_pdf(za(k));
-      if (phi > 0) out(k) = gsl_ran_tdist_pdf(z(k), obs[i].n - 1.0) / phi;  // else far in the tail: 1
+      if (phi > 0) out(k) = gsl_ran_tdist_pdf(z(k), specimen_dof(obs[i])) / phi;  // else far in the tail: 1
     }
     ++k;
   }
   return out;
 }
 
-Comparison compare_conditions(const Study& study, const std::vector<Observation>& obs, const ConditionValues& v,
+Comparison compare_conditions(const Study& study, const std::vector<Observation>& measured, const ConditionValues& v,
                               int fitted_parameters) {
+  // σ and the t's degrees of freedom from the model's scatter at the compared point.
+  const std::vector<Observation> obs = with_model_scatter(measured, v);
   Comparison c;
   c.fitted_parameters = fitted_parameters;
   const std::vector<double> sigma = observation_sigma(obs, v);
@@ -125,6 +143,7 @@ Comparison compare_conditions(const Study& study, const std::vector<Observation>
     r.residual = obs[i].mean - r.model;
     r.sigma = sigma[i];
     r.z = r.residual / r.sigma;
+    r.dof = specimen_dof(obs[i]);
     r.relative_pct = obs[i].mean != 0 ? 100 * (r.model - obs[i].mean) / std::abs(obs[i].mean) : 0;
     r.warnings = v.warnings[i];
     chi2 += r.z * r.z;
@@ -166,6 +185,7 @@ Comparison compare_conditions(const Study& study, const std::vector<Observation>
     predicted(i) = v.mean[i];
   }
   c.lack_of_fit = doe::lack_of_fit(samples, predicted, fitted_parameters);
+  c.scatter = compare_scatter(obs, v);
 
   // Trends: one per covariate name, over the conditions that have it.
   std::vector<std::string> names;
@@ -240,6 +260,8 @@ Json comparison_json(const Comparison& c) {
                     {"measured_se", r.observation.se},
                     {"model", r.model},
                     {"model_seed_sd", r.seed_sd},
+                    {"model_seeds", r.observation.seeds},
+                    {"dof", r.dof},
                     {"residual", r.residual},
                     {"sigma", r.sigma},
                     {"z", r.z},
@@ -248,6 +270,9 @@ Json comparison_json(const Comparison& c) {
                     {"warnings", r.warnings}});
   }
   j["conditions"] = rows;
+  std::vector<Observation> obs;
+  for (const auto& r : c.conditions) obs.push_back(r.observation);
+  j["seeds"] = seeds_json(obs);
   auto opt = [](const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); };
   j["fit"] = {{"chi2", c.fit.chi2},      {"chi2_raw", c.chi2_raw},
               {"dof", c.fit.dof},        {"chi2_per_dof", opt(c.fit.ratio)},
@@ -277,6 +302,7 @@ Json comparison_json(const Comparison& c) {
     tr.push_back(x);
   }
   j["trends"] = tr;
+  j["scatter"] = scatter_json(c.scatter);
   j["words"] = c.words;
   return j;
 }
@@ -308,6 +334,9 @@ std::string comparison_text(const Comparison& c, const Json* before) {
   if (before && (*before)["fit"]["chi2_per_dof"].is_number())
     t += " Before: χ²/dof = " + g3((*before)["fit"]["chi2_per_dof"].get<double>()) + " (χ² " +
          g3((*before)["fit"]["chi2"].get<double>()) + " → " + g3(c.fit.chi2) + ").";
+  std::vector<Observation> obs;
+  for (const auto& r : c.conditions) obs.push_back(r.observation);
+  t += " The model ran " + seeds_json(obs)["words"].get<std::string>() + " (σ² = SE² + seed sd²/seeds).";
   t += "\n\n**Lack of fit:** ";
   const auto& l = c.lack_of_fit;
   t += l.testable ? "F = " + g3(l.f) + " on " + std::to_string(l.df_lack_of_fit) + " and " +
@@ -315,7 +344,8 @@ std::string comparison_text(const Comparison& c, const Json* before) {
                         (l.p_value < 0.05 ? ": the model's form misses the condition means beyond the replicate scatter"
                                           : ": no lack of fit beyond the replicate scatter")
                   : "not testable (" + l.reason + ")";
-  t += "\n\n**Trends of the residuals:**\n";
+  t += "\n\n" + scatter_text(c.scatter);
+  t += "\n**Trends of the residuals:**\n";
   for (const auto& tr : c.trends) t += "- " + tr.words + "\n";
   return t;
 }

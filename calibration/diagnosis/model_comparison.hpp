@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "calibration/diagnosis/condition_runs.hpp"
+#include "calibration/diagnosis/scatter_evidence.hpp"
 #include "doe/model_selection.hpp"
 
 namespace ricecal::calibration {
@@ -26,6 +27,7 @@ struct ComparedCondition {
   double residual = 0;  // measured − model
   double sigma = 0;     // √(SE² + seed_sd²/seeds)
   double z = 0;
+  double dof = 0;       // the Student t's df of z (specimen_dof; 0: n = 1, z taken as normal)
   double relative_pct = 0;  // (model − measured)/|measured| · 100
   std::string verdict;
   std::vector<std::string> warnings;
@@ -45,6 +47,7 @@ struct Comparison {
   doe::GoodnessOfFit fit;     // on the specimen-adjusted χ² (fit.chi2); chi2_raw = Σ z²
   double chi2_raw = 0;
   doe::LackOfFitTest lack_of_fit;
+  ScatterComparison scatter;  // the model's seed scatter against the specimens' (scatter_evidence.hpp)
   std::vector<CovariateTrend> trends;
   std::string words;  // the summary in one sentence
 };
@@ -52,8 +55,17 @@ struct Comparison {
 // σ of each observation from the model's seed scatter at `values` (seeds = number of seeds).
 std::vector<double> observation_sigma(const std::vector<Observation>& observations, const ConditionValues& values);
 
+// The observations with the model's scatter at `values` attached (Observation::seed_sd and
+// seeds): what σ and the degrees of freedom of every z then take.
+std::vector<Observation> with_model_scatter(std::vector<Observation> observations, const ConditionValues& values);
+
+// The df of the Student t of z = residual/σ, σ² = SE² + s²/m: n − 1 without seed scatter;
+// with it the Welch–Satterthwaite df of the sum, (SE² + s²/m)² / (SE⁴/(n − 1) + (s²/m)²/(m − 1))
+// (doe/variance_ratio.hpp). 0 for n = 1 (a given instrument sd: z is taken as normal).
+double specimen_dof(const Observation& observation);
+
 // χ² of standardized residuals whose SE was estimated from n_i specimens: each z_i is a
-// Student t with n_i − 1 df (heavier tailed than a normal: for n = 5 its variance is 2), so
+// Student t with n_i − 1 df (with seed scatter in σ: the Welch–Satterthwaite df, specimen_dof) (heavier tailed than a normal: for n = 5 its variance is 2), so
 // it is mapped to the normal with the same tail probability, z*_i = Φ⁻¹(F_t(z_i; n_i − 1)),
 // before squaring; then Σ z*² follows χ² under the model (Fisher's probability integral
 // transform). z_i of an n_i = 1 condition (a given instrument sd) is used as it is.

@@ -74,17 +74,19 @@ struct RunFolder {
 class CommandSimulator final : public Simulator {
  public:
   CommandSimulator(std::vector<std::string> argv, std::string program, std::string name, std::string identity,
-                   double timeout_s, nlohmann::json defaults, fs::path work_dir)
+                   double timeout_s, nlohmann::json defaults, fs::path work_dir, bool seed_dependent)
       : argv_(std::move(argv)),
         program_(std::move(program)),
         name_(std::move(name)),
         identity_(std::move(identity)),
         timeout_s_(timeout_s),
         defaults_(std::move(defaults)),
-        work_dir_(std::move(work_dir)) {}
+        work_dir_(std::move(work_dir)),
+        seed_dependent_(seed_dependent) {}
 
   std::string identity() const override { return identity_; }
   nlohmann::json default_settings() const override { return defaults_; }
+  bool seed_dependent(const nlohmann::json&) const override { return seed_dependent_; }
 
   RunOutput run(const nlohmann::json& settings, std::uint64_t seed) const override {
     RunOutput out;
@@ -167,6 +169,7 @@ class CommandSimulator final : public Simulator {
   double timeout_s_;
   nlohmann::json defaults_;
   fs::path work_dir_;
+  bool seed_dependent_;
 };
 
 }  // namespace
@@ -174,13 +177,15 @@ class CommandSimulator final : public Simulator {
 bool is_command_spec(const nlohmann::json& spec) { return spec.is_object() && spec.contains("command"); }
 
 std::unique_ptr<Simulator> make_command_simulator(const nlohmann::json& spec, const std::string& path) {
-  static const char* const keys[] = {"command", "name", "settings", "timeout_s", "version", "work_dir"};
+  static const char* const keys[] = {"command",   "name",    "seed_dependent", "settings",
+                                     "timeout_s", "version", "work_dir"};
   if (!spec.is_object()) throw Error("study.schema.103", path, "a simulator is an object");
   for (const auto& item : spec.items()) {
     const std::string& k = item.key();  // a plain name: clang 14 cannot capture a structured binding
     if (std::find_if(std::begin(keys), std::end(keys), [&](const char* x) { return k == x; }) == std::end(keys))
       throw Error("study.schema.101", path + "/" + k,
-                  "unknown key; a command simulator has command, name, settings, timeout_s, version, work_dir");
+                  "unknown key; a command simulator has command, name, seed_dependent, settings, timeout_s, version, "
+                  "work_dir");
   }
   const nlohmann::json& cmd = spec.at("command");
   if (!cmd.is_array() || cmd.empty())
@@ -213,6 +218,13 @@ std::unique_ptr<Simulator> make_command_simulator(const nlohmann::json& spec, co
     if (!(timeout > 0) || !std::isfinite(timeout))
       throw Error("study.schema.104", path + "/timeout_s", "must be a positive number of seconds");
   }
+  bool seed_dependent = false;  // the program's responses do not follow the seed unless it says so
+  if (spec.contains("seed_dependent")) {
+    if (!spec["seed_dependent"].is_boolean())
+      throw Error("study.schema.103", path + "/seed_dependent",
+                  "must be true or false: whether the program's responses change with {seed}");
+    seed_dependent = spec["seed_dependent"].get<bool>();
+  }
   nlohmann::json defaults = nlohmann::json::object();
   if (spec.contains("settings")) {
     if (!spec["settings"].is_object()) throw Error("study.schema.103", path + "/settings", "must be an object");
@@ -225,7 +237,8 @@ std::unique_ptr<Simulator> make_command_simulator(const nlohmann::json& spec, co
       if (auto h = file_content_hash(a)) id["files"][a] = "xxh3-128:" + *h;
   const fs::path dir = work_dir.empty() ? fs::temp_directory_path() / "ricecal-runs" : fs::path(work_dir);
   return std::make_unique<CommandSimulator>(argv, program, name.empty() ? fs::path(argv[0]).filename().string() : name,
-                                            "command/1 " + canonical_json(id), timeout, std::move(defaults), dir);
+                                            "command/1 " + canonical_json(id), timeout, std::move(defaults), dir,
+                                            seed_dependent);
 }
 
 }  // namespace ricecal::calibration

@@ -7,7 +7,10 @@
 //    "version": "2",               optional, part of the identity: bump it when
 //                                  the program changes in a way ricecal cannot see
 //    "settings": {...},            optional, the settings a run starts from
-//    "work_dir": "out/tmp"}        optional, where the per-run folders go
+//    "work_dir": "out/tmp",        optional, where the per-run folders go
+//    "seed_dependent": true}       optional, default false: the responses follow {seed}
+//                                  (a seeded fill or scatter), so a measured condition runs
+//                                  with several seeds by default (not part of the identity)
 // For each run ricecal makes a folder under work_dir, writes
 // {"seed": N, "settings": {...}} to {input}, substitutes {input}, {output},
 // {seed} and {dir} (the run's folder) in the arguments, runs the program

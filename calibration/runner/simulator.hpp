@@ -7,6 +7,8 @@
 // thread, an MPI rank, a cluster array job) can build the same simulator:
 //   {"test": "bending"}                                built-in virtual test of sims/
 //   {"command": ["prog", "{input}", "{output}"], "timeout_s": 600}   external program
+//   {"command": [...], "seed_dependent": true}       an external program whose responses
+//                                                     follow the seed (default false)
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -40,6 +42,16 @@ class Simulator {
   // "high", "absent", "help"}], "covariates", "tests"}: the candidates `ricecal diagnose`
   // tries. Default: none.
   virtual nlohmann::json effect_catalog() const { return nlohmann::json::array(); }
+  // Whether a run at these (fully resolved) settings gives other responses for another seed
+  // (a seeded fill, a placement jitter, scattered bond strengths): a measured condition then
+  // runs with several seeds by default (condition_runs.hpp), and their scatter enters σ and
+  // the comparison. Default false: a program that does not say so is treated as
+  // deterministic and runs one seed per condition (an external program says so with its
+  // spec's "seed_dependent").
+  virtual bool seed_dependent(const nlohmann::json& settings) const {
+    (void)settings;
+    return false;
+  }
 };
 
 // Builds the simulator a spec describes; throws calibration::Error naming

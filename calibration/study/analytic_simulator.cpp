@@ -16,6 +16,7 @@ struct Kind {
   json (*defaults)();
   json (*run)(const json& settings, std::uint64_t seed);  // {"responses": ..., "detail": ...}; throws on bad settings
   json (*catalog)();                                      // its effects (nullptr: none)
+  const char* noise;                                      // the setting scaling its seeded noise
 };
 
 double number(const json& s, const std::string& block, const std::string& key) {
@@ -138,9 +139,9 @@ json planted_run(const json& s, std::uint64_t seed) {
 
 // Alphabetical.
 const Kind kKinds[] = {
-    {"bowl", bowl_defaults, bowl_run, nullptr},
-    {"planted_beam", planted_defaults, planted_run, planted_catalog},
-    {"power_law", power_defaults, power_run, nullptr},
+    {"bowl", bowl_defaults, bowl_run, nullptr, "noise_sd"},
+    {"planted_beam", planted_defaults, planted_run, planted_catalog, "noise_rel"},
+    {"power_law", power_defaults, power_run, nullptr, "noise_rel"},
 };
 
 class AnalyticSimulator final : public Simulator {
@@ -149,6 +150,12 @@ class AnalyticSimulator final : public Simulator {
   std::string identity() const override { return std::string("ricecal-analytic/1:") + kind_.name; }
   json default_settings() const override { return kind_.defaults(); }
   json effect_catalog() const override { return kind_.catalog ? kind_.catalog() : json::array(); }
+  // The seed enters only through the noise term: seed-dependent when its scale is not 0.
+  bool seed_dependent(const json& settings) const override {
+    json s = kind_.defaults();
+    s.merge_patch(settings);
+    return s.contains(kind_.noise) && s[kind_.noise].is_number() && s[kind_.noise].get<double>() != 0;
+  }
   RunOutput run(const json& settings, std::uint64_t seed) const override {
     RunOutput out;
     try {

@@ -21,6 +21,15 @@ class BuiltinSimulator final : public Simulator {
   std::string identity() const override { return "ricecal-sims/" RICECAL_VERSION ":" + test_; }
   nlohmann::json default_settings() const override { return sims::find_virtual_test(test_)->defaults(); }
   nlohmann::json effect_catalog() const override { return sims::effect_catalog(test_); }
+  // As the test's code declares it (sims/lab/virtual_test_registry.cpp). Settings the test
+  // would refuse are not seed-dependent here: their run fails and says why.
+  bool seed_dependent(const nlohmann::json& settings) const override {
+    try {
+      return sims::virtual_test_seed_dependent(test_, settings);
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
   RunOutput run(const nlohmann::json& settings, std::uint64_t seed) const override {
     RunOutput out;
     nlohmann::json s = settings;

@@ -1,17 +1,20 @@
 // Least squares: the factors fitted directly to the measured values, without a
-// response surface: minimise χ² = Σ ((measured − simulated)/se)² over the factors
-// (se = sd/√n of each measurement) by bounded Levenberg-Marquardt with finite-
+// response surface: minimise χ² = Σ ((measured − simulated)/σ)² over the factors
+// (σ = se = sd/√n of each measurement; for measured conditions with the model's seed
+// scatter added, fit_measurements) by bounded Levenberg-Marquardt with finite-
 // difference sensitivities (doe/levenberg_marquardt.hpp); every Jacobian's runs go
-// to the runner as one batch and all runs share one seed (common random numbers,
+// to the runner as one batch and all runs share their seeds (common random numbers,
 // so a difference quotient sees the parameter, not the seed). The parameters'
 // standard errors come from (JᵀJ)⁻¹ at the estimate. Parameters are coded as in
 // the screening (log10 for log factors); the search box is ±box_half_ranges around
 // the screening centre, cut at the physical limits.
+#include <algorithm>
 #include <cmath>
 
 #include "calibration/analysis/atomic_write.hpp"
 #include "calibration/analysis/printed_value.hpp"
 #include "calibration/diagnosis/condition_runs.hpp"
+#include "calibration/diagnosis/model_comparison.hpp"
 #include "calibration/error.hpp"
 #include "calibration/study/design_runs.hpp"
 #include "calibration/study/detail/refused_trials.hpp"
@@ -72,17 +75,22 @@ void put_correlations(Json& rec, const Eigen::MatrixXd& cov) {
 }
 
 // "data": "measurements": the factors fitted to every condition of the study's measurements
-// files (each residual divided by its condition's standard error).
+// files, each residual divided by the σ `compare` takes, σ² = SE² + seed sd²/seeds (the
+// model's scatter from the start point's runs: a seed-dependent test runs kConditionSeeds
+// seeds per condition unless the study gives "seeds"), so a fit and its comparison judge alike.
 void fit_measurements(const StageSpec& spec, StudyContext& ctx, StudyState& state,
                       const std::vector<std::size_t>& factors, const std::vector<double>& base) {
   const auto& o = std::get<LeastSquaresOptions>(spec.options);
   const Study& s = ctx.study();
-  const std::vector<Observation> obs = study_observations(s);
+  std::vector<Observation> obs = study_observations(s);
+  decide_condition_seeds(ctx, obs, base);
   ConditionFitSpec fs;
   fs.factors = factors;
   fs.base = base;
-  for (const auto& x : obs) fs.sigma.push_back(x.se);
   fs.seeds = o.seed ? std::vector<std::uint64_t>{o.seed} : condition_seeds(s);
+  const auto at_start = model_at_conditions(ctx, obs, {base}, {}, fs.seeds, "least squares: start");
+  obs = with_model_scatter(obs, at_start[0]);
+  fs.sigma = observation_sigma(obs, at_start[0]);
   fs.box_half_ranges = o.box_half_ranges;
   fs.options.relative_step = o.relative_step;
   fs.options.max_iterations = o.max_iterations;
@@ -121,7 +129,10 @@ void fit_measurements(const StageSpec& spec, StudyContext& ctx, StudyState& stat
                          {"response", obs[i].response},
                          {"measured", obs[i].mean},
                          {"se", obs[i].se},
-                         {"simulated", obs[i].mean - res * obs[i].se},
+                         {"seed_sd", obs[i].seed_sd},
+                         {"seeds", obs[i].seeds},
+                         {"sigma", fs.sigma[i]},
+                         {"simulated", obs[i].mean - res * fs.sigma[i]},
                          {"standardized", res}});
   }
   Json rec;
@@ -129,7 +140,12 @@ void fit_measurements(const StageSpec& spec, StudyContext& ctx, StudyState& stat
   rec["pointer"] = spec.pointer;
   rec["data"] = "measurements";
   rec["seed"] = fs.seeds.front();
-  rec["seeds"] = fs.seeds;
+  // The seeds the conditions ran (a deterministic test: the first one only).
+  std::size_t used = 1;
+  for (const auto& x : obs) used = std::max(used, static_cast<std::size_t>(x.seeds));
+  const auto last = fs.seeds.begin() + static_cast<std::ptrdiff_t>(std::min(used, fs.seeds.size()));
+  rec["seeds"] = std::vector<std::uint64_t>(fs.seeds.begin(), last);
+  rec["seeds_per_condition"] = seeds_json(obs);
   rec["parameters"] = params;
   put_correlations(rec, cf.fit.covariance);
   rec["residuals"] = residuals;

@@ -88,6 +88,10 @@ struct StudyResponse {
 struct StudySeeds {
   std::uint64_t base = 1;  // replicate r of a design point runs with seed base + r (written to /run/seed)
   int replicates = 1;      // runs per design point
+  // "replicates" given in the study: also the seeds of every measured condition. Not given:
+  // a condition runs kConditionSeeds seeds when its test is seed-dependent there, else one
+  // (condition_runs.hpp).
+  bool replicates_given = false;
 };
 
 // A measurements file of the study (`"measurements": PATH | [PATHS]`): the model is compared

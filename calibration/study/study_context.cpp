@@ -142,15 +142,17 @@ std::vector<RunResult> StudyContext::run_requests(const std::vector<RunRequest>&
   return results;
 }
 
-StudyContext::StudyContext(const Study& study, int jobs) : study_(study), jobs_(jobs) {
+StudyContext::StudyContext(const Study& study, int jobs, const SimulatorFactory& factory)
+    : study_(study), jobs_(jobs) {
   for (const StudyTest& t : study.tests) {
-    const auto sim = make_simulator(t.spec, t.pointer);
+    auto sim = factory ? factory(t.spec, t.pointer) : make_simulator(t.spec, t.pointer);
     identities_.push_back(sim->identity());
     catalogs_.push_back(sim->effect_catalog());
     json base = sim->default_settings();
     if (!base.is_object()) base = json::object();
     base.merge_patch(t.settings);
     base_.push_back(std::move(base));
+    simulators_.push_back(std::move(sim));
   }
   apply_effects(study, catalogs_, base_);
   for (const StudyMeasurements& m : study.measurements)

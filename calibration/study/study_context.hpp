@@ -52,7 +52,9 @@ class StudyContext {
   // Builds the simulators and checks every setting pointer (factors, fixed) against
   // their settings (study.schema.108, naming the pointer and what exists there).
   // No run happens (and nothing is written) before attach().
-  StudyContext(const Study& study, int jobs);
+  // `factory` builds the simulators (empty: make_simulator; tests pass in-process ones, as
+  // the runner's RunnerOptions::factory, which must build the same).
+  StudyContext(const Study& study, int jobs, const SimulatorFactory& factory = {});
   void attach(Runner& runner) { runner_ = &runner; }
 
   const Study& study() const { return study_; }
@@ -77,6 +79,12 @@ class StudyContext {
   // The study's centre: every factor at its held value (screening centre unless "hold").
   std::vector<double> held_point() const;
 
+  // Whether a run of test `test` at these resolved settings follows its seed
+  // (Simulator::seed_dependent).
+  bool seed_dependent(std::size_t test, const nlohmann::json& settings) const {
+    return simulators_[test]->seed_dependent(settings);
+  }
+
   // The effects test `test` can switch on (Simulator::effect_catalog).
   const nlohmann::json& effect_catalog(std::size_t test) const { return catalogs_[test]; }
 
@@ -95,6 +103,7 @@ class StudyContext {
   std::vector<std::vector<std::vector<std::string>>> where_;  // [factor][test] pointers present in that test
   std::vector<bool> needed_;                                  // per test: some response reads it
   std::vector<nlohmann::json> catalogs_;                      // per test: its effect catalog
+  std::vector<std::unique_ptr<Simulator>> simulators_;        // per test (what it declares; runs go to the runner)
 };
 
 }  // namespace ricecal::calibration

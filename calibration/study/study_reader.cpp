@@ -335,6 +335,7 @@ Study parse_study(const nlohmann::json& json, const std::string& file, const std
     sd->require_object({"base", "replicates", "note"});
     s.seeds.base = static_cast<std::uint64_t>(sd->integer_or("base", 1, 0, 1LL << 40));
     s.seeds.replicates = static_cast<int>(sd->integer_or("replicates", 1, 1, 100));
+    s.seeds.replicates_given = sd->has("replicates");
   }
   const SchemaCursor responses = root.at("responses");
   if (responses.size() == 0) responses.fail("study.schema.104", "a study needs at least one response");

@@ -32,10 +32,17 @@ struct VirtualTest {
   nlohmann::json (*defaults)();
   nlohmann::json (*run)(const nlohmann::json& settings, const ProgressObserver& progress);
   std::vector<std::string> (*fields)();  // "key unit range help" lines of the block
+  // Whether a run at these settings follows /run/seed (another seed, other responses);
+  // nullptr: never. Read from the test's code, not guessed (virtual_test_registry.cpp).
+  bool (*seed_dependent)(const nlohmann::json& settings) = nullptr;
 };
 
 std::span<const VirtualTest> virtual_tests();
 const VirtualTest* find_virtual_test(const std::string& name);  // nullptr if unknown
+
+// VirtualTest::seed_dependent of test `name` at `settings` (false for a test without one).
+// Throws sims::Error on settings whose effects block is malformed.
+bool virtual_test_seed_dependent(const std::string& name, const nlohmann::json& settings);
 
 // Runs a test on settings (null = the defaults). Throws sims::Error on bad
 // settings. Safe to call from several threads at once: a run shares no
