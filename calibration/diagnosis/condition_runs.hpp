@@ -4,7 +4,8 @@
 // /covariates/NAME when the simulator has a covariates block), on top of the factors and any
 // extra setting values (an effect's parameters), and every condition runs with the same seeds
 // (common random numbers: a difference between two points sees the parameters, not the
-// seed). Also the fit of factors (and effect parameters) to those conditions by
+// seed): kConditionSeeds of them where its test follows the seed, one where it is
+// deterministic, the study's explicit replicates when given. Also the fit of factors (and effect parameters) to those conditions by
 // Levenberg-Marquardt, which the least_squares stage, `compare` and `diagnose` share.
 //
 // Errors: measurements.condition.120 (a run at a condition failed: the simulator's message,

@@ -1,8 +1,8 @@
 #pragma once
 // Which physical effects the calibrated model lacks (DESIGN.md §5; formulas in
 // ../shared/reference/discrepancy_anchors.md §1.4-1.6, §4.2). One statistic throughout: the
-// specimen-adjusted χ² (each z mapped through its Student t with n − 1 df to the normal
-// quantile, model_comparison.hpp) is what every fit minimises and what the χ² tests, the
+// specimen-adjusted χ² (each z mapped through its Student t with n − 1 df, or the
+// Welch–Satterthwaite df when the model scatters, to the normal quantile, model_comparison.hpp) is what every fit minimises and what the χ² tests, the
 // score tests, the likelihood ratios, AIC/AICc/BIC and the ambiguity rule take; one α.
 //  1. the calibrated factors refitted to every measured condition (the base fit: χ², its p);
 //  2. forward selection over the effects (effect_candidates.hpp, effect_refit.hpp): in each
@@ -14,6 +14,10 @@
 //     rounds stop when the fit is within the noise (χ² p ≥ α), nothing more is significant,
 //     or two candidates cannot be told apart; then each kept effect is checked backward
 //     (the model without it must fit significantly worse, else it is dropped);
+//     The model's own scatter enters too (scatter_evidence.hpp, effect_refit.hpp): each
+//     refit's log-variance χ² of the specimens' sd against the model's seed sd, before and
+//     after, is added to its ΔBIC (joint_delta_bic ranks the refits and decides a tie), and
+//     a refit that makes the scatter significantly worse is not kept (verdict.scatter_vetoed);
 //  3. honest ambiguity: a significant rival that Vuong's non-nested test (doe/non_nested.hpp)
 //     cannot tell from the best (p ≥ α) with |ΔBIC| < 2: `ambiguous_with` lists them all and
 //     no one is named; `discriminating_conditions` proposes up to K new conditions that
