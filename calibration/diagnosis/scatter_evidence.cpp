@@ -23,8 +23,8 @@ std::string seeds_words(int m) { return std::to_string(m) + (m == 1 ? " seed" : 
 std::string not_comparable(const Observation& o, std::size_t seeds, double seed_sd) {
   if (o.n < 2) return "one specimen: its sd is the instrument's, not a scatter of specimens";
   if (seeds < 2)
-    return "one seed per condition: the model's scatter is not estimated (a deterministic test, or seeds.replicates = "
-           "1)";
+    return "one seed per condition: the model's scatter is not estimated; its test is deterministic here, or the "
+           "study gives seeds.replicates = 1";
   if (!(seed_sd > 0)) return "the model gives the same value for every seed here: it has no scatter of its own";
   return "";
 }
