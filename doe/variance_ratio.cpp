@@ -1,6 +1,7 @@
 #include "doe/variance_ratio.hpp"
 
 #include <gsl/gsl_cdf.h>
+#include <gsl/gsl_sf_psi.h>
 
 #include <algorithm>
 #include <cmath>
@@ -69,7 +70,10 @@ double log_variance_residual(double var1, int df1, double var2, int df2) {
   if (var1 == 0 || var2 == 0)
     throw Error("doe.variance.451", var1 == 0 ? "var1" : "var2",
                 "the log of a variance of 0 is not finite; compare only variances > 0");
-  return (std::log(var1) - std::log(var2)) / std::sqrt(2.0 / df1 + 2.0 / df2);
+  // E and Var of ln(χ²_ν/ν): ψ(ν/2) − ln(ν/2) and ψ'(ν/2).
+  auto bias = [](int df) { return gsl_sf_psi(0.5 * df) - std::log(0.5 * df); };
+  const double sd = std::sqrt(gsl_sf_psi_1(0.5 * df1) + gsl_sf_psi_1(0.5 * df2));
+  return (std::log(var1) - std::log(var2) - bias(df1) + bias(df2)) / sd;
 }
 
 double welch_satterthwaite_dof(const std::vector<std::pair<double, double>>& components) {

@@ -4,11 +4,14 @@
 //  - variance_ratio_test: F = s1²/s2² on (df1, df2) degrees of freedom, the two-sided test
 //    of equal variances of normal samples (Snedecor's F; NIST/SEMATECH e-Handbook §1.3.5.9
 //    "F-Test for Equality of Two Variances"): p = 2·min(P(F ≤ f), P(F ≥ f)), at most 1.
-//  - log_variance_residual: (ln s1² − ln s2²)/√(2/df1 + 2/df2), the difference of the log
-//    variances in its own standard deviations (ln s² of a normal sample with ν df has
-//    variance ≈ 2/ν; Bartlett & Kendall 1946, JRSS Suppl. 8:128): ≈ N(0, 1) when the two
-//    variances are equal, so a sum of squares over independent pairs is ≈ χ² with one df per
-//    pair.
+//  - log_variance_residual: the difference of the log variances in its own standard
+//    deviations when the two variances are equal. ln(s²/σ²) of a normal sample with ν df is
+//    ln(χ²_ν/ν), with mean ψ(ν/2) − ln(ν/2) and variance ψ'(ν/2) (Bartlett & Kendall 1946,
+//    JRSS Suppl. 8:128), so
+//      r = (ln s1² − ln s2² − [ψ(ν1/2) − ln(ν1/2)] + [ψ(ν2/2) − ln(ν2/2)]) / √(ψ'(ν1/2) + ψ'(ν2/2)),
+//    ≈ N(0, 1); for large ν it is (ln s1² − ln s2²)/√(2/ν1 + 2/ν2), but at 2 df (3 seeds) that
+//    form would count ψ'(1) = π²/6 as 1 and ignore a bias of −0.58. A sum of r² over
+//    independent pairs is ≈ χ² with one df per pair.
 //  - welch_satterthwaite_dof: the effective degrees of freedom of a sum of independent
 //    variance estimates v_i with ν_i df each, ν = (Σ v_i)² / Σ v_i²/ν_i (Satterthwaite 1946,
 //    Biometrics Bull. 2:110; Welch 1947, Biometrika 34:28): what a Student t of a residual
@@ -39,7 +42,7 @@ VarianceRatioTest variance_ratio_test(double var1, int df1, double var2, int df2
 // The upper critical value F_{α; df1, df2}: P(F ≥ value) = α (a published F table's entry).
 double f_upper_critical(double alpha, int df1, int df2);
 
-// (ln var1 − ln var2)/√(2/df1 + 2/df2); both variances must be > 0.
+// r of var1 (df1) against var2 (df2), both > 0 (the exact log-χ² moments above).
 double log_variance_residual(double var1, int df1, double var2, int df2);
 
 // ν of the sum of independent variance estimates {value, its df}; a component with value 0

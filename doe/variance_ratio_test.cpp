@@ -52,10 +52,18 @@ TEST_CASE("A variance of 0 makes the F test not applicable and a negative one is
   CHECK_THROWS_WITH(variance_ratio_test(1.0, 0, 1.0, 3), Catch::Contains("degrees of freedom must be at least 1"));
 }
 
-TEST_CASE("The log-variance residual of a 6 to 1 scatter on 9 and 2 df is ln 36 over its standard deviation", "[doe]") {
-  // Hand: ln(0.12²/0.02²) = ln 36 = 3.583519; √(2/9 + 2/2) = 1.105542; ratio 3.241415.
-  CHECK(log_variance_residual(0.12 * 0.12, 9, 0.02 * 0.02, 2) == Approx(3.241415).epsilon(1e-6));
-  CHECK(log_variance_residual(0.02 * 0.02, 2, 0.12 * 0.12, 9) == Approx(-3.241415).epsilon(1e-6));
+TEST_CASE("The log-variance residual of a 6 to 1 scatter on 9 and 2 df matches a hand calculation", "[doe]") {
+  // Hand, from ψ(1) = −γ, ψ'(1) = π²/6, ψ(1/2) = −γ − 2 ln 2, ψ'(1/2) = π²/2 and the recurrences
+  // ψ(x + 1) = ψ(x) + 1/x, ψ'(x + 1) = ψ'(x) − 1/x²:
+  //   ν = 9: ψ(4.5) − ln 4.5 = 1.388871 − 1.504077 = −0.115206, ψ'(4.5) = 0.248725;
+  //   ν = 2: ψ(1) − ln 1 = −0.577216, ψ'(1) = 1.644934;
+  //   r = (ln 36 + 0.115206 − 0.577216)/√(0.248725 + 1.644934) = 3.121509/1.376103 = 2.268369.
+  CHECK(log_variance_residual(0.12 * 0.12, 9, 0.02 * 0.02, 2) == Approx(2.268369).epsilon(1e-6));
+  // Equal variances on equal df: 0; swapped, the sign and the bias terms swap.
+  CHECK(log_variance_residual(0.5, 4, 0.5, 4) == Approx(0.0).margin(1e-12));
+  CHECK(log_variance_residual(0.02 * 0.02, 2, 0.12 * 0.12, 9) == Approx(-2.268369).epsilon(1e-6));
+  // Many df: the large-sample form (ln s1² − ln s2²)/√(2/ν1 + 2/ν2) (here ln 2/√0.002 = 15.50).
+  CHECK(log_variance_residual(2.0, 2000, 1.0, 2000) == Approx(std::log(2.0) / std::sqrt(0.002)).epsilon(1e-3));
   CHECK_THROWS_WITH(log_variance_residual(0.0, 9, 1.0, 2), Catch::Contains("log of a variance of 0"));
 }
 

@@ -9,8 +9,10 @@
 //    The specimens' sd holds their measurement error besides their natural variation, so a
 //    model scattering less is expected to some degree; one scattering more is not.
 //  - diagnose: the scatter as evidence for an effect that changes it (bond_strength_scatter):
-//    per condition the log-variance residual r_i = (ln sd_spec² − ln s_seed²)/√(2/(n−1) +
-//    2/(m−1)), ≈ N(0, 1) when the model scatters as the specimens do; Σ r_i² is ≈ χ² with one
+//    per condition the log-variance residual r_i of sd_spec² (n − 1 df) against s_seed² (m − 1
+//    df), (ln sd_spec² − ln s_seed²)/√(2/(n−1) + 2/(m−1)) for many df, with the exact log-χ²
+//    mean and variance at few (doe/variance_ratio.hpp: 3 seeds have 2 df), ≈ N(0, 1) when the
+//    model scatters as the specimens do; Σ r_i² is ≈ χ² with one
 //    df per condition (the sample mean and sample variance of normal specimens are
 //    independent, so this adds to the means' χ² as a log-likelihood of its own). Before and
 //    after a candidate's refit it is taken on the same conditions (diagnosis README: the rule

@@ -319,8 +319,10 @@ TEST_CASE("The scatter decides between two effects that fit the means alike", "[
   // Both effects lower the mean by 0.1·p·load; only weakest_link widens the seeds' scatter
   // (sd 0.02 + 0.2·spread), as the specimens' 0.12 asks. On the means alone the refits are
   // identical (same χ², same ΔBIC, Vuong cannot tell them apart: ambiguous); the scatter χ²
-  // falls for weakest_link from 6·(ln 36/√(2/9 + 2/2))² = 63.04 (hand) to 0 and stays for
-  // softening, so weakest_link is named.
+  // falls for weakest_link from 6·2.268369² = 30.873 (hand: doe/variance_ratio_test.cpp's r of
+  // a 6 to 1 sd on 9 and 2 df) to that of equal variances, 6·(0.115206 − 0.577216)²/1.893659
+  // = 0.6764 (the log-χ² biases of 9 and 2 df do not cancel), and stays for softening, so
+  // weakest_link is named.
   const auto dir = scratch("decide");
   const Study s = beam_study(dir, beam_conditions(), {{"scatter_beam", true}}, nullptr);
   Session a(s);
@@ -335,11 +337,10 @@ TEST_CASE("The scatter decides between two effects that fit the means alike", "[
   REQUIRE(so);
   REQUIRE((*wl)["scatter_applies"] == true);
   REQUIRE((*so)["scatter_applies"] == true);
-  const double hand = 6 * std::pow(std::log(36.0) / std::sqrt(2.0 / 9 + 1.0), 2);
-  CHECK(hand == Approx(63.04).epsilon(1e-3));
-  CHECK((*wl)["scatter_chi2_before"].get<double>() == Approx(hand).epsilon(1e-6));
-  CHECK((*so)["scatter_chi2_before"].get<double>() == Approx(hand).epsilon(1e-6));
-  CHECK((*wl)["scatter_chi2_after"].get<double>() < 0.01);
+  const double hand = 6 * 2.268369 * 2.268369, equal = 6 * std::pow(0.115206 - 0.577216, 2) / 1.893659;
+  CHECK((*wl)["scatter_chi2_before"].get<double>() == Approx(hand).epsilon(1e-5));
+  CHECK((*so)["scatter_chi2_before"].get<double>() == Approx(hand).epsilon(1e-5));
+  CHECK((*wl)["scatter_chi2_after"].get<double>() == Approx(equal).epsilon(1e-3));
   CHECK((*so)["scatter_chi2_after"].get<double>() == Approx(hand).epsilon(1e-6));
   CHECK((*wl)["scatter_dof"] == 6);
   // The means alone: a tie.
