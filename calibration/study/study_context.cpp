@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -289,9 +290,37 @@ Evaluation StudyContext::evaluate(const std::vector<std::vector<double>>& points
         throw Error("study.run.202", requests[i].label, "response \"" + resp.key + "\" is not finite");
       e.values[q][sl.point][sl.seed] = v;
     }
+    note_warnings(sl.test, r.output.detail, requests[i].label);
     if (keep_details) e.details[sl.test][sl.point][sl.seed] = r.output.detail;
   }
   return e;
+}
+
+namespace {
+// A warning's words with every run of digits as '#': "uses 0.000512 s" and "uses 5.12e-05 s"
+// are one warning, "not quasi-static" and "unstable" two.
+std::string warning_pattern(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const bool digit = text[i] >= '0' && text[i] <= '9';
+    if (!digit) out += text[i];
+    else if (i == 0 || !(text[i - 1] >= '0' && text[i - 1] <= '9')) out += '#';
+  }
+  return out;
+}
+}  // namespace
+
+void StudyContext::note_warnings(std::size_t test, const json& detail, const std::string& label) {
+  if (!detail.is_object() || !detail.contains("warnings") || !detail["warnings"].is_array()) return;
+  for (const auto& w : detail["warnings"]) {
+    if (!w.is_string()) continue;
+    const std::string text = w.get<std::string>(), pattern = warning_pattern(text);
+    auto it = std::find_if(warnings_.begin(), warnings_.end(), [&](const RunWarning& x) {
+      return x.test == study_.tests[test].name && warning_pattern(x.text) == pattern;
+    });
+    if (it == warnings_.end()) it = warnings_.insert(warnings_.end(), {study_.tests[test].name, text, label, 0});
+    ++it->runs;
+  }
 }
 
 }  // namespace ricecal::calibration

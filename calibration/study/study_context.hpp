@@ -47,6 +47,16 @@ struct Evaluation {
   double sd(std::size_t response, std::size_t point) const;  // 0 for one seed
 };
 
+// A warning the runs of one test gave, e.g. a bending run whose loading curve was not
+// quasi-static at its peak: the stages use the number regardless, so the result lists it.
+// Texts that differ only in their numbers (a time step, a ratio) count as one.
+struct RunWarning {
+  std::string test;       // the study's simulator name
+  std::string text;       // the words of the first run that gave it
+  std::string first_run;  // that run's label
+  int runs = 0;           // evaluated runs that gave it (executed now or found in the store)
+};
+
 class StudyContext {
  public:
   // Builds the simulators and checks every setting pointer (factors, fixed) against
@@ -70,6 +80,9 @@ class StudyContext {
   // Every point with the same seeds.
   Evaluation evaluate_common(const std::vector<std::vector<double>>& points, const std::vector<std::uint64_t>& seeds,
                              const std::string& stage, bool keep_details = false);
+
+  // Every distinct warning of the runs evaluated so far, in the order first seen.
+  const std::vector<RunWarning>& run_warnings() const { return warnings_; }
 
   // The settings of one run (for the report and `ricecal sim`): resolved base + fixed + factors.
   nlohmann::json run_settings(std::size_t test, const std::vector<double>& point) const;
@@ -95,6 +108,8 @@ class StudyContext {
   std::vector<std::vector<std::vector<std::string>>> where_;  // [factor][test] pointers present in that test
   std::vector<bool> needed_;                                  // per test: some response reads it
   std::vector<nlohmann::json> catalogs_;                      // per test: its effect catalog
+  std::vector<RunWarning> warnings_;                          // see run_warnings()
+  void note_warnings(std::size_t test, const nlohmann::json& detail, const std::string& label);
 };
 
 }  // namespace ricecal::calibration

@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <Eigen/Dense>
 #include <filesystem>
+#include <fstream>
 
 #include "base/json_text.hpp"
 #include "calibration/error.hpp"
@@ -256,4 +257,49 @@ TEST_CASE("Least squares on two tests sharing the factors recovers them with the
   CHECK(v["at"] == "least_squares");
   CHECK(v["responses"][0]["mean"].get<double>() == Approx(12).epsilon(1e-6));
   CHECK(v["responses"][1]["mean"].get<double>() == Approx(1.5).epsilon(1e-6));
+}
+
+TEST_CASE("A run's own warning reaches the study result and its notes, once per wording, with the runs that gave it",
+          "[calibration][study]") {
+  // An external beam whose runs above x = 0.5 say their number is not measurable (as a bending
+  // run does when its loading curve is not quasi-static), with the seed in the words.
+  const auto dir = scratch("warning-script");
+  std::filesystem::create_directories(dir);
+  const std::string script = (dir / "beam.py").string();
+  std::ofstream(script) << R"py(import json, sys
+run = json.load(open(sys.argv[1]))
+x = run["settings"]["x"]
+w = ["not quasi-static at its peak (seed %d, ratio %g)" % (run["seed"], x)] if x > 0.5 else []
+json.dump({"responses": {"y": x * x}, "warnings": w}, open(sys.argv[2], "w"))
+)py";
+  auto study = [&](double x) {
+    json j = json::parse(R"({
+      "format": "ricecal-study/1",
+      "factors": [{"name": "x", "low": 0, "high": 1, "setting": "/x"}],
+      "responses": [{"name": "y", "goal": "minimize"}],
+      "stages": [{"kind": "verification", "runs": 3}]
+    })");
+    j["simulator"] = {{"name", "beam"},
+                      {"command", {"python3", script, "{input}", "{output}"}},
+                      {"settings", {{"x", 0.5}}},
+                      {"work_dir", (dir / "work").string()}};
+    j["stages"][0]["point"] = {{"x", x}};
+    return j;
+  };
+  const Json warned = run(study(0.8), "warned");
+  REQUIRE(warned["status"] == "complete");
+  // Three runs (three seeds), one wording: one entry counting three runs.
+  REQUIRE(warned["run_warnings"].size() == 1);
+  const Json& w = warned["run_warnings"][0];
+  CHECK(w["test"] == "beam");
+  CHECK(w["runs"] == 3);
+  CHECK_THAT(w["warning"].get<std::string>(), Catch::Contains("not quasi-static at its peak (seed "));
+  bool noted = false;
+  for (const auto& n : warned["notes"])
+    noted = noted || n.get<std::string>().find("3 runs of test beam warned") != std::string::npos;
+  CHECK(noted);
+  const Json quiet = run(study(0.2), "quiet");
+  REQUIRE(quiet["status"] == "complete");
+  CHECK(quiet["run_warnings"].empty());
+  std::filesystem::remove_all(dir);
 }

@@ -131,7 +131,16 @@ Json study_result(const Study& s, const StudyState& st, const StudyContext& ctx,
   r["seeds"] = {{"base", s.seeds.base}, {"replicates", s.seeds.replicates}};
   r["stages"] = st.stages;
   r["reachability"] = st.reachability;
-  r["notes"] = st.notes;
+  // The runs' own warnings beside the stages' notes: a stage used every run's number, so a run
+  // that says its number is not measurable (a bending peak that was not quasi-static) is named here.
+  Json notes = st.notes, warnings = Json::array();
+  for (const RunWarning& w : ctx.run_warnings()) {
+    warnings.push_back({{"test", w.test}, {"warning", w.text}, {"runs", w.runs}, {"first_run", w.first_run}});
+    notes.push_back(std::to_string(w.runs) + " run" + (w.runs == 1 ? "" : "s") + " of test " + w.test +
+                    " warned (first: " + w.first_run + "): " + w.text);
+  }
+  r["notes"] = notes;
+  r["run_warnings"] = warnings;
   const Json ident = identifiability(s, st);
   r["identifiability"] = ident;
   r["calibration"] = calibration_summary(s, st, ident);
