@@ -1,6 +1,6 @@
 #include "calibration/study/design_runs.hpp"
 
-#include <algorithm>
+#include <cmath>
 
 #include "calibration/error.hpp"
 #include "doe/error.hpp"
@@ -17,9 +17,13 @@ std::vector<double> point_from_coded(const Study& study, const std::vector<doubl
     const StudyFactor& f = study.factors[factors[j]];
     // A fit's box ends at to_coded(limit); decoding that bound can land an ulp outside the
     // limit (centre + half * ((limit - centre) / half) != limit in floating point), which
-    // the run check refuses. Only round-off is clamped: the box never reaches further.
-    p[factors[j]] = std::clamp(f.unscale(coding[j].to_actual(coded(static_cast<Eigen::Index>(j)))), f.limit_low,
-                               f.limit_high);
+    // the run check refuses. Only that round-off is moved onto the limit; a point farther
+    // out (a path or a region beyond the limits) stays where it is, for its own checks.
+    double v = f.unscale(coding[j].to_actual(coded(static_cast<Eigen::Index>(j))));
+    const double ulps = 1e-12 * (std::abs(coding[j].centre) + coding[j].half_range);
+    for (const double limit : {f.limit_low, f.limit_high})
+      if (std::isfinite(limit) && std::abs(f.scale(v) - f.scale(limit)) <= ulps) v = limit;
+    p[factors[j]] = v;
   }
   return p;
 }

@@ -281,6 +281,7 @@ TEST_CASE("A coded point on a factor's physical limit decodes inside the limit d
   CHECK(p[0] == 0.0);
   const auto q = point_from_coded(s, {0.3}, {0}, {coding}, Eigen::VectorXd::Constant(1, 0.5));
   CHECK(q[0] == Approx(0.5275).epsilon(1e-12));
+}
 
 TEST_CASE("A run's own warning reaches the study result and its notes, once per wording, with the runs that gave it",
           "[calibration][study]") {
