@@ -26,6 +26,7 @@ add_library(ricecal_calibration
   diagnosis/compare_study.cpp
   diagnosis/condition_runs.cpp
   diagnosis/covariate_settings.cpp
+  diagnosis/detail/selftest_trial.cpp
   diagnosis/diagnosis.cpp
   diagnosis/diagnosis_text.cpp
   diagnosis/discriminating_conditions.cpp
@@ -35,6 +36,9 @@ add_library(ricecal_calibration
   diagnosis/measurements_csv.cpp
   diagnosis/model_comparison.cpp
   diagnosis/selftest.cpp
+  diagnosis/selftest_scenarios.cpp
+  diagnosis/selftest_scoring.cpp
+  diagnosis/selftest_truths.cpp
   regression/check.cpp
   regression/study_check.cpp
   runner/command_simulator.cpp

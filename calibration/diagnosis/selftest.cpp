@@ -5,8 +5,7 @@
 #include <random>
 
 #include "calibration/analysis/atomic_write.hpp"
-#include "calibration/diagnosis/compare_study.hpp"
-#include "calibration/diagnosis/diagnosis.hpp"
+#include "calibration/diagnosis/detail/selftest_trial.hpp"
 #include "calibration/error.hpp"
 #include "calibration/runner/simulator.hpp"
 
@@ -17,45 +16,8 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-// The calibrated factor and the varied covariates of one test.
-struct Setup {
-  json spec, probe_spec;  // the test, and its analytic twin that finds the influential parameters
-  std::string factor_pointer, factor_unit;
-  double low = 0, high = 0, to_setting = 1;
-  bool log = false;
-  double fit_step = 1e-3, sensitivity_step = 0.01;  // SelftestOptions: the test's own steps
-};
-
-Setup setup_for(const std::string& test) {
-  Setup s;
-  if (test == "planted_beam") {
-    s.spec = s.probe_spec = {{"analytic", "planted_beam"}};
-    s.factor_pointer = "/x/strength";
-    s.factor_unit = "1";
-    s.low = 0.5, s.high = 2;
-    return s;
-  }
-  if (test != "bending" && test != "bending-analytic")
-    throw Error("selftest.input.601", "--test", "\"" + test + "\" is not bending-analytic, bending or planted_beam");
-  s.spec = {{"test", test}};
-  s.probe_spec = {{"test", "bending-analytic"}};
-  // The peak force of the default bending test is reached at the end of the descent (the beam
-  // does not break), so it follows the bond stiffness: the calibrated factor is kn.
-  s.factor_pointer = "/bonds/primary_stalks/kn_N_m3";
-  s.factor_unit = "N/m3";
-  s.low = 2e12, s.high = 8e12, s.log = true;
-  if (test == "bending") s.fit_step = 0.02, s.sensitivity_step = 0.05;
-  return s;
-}
-
-struct Rng {
-  std::mt19937_64 g;
-  explicit Rng(std::uint64_t seed) : g(seed * 0x9E3779B97F4A7C15ULL + 7) {}
-  double u() { return (static_cast<double>(g() >> 11) + 0.5) / 9007199254740992.0; }
-  double uniform(double a, double b) { return a + (b - a) * u(); }
-  int integer(int a, int b) { return a + static_cast<int>(u() * (b - a + 1)); }
-  double gaussian() { return std::sqrt(-2 * std::log(u())) * std::cos(2 * M_PI * u()); }
-};
+using Setup = detail::SelftestSetup;
+using Rng = detail::SelftestRng;
 
 struct Plantable {
   std::string name;
@@ -65,7 +27,7 @@ struct Plantable {
 }  // namespace
 
 Json run_selftest(const SelftestOptions& o) {
-  const Setup su = setup_for(o.test);
+  const Setup su = detail::selftest_setup(o.test);
   const double fit_step = o.fit_step > 0 ? o.fit_step : su.fit_step;
   const double sensitivity_step = o.sensitivity_step > 0 ? o.sensitivity_step : su.sensitivity_step;
   // On the DEM a fit ends at the resolution of its differences (doe::LeastSquaresOptions).
@@ -128,8 +90,7 @@ Json run_selftest(const SelftestOptions& o) {
     const bool with_effect = t < o.trials;
     const Plantable* planted = with_effect ? &plantable[static_cast<std::size_t>(t) % plantable.size()] : nullptr;
     json truth = base;
-    const double strength = su.log ? std::pow(10.0, rng.uniform(std::log10(su.low) + 0.2, std::log10(su.high) - 0.2))
-                                   : rng.uniform(su.low + 0.2 * (su.high - su.low), su.high - 0.2 * (su.high - su.low));
+    const double strength = detail::draw_strength(su, rng);
     truth[json::json_pointer(su.factor_pointer)] = strength * su.to_setting;
     const int conditions = rng.integer(5, 8);
     const double cv = rng.uniform(0.05, 0.10);
@@ -222,56 +183,20 @@ Json run_selftest(const SelftestOptions& o) {
          {{{"name", "loading_speed_m_s"}, {"unit", "m/s"}, {"setting", "/bending/loading_speed_m_s"}},
           {{"name", "moisture_content_pct"}, {"unit", "%"}}}},
         {"conditions", conds}};
-    write_json_atomically(dir / "measurements.json", measurements);
-    json sim_block = su.spec;
-    if (!o.settings.empty()) sim_block["settings"] = o.settings;
-    const json study = {{"format", "ricecal-study/1"},
-                        {"title", std::string("self-test ") + stem},
-                        {"simulator", sim_block},
-                        {"factors",
-                         {{{"name", "strength"},
-                           {"unit", su.factor_unit},
-                           {"low", su.low},
-                           {"high", su.high},
-                           {"scale", su.log ? "log" : "linear"},
-                           {"setting", su.factor_pointer}}}},
-                        {"responses", {{{"name", "peak_force_N"}, {"unit", "N"}}}},
-                        {"measurements", "measurements.json"},
-                        {"stages",
-                         {{{"kind", "least_squares"},
-                           {"data", "measurements"},
-                           {"relative_step", fit_step},
-                           {"stop_below_step", stop_below_step}}}},
-                        {"output", (dir / "out").string()}};
-    write_json_atomically(dir / "study.json", study);
     write_json_atomically(dir / "truth.json", Json{{"effect", planted ? Json(planted->name) : Json(nullptr)},
                                                    {"parameters", planted_values},
                                                    {"strength", strength},
                                                    {"noise_cv", cv}});
-    Json dj;
-    try {
-      const Study st = read_study(dir / "study.json");
-      CompareOptions co;
-      co.jobs = o.jobs;
-      co.progress = false;
-      co.plots = false;
-      StudySession session(st, co);
-      DiagnoseOptions d;
-      d.cross_validation = o.cross_validation;
-      d.relative_step = fit_step;
-      d.stop_below_step = stop_below_step;
-      d.step_fraction = sensitivity_step;
-      dj = diagnose_conditions(session.context(), study_observations(st), session.calibrated_factors(),
-                               session.calibrated_point(), d);
-    } catch (const ricecal::Error& e) {
-      // A trial whose calibration or diagnosis fails counts as not recovered (or as no alarm)
-      // and keeps its message.
-      dj = {{"error", e.what()},
-            {"verdict", {{"missing_effect", nullptr}}},
-            {"fit_before", {{"chi2", nullptr}, {"p", nullptr}}}};
-      ++failed;
-    }
-    write_json_atomically(dir / "diagnosis.json", dj);
+    detail::TrialChain chain;
+    chain.title = std::string("self-test ") + stem;
+    chain.settings = o.settings;
+    chain.fit_step = fit_step;
+    chain.sensitivity_step = sensitivity_step;
+    chain.stop_below_step = stop_below_step;
+    chain.cross_validation = o.cross_validation;
+    chain.jobs = o.jobs;
+    Json dj = detail::diagnose_trial(dir, measurements, su, chain);
+    if (dj.contains("error")) ++failed;
     const Json& named = dj["verdict"]["missing_effect"];
     Json row = {{"trial", t + 1},
                 {"planted", planted ? Json(planted->name) : Json(nullptr)},
