@@ -124,6 +124,8 @@ target_compile_options(calibration_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-r
 target_compile_definitions(calibration_tests PRIVATE RICECAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The measurements reader's, compare's and diagnose's tests (tag [calibration]).
 target_sources(calibration_tests PRIVATE diagnosis/diagnosis_test.cpp diagnosis/measurements_test.cpp)
+# The scenario self-test: its truth laws, its scoring and a small run on bending-analytic.
+target_sources(calibration_tests PRIVATE diagnosis/selftest_scenarios_test.cpp)
 # compare's plot scripts; the study report's sections and its responses at the calibration.
 target_sources(calibration_tests PRIVATE diagnosis/comparison_plots_test.cpp study/study_report_test.cpp)
 # The lab benchmark's digest and case list (never its timing: benchmarks are not tests).
