@@ -32,6 +32,7 @@ void add_selftest_verb(CLI::App& app, int& exit_code) {
     int trials = 20, clean = -1, jobs = 0;
     long long seed = 1;
     double fit_step = -1, sensitivity_step = -1;
+    double speed_scale = 1;  // --scenarios: the speeds' scale
     bool json = false, no_cv = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
@@ -55,6 +56,10 @@ void add_selftest_verb(CLI::App& app, int& exit_code) {
   sub->add_option("--sensitivity-step", a->sensitivity_step,
                   "step of the effects' sensitivities (diagnose --sensitivity-step; default 0.01, on the DEM 0.05)")
       ->check(CLI::Range(1e-6, 0.5));
+  sub->add_option("--speed-scale", a->speed_scale,
+                  "with --scenarios: loading speeds [1e-4, 1e-2] m/s and the truths' speeds times this (default 1; "
+                  "a DEM run costs about 1/v)")
+      ->check(CLI::Range(1e-3, 1e3));
   sub->add_flag("--no-cv", a->no_cv, "skip the cross-validation refits");
   sub->add_flag("--json", a->json, "print the result JSON (ricecal-selftest/1)");
   sub->add_flag("-q,--quiet", a->quiet, "no per-trial lines");
@@ -76,6 +81,7 @@ void add_selftest_verb(CLI::App& app, int& exit_code) {
       o.fit_step = a->fit_step;
       o.sensitivity_step = a->sensitivity_step;
       o.progress = !a->quiet;
+      o.speed_scale = a->speed_scale;
       if (!a->settings.empty()) o.settings = ricecal::read_json_file(a->settings, "selftest.input.604");
       const auto r = calibration::run_scenario_selftest(o);
       if (a->json)

@@ -90,7 +90,7 @@ Json run_scenario_selftest(const ScenarioSelftestOptions& o) {
     for (int k = 0; k < o.trials; ++k) {
       detail::SelftestRng rng(stream + static_cast<std::uint64_t>(k));
       const double strength = detail::draw_strength(su, rng);
-      const ScenarioTrial t = draw_scenario_trial(name, k + 1, rng, o.min_conditions, o.max_conditions);
+      const ScenarioTrial t = draw_scenario_trial(name, k + 1, rng, o.min_conditions, o.max_conditions, o.speed_scale);
       // The model's effect-free peak at each condition: no effect on, the truth's stiffness.
       std::vector<double> model_peak;
       for (std::size_t c = 0; c < t.conditions.size(); ++c) {
@@ -161,6 +161,7 @@ Json run_scenario_selftest(const ScenarioSelftestOptions& o) {
   out["seed"] = o.seed;
   out["trials_per_scenario"] = o.trials;
   out["conditions_per_trial"] = {o.min_conditions, o.max_conditions};
+  out["speed_scale"] = o.speed_scale;
   out["fit_step"] = chain.fit_step;
   out["sensitivity_step"] = chain.sensitivity_step;
   out["cross_validation"] = o.cross_validation;

@@ -31,6 +31,7 @@ struct ScenarioSelftestOptions {
   bool progress = false;
   double fit_step = -1, sensitivity_step = -1;  // negative = the test's own (SelftestOptions)
   int min_conditions = 6, max_conditions = 10;  // conditions per trial, drawn in this range
+  double speed_scale = 1;  // speeds [1e-4, 1e-2] m/s and the laws' v_c, v_ref times this (a DEM's cost is ∝ 1/v)
 };
 
 // "ricecal-selftest-scenarios/1": per scenario its description, counts (right, wrong_name,

@@ -102,7 +102,7 @@ double pearson_correlation(const std::vector<double>& x, const std::vector<doubl
 
 namespace {
 
-constexpr double kSpeedLow = 1e-4, kSpeedHigh = 1e-2;    // m/s: the measured loading speeds
+constexpr double kSpeedLow1 = 1e-4, kSpeedHigh1 = 1e-2;  // m/s: the measured loading speeds (speed_scale 1)
 constexpr double kMoistureLow = 12, kMoistureHigh = 40;  // %: the measured moisture contents
 constexpr double kTemperatureLow = 5, kTemperatureHigh = 35;  // °C
 
@@ -115,7 +115,7 @@ const std::vector<Entry>& entries() {
       {"clean", "no effect: the model's own peak force and noise (a named effect is a false alarm)"},
       {"saturating_rate",
        "Zener rate law with a plateau, 1 + a x (1 - exp(-1/x)), x = v/v_c, a in [0.3, 0.6], v_c in [3e-4, 3e-3] m/s "
-       "(right: loading_rate)"},
+       "(x the speed scale; right: loading_rate)"},
       {"quadratic_moisture",
        "stiffness with a maximum inside the measured moisture range, 1 - q ((M - M_peak)/28 %)^2, q in [0.6, 1], "
        "M_peak in [19, 33] % (right: moisture)"},
@@ -156,7 +156,10 @@ std::string scenario_description(const std::string& name) {
 }
 
 ScenarioTrial draw_scenario_trial(const std::string& name, int trial, detail::SelftestRng& rng, int min_conditions,
-                                  int max_conditions) {
+                                  int max_conditions, double speed_scale) {
+  if (!(speed_scale > 0))
+    throw Error("selftest.input.607", "--speed-scale", "the speed scale must be positive, found " + std::to_string(speed_scale));
+  const double speed_low = speed_scale * kSpeedLow1, speed_high = speed_scale * kSpeedHigh1;
   scenario_description(name);  // refuses an unknown name
   ScenarioTrial t;
   const int n = rng.integer(min_conditions, max_conditions);
@@ -165,7 +168,7 @@ ScenarioTrial draw_scenario_trial(const std::string& name, int trial, detail::Se
   t.temperature_measured = name == "temperature";
   for (int c = 0; c < n; ++c) {
     TrialCondition tc;
-    tc.speed_m_s = std::pow(10.0, rng.uniform(std::log10(kSpeedLow), std::log10(kSpeedHigh)));
+    tc.speed_m_s = std::pow(10.0, rng.uniform(std::log10(speed_low), std::log10(speed_high)));
     tc.moisture_pct = rng.uniform(kMoistureLow, kMoistureHigh);
     tc.temperature_C = t.temperature_measured ? rng.uniform(kTemperatureLow, kTemperatureHigh) : 20.0;
     t.conditions.push_back(tc);
@@ -183,7 +186,7 @@ ScenarioTrial draw_scenario_trial(const std::string& name, int trial, detail::Se
     // drawn again until |ρ| ≥ 0.95 (no jitter after 50 draws).
     for (int k = 0; k <= 50; ++k) {
       for (auto& c : t.conditions) {
-        const double s = (std::log10(c.speed_m_s) - std::log10(kSpeedLow)) / std::log10(kSpeedHigh / kSpeedLow);
+        const double s = (std::log10(c.speed_m_s) - std::log10(speed_low)) / std::log10(speed_high / speed_low);
         const double jitter = k < 50 ? 2.5 * rng.gaussian() : 0.0;
         c.moisture_pct = std::clamp(kMoistureHigh - s * (kMoistureHigh - kMoistureLow) + jitter, kMoistureLow,
                                     kMoistureHigh);
@@ -197,7 +200,7 @@ ScenarioTrial draw_scenario_trial(const std::string& name, int trial, detail::Se
   if (name == "clean") {
   } else if (name == "saturating_rate") {
     l.rate_stiffening = rng.uniform(0.3, 0.6);
-    l.critical_speed_m_s = std::pow(10.0, rng.uniform(std::log10(3e-4), std::log10(3e-3)));
+    l.critical_speed_m_s = speed_scale * std::pow(10.0, rng.uniform(std::log10(3e-4), std::log10(3e-3)));
     truth.planted = {"loading_rate"};
   } else if (name == "quadratic_moisture") {
     l.moisture_drop = rng.uniform(0.6, 1.0);
@@ -208,12 +211,14 @@ ScenarioTrial draw_scenario_trial(const std::string& name, int trial, detail::Se
   } else if (name == "temperature") {
     l.softening_per_K = rng.uniform(0.008, 0.015);
   } else if (name == "rate_and_moisture") {
+    l.reference_speed_m_s = speed_scale * 1e-3;
     l.rate_exponent = rng.uniform(0.04, 0.08);
     l.moisture_per_pct = rng.uniform(0.006, 0.012);
     truth.planted = {"loading_rate", "moisture"};
   } else if (name == "drying_series") {
     truth.inseparable = true;
     if (trial % 2 == 1) {
+      l.reference_speed_m_s = speed_scale * 1e-3;
       l.rate_exponent = rng.uniform(0.04, 0.08);
       truth.planted = {"loading_rate"};
     } else {

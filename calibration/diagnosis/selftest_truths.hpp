@@ -81,8 +81,10 @@ std::string scenario_description(const std::string& name);  // one sentence; sel
 // Draws one trial of a scenario: conditions (count in [min_conditions, max_conditions]; log-
 // uniform speeds in [1e-4, 1e-2] m/s, moistures in [12, 40] %, temperatures in [5, 35] °C,
 // independent except in the drying series), the law's parameters, noise and specimens.
+// speed_scale multiplies the speeds and the laws' speeds (v_c, v_ref): a DEM test whose cost
+// grows as 1/v runs at faster conditions with the same truths relative to its range.
 ScenarioTrial draw_scenario_trial(const std::string& name, int trial, detail::SelftestRng& rng, int min_conditions,
-                                  int max_conditions);
+                                  int max_conditions, double speed_scale = 1);
 
 // Pearson's correlation coefficient (0 when either varies not at all).
 double pearson_correlation(const std::vector<double>& x, const std::vector<double>& y);
