@@ -122,7 +122,10 @@ Json run_scenario_selftest(const ScenarioSelftestOptions& o) {
       const Json dj = detail::diagnose_trial(dir, measurements, su, chain);
       const bool failed = dj.contains("error");
       const ScoredVerdict sv = score_diagnosis(t.truth, dj);
-      tally.add(sv, failed);
+      const double alpha = dj.value("alpha", 0.05);
+      const bool within_after = dj.contains("fit_after") && dj["fit_after"]["p"].is_number() &&
+                                dj["fit_after"]["p"].get<double>() >= alpha;
+      tally.add(sv, failed, within_after);
       for (const auto& e : sv.named) ++named_counts[e];
       Json row = {{"trial", k + 1},
                   {"conditions", static_cast<int>(t.conditions.size())},
@@ -137,6 +140,9 @@ Json run_scenario_selftest(const ScenarioSelftestOptions& o) {
                   {"chi2_before", dj["fit_before"]["chi2"]},
                   {"p_before", dj["fit_before"]["p"]}};
       if (dj.contains("fit_after")) row["p_after"] = dj["fit_after"]["p"];
+      row["within_noise_after"] = within_after;
+      if (dj.contains("verdict") && dj["verdict"].contains("explains_misfit"))
+        row["explains_misfit"] = dj["verdict"]["explains_misfit"];
       if (dj.contains("verdict") && dj["verdict"].contains("words")) row["words"] = dj["verdict"]["words"];
       if (failed) row["error"] = dj["error"];
       trials.push_back(row);

@@ -158,7 +158,7 @@ TEST_CASE("Hand-made verdicts are scored right, wrong name, missed, false alarm 
   CHECK(score_diagnosis(rate, named).outcome == O::wrong_name);
 
   ScenarioTally t;
-  t.add(score_verdict(rate, {"loading_rate"}, {}), false);
+  t.add(score_verdict(rate, {"loading_rate"}, {}), false, true);
   t.add(score_verdict(rate, {}, {"moisture", "loading_rate"}), false);
   t.add(score_verdict(rate, {}, {}), true);
   const Json tj = to_json(t);
@@ -168,13 +168,14 @@ TEST_CASE("Hand-made verdicts are scored right, wrong name, missed, false alarm 
   CHECK(tj["ambiguity_flagged"] == 1);
   CHECK(tj["missed"] == 1);
   CHECK(tj["failed"] == 1);
+  CHECK(tj["right_within_noise"] == 1);
   const Json result = {{"test", "bending-analytic"},
                        {"seed", 1},
                        {"trials_per_scenario", 3},
                        {"scenarios", {{{"scenario", "saturating_rate"}, {"counts", tj},
                                        {"named_counts", {{"loading_rate", 1}}}}}}};
   CHECK_THAT(scenario_table_markdown(result),
-             Catch::Contains("| saturating_rate | 3 | 1 | 0 | 1 | 0 | 1 | 1 | 1 | loading_rate 1 |"));
+             Catch::Contains("| saturating_rate | 3 | 1 | 0 | 1 | 0 | 1 | 1 | 1 | 1 | loading_rate 1 |"));
 }
 
 TEST_CASE("A scenario self-test on bending-analytic writes measurements that follow the truth's law",

@@ -65,8 +65,9 @@ ScoredVerdict score_diagnosis(const ScenarioTruth& truth, const Json& d) {
   return score_verdict(truth, named, rivals);
 }
 
-void ScenarioTally::add(const ScoredVerdict& s, bool failed_trial) {
+void ScenarioTally::add(const ScoredVerdict& s, bool failed_trial, bool within_noise_after) {
   ++trials;
+  right_within_noise += s.outcome == SelftestOutcome::right && within_noise_after ? 1 : 0;
   failed += failed_trial ? 1 : 0;
   ambiguity_flagged += s.ambiguity_flagged ? 1 : 0;
   switch (s.outcome) {
@@ -82,7 +83,8 @@ Json to_json(const ScenarioTally& t) {
   return {{"trials", t.trials},       {"right", t.right},
           {"wrong_name", t.wrong_name}, {"missed", t.missed},
           {"false_alarm", t.false_alarm}, {"ambiguous", t.ambiguous},
-          {"ambiguity_flagged", t.ambiguity_flagged}, {"failed", t.failed}};
+          {"ambiguity_flagged", t.ambiguity_flagged}, {"failed", t.failed},
+          {"right_within_noise", t.right_within_noise}};
 }
 
 std::string scenario_table_markdown(const Json& r) {
@@ -90,8 +92,8 @@ std::string scenario_table_markdown(const Json& r) {
                     std::to_string(r.value("seed", 0)) + ", " + std::to_string(r.value("trials_per_scenario", 0)) +
                     " trials per scenario)\n\n";
   out += "| scenario | trials | right | wrong name | missed | false alarm | ambiguous (not right) | ambiguity flagged | "
-         "failed | named (times) |\n";
-  out += "|---|---|---|---|---|---|---|---|---|---|\n";
+         "failed | right, within noise after | named (times) |\n";
+  out += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : r["scenarios"]) {
     const Json& c = s["counts"];
     std::string named;
@@ -99,13 +101,14 @@ std::string scenario_table_markdown(const Json& r) {
       named += (named.empty() ? "" : ", ") + it.key() + " " + std::to_string(it->get<int>());
     out += "| " + s["scenario"].get<std::string>();
     for (const char* k : {"trials", "right", "wrong_name", "missed", "false_alarm", "ambiguous", "ambiguity_flagged",
-                          "failed"})
+                          "failed", "right_within_noise"})
       out += " | " + std::to_string(c[k].get<int>());
     out += " | " + (named.empty() ? std::string("–") : named) + " |\n";
   }
   out += "\nright: the named set equals the planted one (or, where the covariates cannot separate the candidates, "
          "the ambiguity is flagged with a planted effect among the rivals); ambiguity flagged counts every trial "
-         "whose verdict has ambiguous_with, whatever its outcome.\n";
+         "whose verdict has ambiguous_with, whatever its outcome; right, within noise after: right and the final "
+         "model (fit_after) within the noise (chi2 p >= alpha).\n";
   return out;
 }
 

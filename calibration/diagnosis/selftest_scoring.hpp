@@ -44,7 +44,8 @@ ScoredVerdict score_diagnosis(const ScenarioTruth& truth, const nlohmann::ordere
 struct ScenarioTally {
   int trials = 0, right = 0, wrong_name = 0, missed = 0, false_alarm = 0, ambiguous = 0;
   int ambiguity_flagged = 0, failed = 0;
-  void add(const ScoredVerdict& s, bool failed_trial);
+  int right_within_noise = 0;  // right, and the final fit (fit_after) within the noise: the named law fits
+  void add(const ScoredVerdict& s, bool failed_trial, bool within_noise_after = false);
 };
 nlohmann::ordered_json to_json(const ScenarioTally& t);
 
