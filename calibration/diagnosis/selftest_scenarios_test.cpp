@@ -128,6 +128,9 @@ TEST_CASE("Hand-made verdicts are scored right, wrong name, missed, false alarm 
   CHECK(score_verdict(rate, {}, {}).outcome == O::missed);
   CHECK(score_verdict(rate, {}, {"moisture", "loading_rate"}).outcome == O::ambiguous);
   CHECK(score_verdict(rate, {}, {"moisture", "bond_plasticity"}).outcome == O::wrong_name);
+  // Kept before the ambiguity: an effect that was not planted is a wrong name.
+  CHECK(score_verdict(rate, {"node_stiffening"}, {"moisture", "loading_rate"}).outcome == O::wrong_name);
+  CHECK(score_verdict(rate, {"loading_rate"}, {"moisture", "loading_rate"}).outcome == O::ambiguous);
 
   const ScenarioTruth both{{"loading_rate", "moisture"}, {}, false};
   CHECK(score_verdict(both, {"moisture", "loading_rate"}, {}).outcome == O::right);  // order is free
