@@ -141,8 +141,10 @@ Json run_scenario_selftest(const ScenarioSelftestOptions& o) {
                   {"p_before", dj["fit_before"]["p"]}};
       if (dj.contains("fit_after")) row["p_after"] = dj["fit_after"]["p"];
       row["within_noise_after"] = within_after;
-      if (dj.contains("verdict") && dj["verdict"].contains("explains_misfit"))
+      if (dj.contains("verdict") && dj["verdict"].contains("explains_misfit")) {
         row["explains_misfit"] = dj["verdict"]["explains_misfit"];
+        row["follows_covariate"] = dj["verdict"]["follows_covariate"];  // what the words point at when nothing is named
+      }
       if (dj.contains("verdict") && dj["verdict"].contains("words")) row["words"] = dj["verdict"]["words"];
       if (failed) row["error"] = dj["error"];
       trials.push_back(row);
