@@ -13,6 +13,8 @@
 // not plantable. The parameters planted are those that change the response (found with the
 // analytic twin of the test: bending-analytic for bending). Every trial's measurements,
 // study and results are kept in OUTPUT/trial-NNN so a failure can be inspected.
+// This plants the library's own code on the model's own output (the easy case);
+// selftest_scenarios.hpp judges the diagnosis on truths written apart from the library.
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
