@@ -62,7 +62,9 @@ Json names_json(const std::vector<std::string>& v) {
 
 Json run_scenario_selftest(const ScenarioSelftestOptions& o) {
   if (o.test != "bending-analytic" && o.test != "bending")
-    throw Error("selftest.input.601", "--test", "\"" + o.test + "\" is not bending-analytic or bending (the scenarios' truths act on a bending peak force)");
+    throw Error(
+        "selftest.input.601", "--test",
+        "\"" + o.test + "\" is not bending-analytic or bending (the scenarios' truths act on a bending peak force)");
   if (o.min_conditions < 3 || o.max_conditions < o.min_conditions)
     throw Error("selftest.input.606", "conditions",
                 "the conditions per trial must be at least 3 and max >= min (" + std::to_string(o.min_conditions) +
@@ -97,7 +99,8 @@ Json run_scenario_selftest(const ScenarioSelftestOptions& o) {
         json s = base;
         s[json::json_pointer(su.factor_pointer)] = strength * su.to_setting;
         s["bending"]["loading_speed_m_s"] = t.conditions[c].speed_m_s;
-        const std::uint64_t run_seed = o.seed * 1000000 + scenario_index(name) * 10000 + static_cast<std::uint64_t>(k) * 100 + c;
+        const std::uint64_t run_seed =
+            o.seed * 1000000 + scenario_index(name) * 10000 + static_cast<std::uint64_t>(k) * 100 + c;
         const RunOutput r = sim->run(s, run_seed);
         if (!r.ok)
           throw Error("selftest.run.603", name + " trial " + std::to_string(k + 1),
@@ -123,8 +126,8 @@ Json run_scenario_selftest(const ScenarioSelftestOptions& o) {
       const bool failed = dj.contains("error");
       const ScoredVerdict sv = score_diagnosis(t.truth, dj);
       const double alpha = dj.value("alpha", 0.05);
-      const bool within_after = dj.contains("fit_after") && dj["fit_after"]["p"].is_number() &&
-                                dj["fit_after"]["p"].get<double>() >= alpha;
+      const bool within_after =
+          dj.contains("fit_after") && dj["fit_after"]["p"].is_number() && dj["fit_after"]["p"].get<double>() >= alpha;
       tally.add(sv, failed, within_after);
       for (const auto& e : sv.named) ++named_counts[e];
       Json row = {{"trial", k + 1},

@@ -28,8 +28,7 @@ Json read(const std::filesystem::path& p) {
 }
 }  // namespace
 
-TEST_CASE("The Zener rate law is 1 + a x (1 - exp(-1/x)), 1 for slow tests and 1 + a for fast ones",
-          "[calibration]") {
+TEST_CASE("The Zener rate law is 1 + a x (1 - exp(-1/x)), 1 for slow tests and 1 + a for fast ones", "[calibration]") {
   // x = v / v_c = 1: 1 + 0.5 (1 - e^-1) = 1 + 0.5 x 0.6321205588 = 1.3160602794.
   CHECK(zener_rate_factor(1e-3, 0.5, 1e-3) == Approx(1.3160602794).epsilon(1e-10));
   // x = 1e-3: 1 + 0.5 x 1e-3 (1 - e^-1000) = 1.0005.
@@ -42,11 +41,11 @@ TEST_CASE("The Zener rate law is 1 + a x (1 - exp(-1/x)), 1 for slow tests and 1
 TEST_CASE("The power rate, moisture and temperature laws agree with a hand calculation", "[calibration]") {
   CHECK(power_rate_factor(1e-2, 0.05, 1e-3) == Approx(1.1220184543).epsilon(1e-10));  // 10^0.05
   CHECK(power_rate_factor(1e-4, 0.05, 1e-3) == Approx(1 / 1.1220184543).epsilon(1e-10));
-  CHECK(quadratic_moisture_factor(40, 0.8, 26, 28) == Approx(0.8));   // 1 - 0.8 (14/28)^2
-  CHECK(quadratic_moisture_factor(26, 0.8, 26, 28) == 1.0);           // the maximum
-  CHECK(quadratic_moisture_factor(12, 0.8, 26, 28) == Approx(0.8));   // symmetric about it
-  CHECK(linear_moisture_factor(40, 0.01, 26) == Approx(0.86));        // 1 - 0.01 x 14
-  CHECK(thermal_softening_factor(35, 0.01, 20) == Approx(0.85));      // 1 - 0.01 x 15
+  CHECK(quadratic_moisture_factor(40, 0.8, 26, 28) == Approx(0.8));  // 1 - 0.8 (14/28)^2
+  CHECK(quadratic_moisture_factor(26, 0.8, 26, 28) == 1.0);          // the maximum
+  CHECK(quadratic_moisture_factor(12, 0.8, 26, 28) == Approx(0.8));  // symmetric about it
+  CHECK(linear_moisture_factor(40, 0.01, 26) == Approx(0.86));       // 1 - 0.01 x 14
+  CHECK(thermal_softening_factor(35, 0.01, 20) == Approx(0.85));     // 1 - 0.01 x 15
   CHECK(thermal_softening_factor(5, 0.01, 20) == Approx(1.15));
   TruthLaw l;
   CHECK(condition_factor(l, 1e-2, 40, 35) == 1.0);  // every law off
@@ -55,8 +54,8 @@ TEST_CASE("The power rate, moisture and temperature laws agree with a hand calcu
 }
 
 TEST_CASE("A Weibull breaking force inverts its distribution and caps the specimen's peak", "[calibration]") {
-  CHECK(weibull_breaking_force(std::exp(-1.0), 4, 12) == Approx(12));   // -ln U = 1: the scale
-  CHECK(weibull_breaking_force(std::exp(-8.0), 3, 5) == Approx(10));    // 8^(1/3) = 2
+  CHECK(weibull_breaking_force(std::exp(-1.0), 4, 12) == Approx(12));  // -ln U = 1: the scale
+  CHECK(weibull_breaking_force(std::exp(-8.0), 3, 5) == Approx(10));   // 8^(1/3) = 2
   // P(F_b < lambda) = 1 - e^-1 = 0.6321 over a fine grid of U (the inversion's distribution).
   int below = 0;
   const int n = 100000;
@@ -78,9 +77,10 @@ TEST_CASE("Pearson's correlation agrees with a hand calculation", "[calibration]
   CHECK(pearson_correlation({1, 2, 3}, {5, 5, 5}) == 0.0);
 }
 
-TEST_CASE("The drying series moves moisture against the loading speed at |rho| >= 0.95, other scenarios draw "
-          "them apart",
-          "[calibration]") {
+TEST_CASE(
+    "The drying series moves moisture against the loading speed at |rho| >= 0.95, other scenarios draw "
+    "them apart",
+    "[calibration]") {
   for (int k = 1; k <= 30; ++k) {
     ricecal::calibration::detail::SelftestRng rng(100 + k);
     const ScenarioTrial t = draw_scenario_trial("drying_series", k, rng, 6, 10);
@@ -172,17 +172,16 @@ TEST_CASE("Hand-made verdicts are scored right, wrong name, missed, false alarm 
   CHECK(tj["missed"] == 1);
   CHECK(tj["failed"] == 1);
   CHECK(tj["right_within_noise"] == 1);
-  const Json result = {{"test", "bending-analytic"},
-                       {"seed", 1},
-                       {"trials_per_scenario", 3},
-                       {"scenarios", {{{"scenario", "saturating_rate"}, {"counts", tj},
-                                       {"named_counts", {{"loading_rate", 1}}}}}}};
+  const Json result = {
+      {"test", "bending-analytic"},
+      {"seed", 1},
+      {"trials_per_scenario", 3},
+      {"scenarios", {{{"scenario", "saturating_rate"}, {"counts", tj}, {"named_counts", {{"loading_rate", 1}}}}}}};
   CHECK_THAT(scenario_table_markdown(result),
              Catch::Contains("| saturating_rate | 3 | 1 | 0 | 1 | 0 | 1 | 1 | 1 | 1 | loading_rate 1 |"));
 }
 
-TEST_CASE("A scenario self-test on bending-analytic writes measurements that follow the truth's law",
-          "[calibration]") {
+TEST_CASE("A scenario self-test on bending-analytic writes measurements that follow the truth's law", "[calibration]") {
   ScenarioSelftestOptions o;
   o.scenarios = {"saturating_rate", "temperature"};
   o.trials = 1;
@@ -195,8 +194,8 @@ TEST_CASE("A scenario self-test on bending-analytic writes measurements that fol
   REQUIRE(r["scenarios"].size() == 2);
   for (const auto& s : r["scenarios"]) {
     const Json& c = s["counts"];
-    CHECK(c["right"].get<int>() + c["wrong_name"].get<int>() + c["missed"].get<int>() +
-              c["false_alarm"].get<int>() + c["ambiguous"].get<int>() ==
+    CHECK(c["right"].get<int>() + c["wrong_name"].get<int>() + c["missed"].get<int>() + c["false_alarm"].get<int>() +
+              c["ambiguous"].get<int>() ==
           1);
     CHECK(c["failed"] == 0);
     const std::string name = s["scenario"].get<std::string>();

@@ -38,8 +38,8 @@ ScoredVerdict score_verdict(const ScenarioTruth& truth, const std::vector<std::s
     const bool planted_rival =
         std::any_of(a.begin(), a.end(), [&](const std::string& e) { return planted.count(e) > 0; });
     s.outcome = !(named_allowed && planted_rival) ? SelftestOutcome::wrong_name
-                : truth.inseparable              ? SelftestOutcome::right
-                                                 : SelftestOutcome::ambiguous;
+                : truth.inseparable               ? SelftestOutcome::right
+                                                  : SelftestOutcome::ambiguous;
     return s;
   }
   bool accepted = !truth.inseparable && n == planted;
@@ -80,10 +80,14 @@ void ScenarioTally::add(const ScoredVerdict& s, bool failed_trial, bool within_n
 }
 
 Json to_json(const ScenarioTally& t) {
-  return {{"trials", t.trials},       {"right", t.right},
-          {"wrong_name", t.wrong_name}, {"missed", t.missed},
-          {"false_alarm", t.false_alarm}, {"ambiguous", t.ambiguous},
-          {"ambiguity_flagged", t.ambiguity_flagged}, {"failed", t.failed},
+  return {{"trials", t.trials},
+          {"right", t.right},
+          {"wrong_name", t.wrong_name},
+          {"missed", t.missed},
+          {"false_alarm", t.false_alarm},
+          {"ambiguous", t.ambiguous},
+          {"ambiguity_flagged", t.ambiguity_flagged},
+          {"failed", t.failed},
           {"right_within_noise", t.right_within_noise}};
 }
 
@@ -91,8 +95,9 @@ std::string scenario_table_markdown(const Json& r) {
   std::string out = "Scenario self-test of `ricecal diagnose` on " + r.value("test", std::string("?")) + " (seed " +
                     std::to_string(r.value("seed", 0)) + ", " + std::to_string(r.value("trials_per_scenario", 0)) +
                     " trials per scenario)\n\n";
-  out += "| scenario | trials | right | wrong name | missed | false alarm | ambiguous (not right) | ambiguity flagged | "
-         "failed | right, within noise after | named (times) |\n";
+  out +=
+      "| scenario | trials | right | wrong name | missed | false alarm | ambiguous (not right) | ambiguity flagged | "
+      "failed | right, within noise after | named (times) |\n";
   out += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : r["scenarios"]) {
     const Json& c = s["counts"];
@@ -105,10 +110,11 @@ std::string scenario_table_markdown(const Json& r) {
       out += " | " + std::to_string(c[k].get<int>());
     out += " | " + (named.empty() ? std::string("–") : named) + " |\n";
   }
-  out += "\nright: the named set equals the planted one (or, where the covariates cannot separate the candidates, "
-         "the ambiguity is flagged with a planted effect among the rivals); ambiguity flagged counts every trial "
-         "whose verdict has ambiguous_with, whatever its outcome; right, within noise after: right and the final "
-         "model (fit_after) within the noise (chi2 p >= alpha).\n";
+  out +=
+      "\nright: the named set equals the planted one (or, where the covariates cannot separate the candidates, "
+      "the ambiguity is flagged with a planted effect among the rivals); ambiguity flagged counts every trial "
+      "whose verdict has ambiguous_with, whatever its outcome; right, within noise after: right and the final "
+      "model (fit_after) within the noise (chi2 p >= alpha).\n";
   return out;
 }
 

@@ -83,8 +83,7 @@ Json to_json(const TruthLaw& l) {
         {"drop", l.moisture_drop}, {"peak_pct", l.peak_moisture_pct}, {"width_pct", l.moisture_width_pct}};
   if (l.moisture_per_pct != 0)
     j["linear_moisture"] = {{"per_pct", l.moisture_per_pct}, {"reference_pct", l.reference_moisture_pct}};
-  if (l.softening_per_K != 0)
-    j["thermal_softening"] = {{"per_K", l.softening_per_K}, {"reference_C", l.reference_C}};
+  if (l.softening_per_K != 0) j["thermal_softening"] = {{"per_K", l.softening_per_K}, {"reference_C", l.reference_C}};
   if (l.weibull_modulus > 0)
     j["weibull_breaking"] = {{"modulus", l.weibull_modulus}, {"breaking_ratio", l.breaking_ratio}};
   return j;
@@ -102,8 +101,8 @@ double pearson_correlation(const std::vector<double>& x, const std::vector<doubl
 
 namespace {
 
-constexpr double kSpeedLow1 = 1e-4, kSpeedHigh1 = 1e-2;  // m/s: the measured loading speeds (speed_scale 1)
-constexpr double kMoistureLow = 12, kMoistureHigh = 40;  // %: the measured moisture contents
+constexpr double kSpeedLow1 = 1e-4, kSpeedHigh1 = 1e-2;       // m/s: the measured loading speeds (speed_scale 1)
+constexpr double kMoistureLow = 12, kMoistureHigh = 40;       // %: the measured moisture contents
 constexpr double kTemperatureLow = 5, kTemperatureHigh = 35;  // °C
 
 struct Entry {
@@ -158,7 +157,8 @@ std::string scenario_description(const std::string& name) {
 ScenarioTrial draw_scenario_trial(const std::string& name, int trial, detail::SelftestRng& rng, int min_conditions,
                                   int max_conditions, double speed_scale) {
   if (!(speed_scale > 0))
-    throw Error("selftest.input.607", "--speed-scale", "the speed scale must be positive, found " + std::to_string(speed_scale));
+    throw Error("selftest.input.607", "--speed-scale",
+                "the speed scale must be positive, found " + std::to_string(speed_scale));
   const double speed_low = speed_scale * kSpeedLow1, speed_high = speed_scale * kSpeedHigh1;
   scenario_description(name);  // refuses an unknown name
   ScenarioTrial t;
@@ -188,8 +188,8 @@ ScenarioTrial draw_scenario_trial(const std::string& name, int trial, detail::Se
       for (auto& c : t.conditions) {
         const double s = (std::log10(c.speed_m_s) - std::log10(speed_low)) / std::log10(speed_high / speed_low);
         const double jitter = k < 50 ? 2.5 * rng.gaussian() : 0.0;
-        c.moisture_pct = std::clamp(kMoistureHigh - s * (kMoistureHigh - kMoistureLow) + jitter, kMoistureLow,
-                                    kMoistureHigh);
+        c.moisture_pct =
+            std::clamp(kMoistureHigh - s * (kMoistureHigh - kMoistureLow) + jitter, kMoistureLow, kMoistureHigh);
       }
       if (std::abs(correlate()) >= 0.95) break;
     }
@@ -205,8 +205,8 @@ ScenarioTrial draw_scenario_trial(const std::string& name, int trial, detail::Se
   } else if (name == "quadratic_moisture") {
     l.moisture_drop = rng.uniform(0.6, 1.0);
     l.moisture_width_pct = kMoistureHigh - kMoistureLow;
-    l.peak_moisture_pct = rng.uniform(kMoistureLow + 0.25 * l.moisture_width_pct,
-                                      kMoistureLow + 0.75 * l.moisture_width_pct);
+    l.peak_moisture_pct =
+        rng.uniform(kMoistureLow + 0.25 * l.moisture_width_pct, kMoistureLow + 0.75 * l.moisture_width_pct);
     truth.planted = {"moisture"};
   } else if (name == "temperature") {
     l.softening_per_K = rng.uniform(0.008, 0.015);

@@ -36,11 +36,11 @@ double weibull_breaking_force(double u, double modulus, double scale_N);
 
 // Every law's parameters; a law whose strength is 0 (or modulus 0) is off.
 struct TruthLaw {
-  double rate_stiffening = 0, critical_speed_m_s = 1e-3;         // zener_rate_factor
-  double rate_exponent = 0, reference_speed_m_s = 1e-3;          // power_rate_factor
+  double rate_stiffening = 0, critical_speed_m_s = 1e-3;                      // zener_rate_factor
+  double rate_exponent = 0, reference_speed_m_s = 1e-3;                       // power_rate_factor
   double moisture_drop = 0, peak_moisture_pct = 26, moisture_width_pct = 28;  // quadratic_moisture_factor
-  double moisture_per_pct = 0, reference_moisture_pct = 26;      // linear_moisture_factor
-  double softening_per_K = 0, reference_C = 20;                  // thermal_softening_factor
+  double moisture_per_pct = 0, reference_moisture_pct = 26;                   // linear_moisture_factor
+  double softening_per_K = 0, reference_C = 20;                               // thermal_softening_factor
   double weibull_modulus = 0, breaking_ratio = 1;  // breaking scale λ = ratio × the condition's peak without breaking
 };
 
@@ -70,8 +70,8 @@ struct ScenarioTrial {
   TruthLaw law;
   ScenarioTruth truth;
   double noise_cv = 0.05;
-  std::vector<int> specimens;       // per condition
-  double speed_moisture_rho = 0;    // Pearson ρ of log10 v and M over the conditions
+  std::vector<int> specimens;     // per condition
+  double speed_moisture_rho = 0;  // Pearson ρ of log10 v and M over the conditions
 };
 
 // The scenarios, in the order the self-test runs them.
