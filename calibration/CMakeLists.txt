@@ -26,6 +26,7 @@ add_library(ricecal_calibration
   diagnosis/compare_study.cpp
   diagnosis/condition_runs.cpp
   diagnosis/covariate_settings.cpp
+  diagnosis/detail/selftest_trial.cpp
   diagnosis/diagnosis.cpp
   diagnosis/diagnosis_text.cpp
   diagnosis/discriminating_conditions.cpp
@@ -36,6 +37,9 @@ add_library(ricecal_calibration
   diagnosis/model_comparison.cpp
   diagnosis/scatter_evidence.cpp
   diagnosis/selftest.cpp
+  diagnosis/selftest_scenarios.cpp
+  diagnosis/selftest_scoring.cpp
+  diagnosis/selftest_truths.cpp
   regression/check.cpp
   regression/study_check.cpp
   runner/command_simulator.cpp
@@ -122,6 +126,8 @@ target_compile_definitions(calibration_tests PRIVATE RICECAL_SOURCE_DIR="${PROJE
 # The measurements reader's, compare's and diagnose's tests (tag [calibration]).
 target_sources(calibration_tests PRIVATE diagnosis/diagnosis_test.cpp diagnosis/measurements_test.cpp
   diagnosis/scatter_evidence_test.cpp)
+# The scenario self-test: its truth laws, its scoring and a small run on bending-analytic.
+target_sources(calibration_tests PRIVATE diagnosis/selftest_scenarios_test.cpp)
 # compare's plot scripts; the study report's sections and its responses at the calibration.
 target_sources(calibration_tests PRIVATE diagnosis/comparison_plots_test.cpp study/study_report_test.cpp)
 # The lab benchmark's digest and case list (never its timing: benchmarks are not tests).
