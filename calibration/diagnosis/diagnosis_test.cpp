@@ -555,3 +555,51 @@ TEST_CASE("Compare counts a factor calibrated by no stage of the study in its de
   const Json c = compare_study(read_study(dir / "study.json"), o, text);
   CHECK(c["fit"]["dof"].get<int>() == 3);
 }
+
+TEST_CASE("A candidate reading a covariate the measurements lack is not run and names the covariate",
+          "[calibration]") {
+  // planted_beam's moisture reads /covariates/moisture_content_pct and keeps its reference
+  // (30 %) without it: with only loading speeds measured, its sensitivities would be zero.
+  const auto dir = scratch("no-moisture");
+  json conds = json::array();
+  const std::vector<double> v = {1e-5, 1e-4, 1e-3, 1e-2}, y = {1.0, 1.1, 1.2, 1.3};
+  for (std::size_t i = 0; i < v.size(); ++i)
+    conds.push_back({{"covariates", {{"loading_speed_m_s", v[i]}}}, {"mean", y[i]}, {"sd", 0.05}, {"n", 5}});
+  write_planted(dir, kSpeed, conds);
+  const Study st = read_study(dir / "study.json");
+  Candidate moisture;
+  moisture.reads = {"moisture_content_pct"};
+  Candidate rate;
+  rate.reads = {"/bending/loading_speed_m_s"};
+  CHECK(missing_covariates(st, moisture) == std::vector<std::string>{"moisture_content_pct"});
+  CHECK(missing_covariates(st, rate).empty());
+  const Json d = diagnose_file(dir / "study.json", "no-moisture-out", false);
+  const Json& c = candidate(d, "moisture");
+  CHECK_FALSE(c["testable"].get<bool>());
+  CHECK_THAT(c["reason"].get<std::string>(), Catch::Contains("moisture_content_pct"));
+  CHECK(candidate(d, "loading_rate")["testable"].get<bool>());
+}
+
+TEST_CASE("A fitted factor's sensitivity step follows the fit's step when one is given", "[calibration]") {
+  // A log factor over 0.01-0.2 at 0.035: the fit codes log10 over ±5 half ranges, half range
+  // (log10 0.2 − log10 0.01)/2 = 0.65051; relative_step 0.02 of the 10-half-range box is
+  // 0.13010 decades, so the step is 0.035·(10^0.13010 − 1) = 0.012225 (by hand).
+  StudyFactor f;
+  f.name = "bond_stress";
+  f.low = 0.01;
+  f.high = 0.2;
+  f.log = true;
+  ConditionFitSpec spec;
+  spec.options.relative_step = 0.02;
+  CHECK(factor_sensitivity_step(f, 0.035, spec) == Approx(1e-3 * 0.19));
+  spec.options.stop_below_step = true;
+  CHECK(factor_sensitivity_step(f, 0.035, spec) == Approx(0.035 * (std::pow(10.0, 0.2 * 0.650515) - 1)).epsilon(1e-6));
+  CHECK(factor_sensitivity_step(f, 0.035, spec) == Approx(0.012225).epsilon(1e-4));
+  // A linear factor 0-2 with a physical limit at 0: the box is clipped to [−1, 5] half ranges.
+  StudyFactor g;
+  g.name = "friction";
+  g.low = 0;
+  g.high = 2;
+  g.limit_low = 0;
+  CHECK(factor_sensitivity_step(g, 0.5, spec) == Approx(0.02 * 6 * 1.0));
+}

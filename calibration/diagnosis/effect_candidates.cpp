@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "calibration/study/design_runs.hpp"
 #include "calibration/study/study.hpp"
 
 #include "calibration/diagnosis/model_comparison.hpp"
@@ -18,6 +19,18 @@ std::vector<std::string> read_covariates(const Study& s, const Candidate& c) {
       for (const auto& r : c.reads)
         if ((cv.setting && *cv.setting == r) || cv.name == r)
           if (std::find(out.begin(), out.end(), cv.name) == out.end()) out.push_back(cv.name);
+  return out;
+}
+
+std::vector<std::string> missing_covariates(const Study& s, const Candidate& c) {
+  std::vector<std::string> out;
+  for (const auto& r : c.reads) {
+    if (r.rfind('/', 0) == 0) continue;  // a setting: read from the settings or the test's defaults
+    bool given = false;
+    for (const auto& m : s.measurements)
+      for (const auto& cv : m.data.covariates) given |= cv.name == r;
+    if (!given) out.push_back(r);
+  }
   return out;
 }
 
@@ -57,6 +70,18 @@ std::vector<Candidate> list_candidates(StudyContext& ctx, const std::vector<Obse
       cands.push_back(std::move(c));
     }
   return cands;
+}
+
+double factor_sensitivity_step(const StudyFactor& x, double at, const ConditionFitSpec& spec) {
+  if (!spec.options.stop_below_step) return 1e-3 * (x.high - x.low);
+  // The fit's own forward-difference step (condition_runs.cpp codes the factor over ±box half
+  // ranges, clipped at its limits, and steps relative_step of that box), back in actual units.
+  const doe::Coding c = factor_coding(x, x.low, x.high);
+  double lo = -spec.box_half_ranges, hi = spec.box_half_ranges;
+  if (x.limit_low > 0 || (!x.log && std::isfinite(x.limit_low))) lo = std::max(lo, c.to_coded(x.scale(x.limit_low)));
+  if (std::isfinite(x.limit_high)) hi = std::min(hi, c.to_coded(x.scale(x.limit_high)));
+  const double scaled = x.scale(at), step = spec.options.relative_step * (hi - lo) * c.half_range;
+  return x.unscale(scaled + step) - at;
 }
 
 namespace {
@@ -105,11 +130,11 @@ void score_candidates(StudyContext& ctx, const std::vector<Observation>& obs, co
   std::vector<SettingValues> extra{m.fit.settings};
   // The model's own sensitivities, by forward differences of the model (not of the adjusted
   // residuals, whose map z → z* curves over a fit's finite-difference step when |z| is large):
-  // one step per fitted factor (1e-3 of its range, into its limits) and per kept parameter.
+  // one step per fitted factor (factor_sensitivity_step, into its limits) and per kept parameter.
   std::vector<double> own_steps;
   for (std::size_t f : m.spec.factors) {
     const StudyFactor& x = s.factors[f];
-    double h = 1e-3 * (x.high - x.low);
+    double h = factor_sensitivity_step(x, m.fit.point[f], m.spec);
     if (std::isfinite(x.limit_high) && m.fit.point[f] + h > x.limit_high) h = -h;
     own_steps.push_back(h);
     pts.push_back(m.fit.point);
@@ -129,8 +154,13 @@ void score_candidates(StudyContext& ctx, const std::vector<Observation>& obs, co
     extra.push_back(sv);
   }
   std::vector<double> steps;
-  for (const auto& c : cands)
-    for (std::size_t k = 0; k < c.params.size(); ++k) {
+  // A candidate that reads a covariate the measurements do not give keeps its reference at
+  // every condition (sims/effects/README.md): its sensitivities are zero, so none is run.
+  std::vector<std::vector<std::string>> missing;
+  for (const auto& c : cands) missing.push_back(missing_covariates(s, c));
+  for (std::size_t ci = 0; ci < cands.size(); ++ci)
+    for (std::size_t k = 0; k < cands[ci].params.size() && missing[ci].empty(); ++k) {
+      const Candidate& c = cands[ci];
       const ExtraParameter& x = c.params[k];
       // Into the range: up from "absent" unless absent is the top (or too close to it).
       double h = step_fraction * (x.high - x.low);
@@ -154,8 +184,17 @@ void score_candidates(StudyContext& ctx, const std::vector<Observation>& obs, co
     }
   std::size_t col = 1 + own_steps.size();
   std::vector<double> ps;
-  for (auto& c : cands) {
+  for (std::size_t ci = 0; ci < cands.size(); ++ci) {
+    Candidate& c = cands[ci];
     c = Candidate{c.name, c.description, c.params, c.boundary, c.reads, {}, {}, J, {}, {}, {}, 0, 1, 1, false};
+    if (!missing[ci].empty()) {
+      std::string names;
+      for (const auto& x : missing[ci]) names += (names.empty() ? "" : ", ") + x;
+      c.reason = "it reads the covariate " + names +
+                 ", which these measurements do not give: without it the effect keeps its reference at every "
+                 "condition (measure it, or give it as a covariate of every condition)";
+      continue;
+    }
     std::vector<Eigen::VectorXd> cols;
     for (std::size_t k = 0; k < c.params.size(); ++k, ++col) {
       Eigen::VectorXd g(n);

@@ -55,6 +55,16 @@ struct Candidate {
 // Every effect of the catalogs of the observations' tests not switched on nor driven by a factor.
 std::vector<Candidate> list_candidates(StudyContext& context, const std::vector<Observation>& observations);
 
+// The covariates `candidate` reads (not settings) that no measurements file declares; such a
+// candidate is not testable here (score_candidates runs nothing for it).
+std::vector<std::string> missing_covariates(const Study& study, const Candidate& candidate);
+
+// The step of a fitted factor's sensitivity in the score tests, in its actual units (up; the
+// caller turns it at a limit): 1e-3 of its range, or, when the fit's finite-difference step
+// was given (`spec.options.stop_below_step`: a DEM test, whose response moves in steps below
+// it, e.g. one grain in 68), the fit's own step, so the factor's column is not a ripple.
+double factor_sensitivity_step(const StudyFactor& factor, double at, const ConditionFitSpec& spec);
+
 // The score tests of `candidates` at `model` (all their sensitivities in one batch), Holm-adjusted.
 void score_candidates(StudyContext& context, const std::vector<Observation>& observations, const ModelFit& model,
                       std::vector<Candidate>& candidates, double step_fraction);
