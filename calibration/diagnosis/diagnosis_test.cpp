@@ -6,6 +6,8 @@
 #include <gsl/gsl_randist.h>
 #include <unistd.h>
 #include <catch2/catch.hpp>
+
+#include "tests/scratch_dir.hpp"
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,11 +27,7 @@ using nlohmann::json;
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto p =
-      std::filesystem::temp_directory_path() / ("ricecal-diagnosis-test-" + std::to_string(::getpid()) + "-" + name);
-  std::filesystem::remove_all(p);
-  std::filesystem::create_directories(p);
-  return p;
+  return ricecal::testing::scratch_dir("diagnosis-test", name, ricecal::testing::Scratch::created);
 }
 
 void write(const std::filesystem::path& p, const json& j) { std::ofstream(p) << j.dump(1); }

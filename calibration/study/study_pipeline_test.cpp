@@ -1,6 +1,8 @@
 // Studies on the analytic simulators, whose answers are known, through every stage.
 #include <catch2/catch.hpp>
 
+#include "tests/scratch_dir.hpp"
+
 #include <unistd.h>
 #include <Eigen/Dense>
 #include <filesystem>
@@ -21,10 +23,7 @@ using nlohmann::json;
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto p =
-      std::filesystem::temp_directory_path() / ("ricecal-study-test-" + std::to_string(::getpid()) + "-" + name);
-  std::filesystem::remove_all(p);
-  return p;
+  return ricecal::testing::scratch_dir("study-test", name);
 }
 
 Json run(const json& j, const std::string& name) {

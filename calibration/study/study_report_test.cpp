@@ -2,6 +2,8 @@
 // on the analytic simulators (answers known in closed form).
 #include <catch2/catch.hpp>
 
+#include "tests/scratch_dir.hpp"
+
 #include <unistd.h>
 #include <cmath>
 #include <filesystem>
@@ -20,10 +22,7 @@ using nlohmann::json;
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto p =
-      std::filesystem::temp_directory_path() / ("ricecal-report-test-" + std::to_string(::getpid()) + "-" + name);
-  std::filesystem::remove_all(p);
-  return p;
+  return ricecal::testing::scratch_dir("report-test", name);
 }
 
 Json run(const json& j, const std::string& name, int jobs = 2) {
